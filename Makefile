@@ -1,0 +1,49 @@
+# hybridnav: one-command set-up, test, demo.  See README.md.
+SHELL := /bin/bash
+PYTHON ?= python3
+VENV := .venv
+VPY := $(VENV)/bin/python
+DEPS_STAMP := $(VENV)/.hybridnav-deps
+MSGS_STAMP := $(VENV)/.hybridnav-msgs
+MSG_SOURCES := $(shell find msgs -type f)
+# Quiet OMPL/DDS and keep every run on loopback.
+export ROS_AUTOMATIC_DISCOVERY_RANGE := LOCALHOST
+
+.PHONY: setup test unit integration lint demo bench clean
+
+setup: $(MSGS_STAMP)
+
+$(DEPS_STAMP): pyproject.toml scripts/fix_ros_cmake.py
+	@test -x $(VPY) || $(PYTHON) -m venv $(VENV)
+	$(VPY) -m pip install --quiet -e '.[dev]'
+	$(VPY) scripts/fix_ros_cmake.py $(VENV)
+	@touch $@
+
+$(MSGS_STAMP): $(DEPS_STAMP) $(MSG_SOURCES) scripts/build_msgs.sh
+	bash scripts/build_msgs.sh $(VENV)
+	@touch $@
+
+test: setup
+	$(VPY) -m pytest tests
+
+unit: setup
+	$(VPY) -m pytest tests/unit
+
+integration: setup
+	$(VPY) -m pytest tests/integration
+
+lint: setup
+	$(VENV)/bin/ruff check src nodes scripts tests
+	$(VENV)/bin/ruff format --check src nodes scripts tests
+
+DEMO_OUT := runs/demo
+demo: setup
+	$(VPY) scripts/launch.py navigate --world worlds/dynamic_8x8.yaml --episodes 5 --seed 0 \
+	  --policy models/td3_rrt_default.pt --planner rrt \
+	  --record $(DEMO_OUT)/bag --summary $(DEMO_OUT)/summary.json
+
+bench: setup
+	@for b in scripts/bench_*.py; do echo "== $$b"; $(VPY) $$b || exit 1; done
+
+clean:
+	rm -rf build $(VENV)

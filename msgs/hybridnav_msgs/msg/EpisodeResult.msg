@@ -1,0 +1,17 @@
+# Published by the simulator when an episode ends.
+uint8 SUCCESS=0
+uint8 COLLISION=1
+uint8 TIMEOUT=2
+uint8 ABORTED=3
+
+std_msgs/Header header
+uint64 episode_id
+uint64 seed
+# One of the constants above.
+uint8 outcome
+uint32 steps
+# Sim time the episode lasted [s].
+float64 sim_time
+# Sum of odometry displacement [m].
+float64 path_length
+float64 cumulative_reward

@@ -1,0 +1,188 @@
+"""Start ROS node processes on a private DDS domain and always end them by PID.
+
+Used by the launcher and by the integration tests, so both isolate runs the same
+way: each run leases its own `ROS_DOMAIN_ID` (a lock file held for the run's
+lifetime, so two runs at the same time never share one) and keeps discovery on
+loopback. Pure subprocess code: no rclpy here.
+"""
+
+from __future__ import annotations
+
+import fcntl
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager, suppress
+from dataclasses import dataclass, field
+from pathlib import Path
+
+# Domain ids 0..101 are valid with Fast DDS's default port mapping on Linux;
+# leave 0 (everyone's default) alone.
+DOMAIN_IDS = range(1, 102)
+LOCK_DIR = Path(tempfile.gettempdir()) / "hybridnav-domains"
+
+
+@dataclass
+class DomainLease:
+    """A `ROS_DOMAIN_ID` held exclusively (across processes) until released."""
+
+    domain_id: int
+    _fd: int
+
+    def release(self) -> None:
+        if self._fd >= 0:
+            fcntl.flock(self._fd, fcntl.LOCK_UN)
+            os.close(self._fd)
+            self._fd = -1
+
+
+def lease_domain_id(preferred: int | None = None) -> DomainLease:
+    """Take the first free domain id (starting at `preferred` or a PID-based offset)."""
+    LOCK_DIR.mkdir(parents=True, exist_ok=True)
+    ids = list(DOMAIN_IDS)
+    start = ids.index(preferred) if preferred in ids else os.getpid() % len(ids)
+    for domain_id in ids[start:] + ids[:start]:
+        fd = os.open(LOCK_DIR / f"{domain_id}.lock", os.O_CREAT | os.O_RDWR, 0o644)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            os.close(fd)
+            continue
+        return DomainLease(domain_id, fd)
+    raise RuntimeError(f"no free ROS_DOMAIN_ID in {DOMAIN_IDS} (locks in {LOCK_DIR})")
+
+
+def ros_env(domain_id: int, base: dict[str, str] | None = None) -> dict[str, str]:
+    """The environment of a child node: private domain, loopback discovery, unbuffered."""
+    env = dict(os.environ if base is None else base)
+    env["ROS_DOMAIN_ID"] = str(domain_id)
+    env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+    env.pop("ROS_STATIC_PEERS", None)
+    env["RMW_IMPLEMENTATION"] = "rmw_fastrtps_cpp"
+    env["PYTHONUNBUFFERED"] = "1"
+    return env
+
+
+@dataclass
+class NodeProcess:
+    """One child process running `python SCRIPT --ros-args ...`."""
+
+    name: str
+    popen: subprocess.Popen[bytes]
+    log_path: Path | None = None
+
+    @property
+    def pid(self) -> int:
+        return self.popen.pid
+
+    def poll(self) -> int | None:
+        return self.popen.poll()
+
+    def log_tail(self, lines: int = 40) -> str:
+        if self.log_path is None or not self.log_path.exists():
+            return ""
+        text = self.log_path.read_text(errors="replace").splitlines()
+        return "\n".join(text[-lines:])
+
+    def stop(self, timeout: float = 5.0) -> int:
+        """SIGINT (rclpy shuts down cleanly), then SIGTERM, then SIGKILL; this PID only."""
+        if self.popen.poll() is None:
+            for sig, wait in ((signal.SIGINT, timeout * 0.6), (signal.SIGTERM, timeout * 0.4)):
+                try:
+                    self.popen.send_signal(sig)
+                except ProcessLookupError:
+                    break
+                try:
+                    self.popen.wait(wait)
+                    break
+                except subprocess.TimeoutExpired:
+                    continue
+            if self.popen.poll() is None:
+                self.popen.kill()
+        return self.popen.wait()
+
+
+def ros_args(
+    params: dict[str, object] | None = None,
+    params_file: str | Path | None = None,
+    node_name: str | None = None,
+) -> list[str]:
+    """`--ros-args` for a node: `-p NAME:=VALUE` for each parameter, an optional params file."""
+    args = ["--ros-args"]
+    if node_name:
+        args += ["-r", f"__node:={node_name}"]
+    if params_file is not None:
+        args += ["--params-file", str(params_file)]
+    for key, value in (params or {}).items():
+        text = ("true" if value else "false") if isinstance(value, bool) else str(value)
+        args += ["-p", f"{key}:={text}"]
+    return args
+
+
+@dataclass
+class ProcessGroup:
+    """Children that share one domain; stops all of them, always, by PID."""
+
+    domain_id: int
+    log_dir: Path
+    python: str = sys.executable
+    children: list[NodeProcess] = field(default_factory=list)
+
+    def start(
+        self,
+        name: str,
+        script: str | Path,
+        args: Sequence[str] = (),
+        env: dict[str, str] | None = None,
+    ) -> NodeProcess:
+        self.log_dir.mkdir(parents=True, exist_ok=True)
+        log_path = self.log_dir / f"{name}.log"
+        log = open(log_path, "wb")  # noqa: SIM115 - the child owns it until it exits
+        popen = subprocess.Popen(
+            [self.python, str(script), *args],
+            stdout=log,
+            stderr=subprocess.STDOUT,
+            env=ros_env(self.domain_id, env),
+            start_new_session=True,  # our Ctrl-C reaches children only through stop()
+        )
+        log.close()
+        child = NodeProcess(name, popen, log_path)
+        self.children.append(child)
+        return child
+
+    def first_dead(self) -> NodeProcess | None:
+        for child in self.children:
+            if child.poll() is not None:
+                return child
+        return None
+
+    def stop_all(self, timeout: float = 5.0) -> dict[str, int]:
+        """Stop every child, in reverse start order, within about `timeout` seconds."""
+        deadline = time.monotonic() + timeout
+        codes: dict[str, int] = {}
+        for child in reversed(self.children):
+            if child.poll() is None:
+                with suppress(ProcessLookupError):
+                    child.popen.send_signal(signal.SIGINT)
+        for child in reversed(self.children):
+            remaining = max(0.2, deadline - time.monotonic())
+            codes[child.name] = child.stop(timeout=remaining)
+        return codes
+
+
+@contextmanager
+def process_group(log_dir: Path, domain_id: int | None = None) -> Iterator[ProcessGroup]:
+    """A `ProcessGroup` on a leased domain; on exit every child is stopped, even on error."""
+    lease = lease_domain_id(domain_id)
+    group = ProcessGroup(lease.domain_id, log_dir)
+    try:
+        yield group
+    finally:
+        try:
+            group.stop_all()
+        finally:
+            lease.release()

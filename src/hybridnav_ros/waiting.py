@@ -1,0 +1,69 @@
+"""Waiting on the ROS graph without piling up callbacks.
+
+rclpy's `spin_until_future_complete` called in a loop accumulates callbacks (a
+known rclpy issue), so every wait here drives `spin_once` itself.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Iterable
+from typing import Any
+
+from rclpy.client import Client
+from rclpy.executors import Executor, SingleThreadedExecutor
+from rclpy.node import Node
+
+
+def spin_until(
+    node: Node,
+    done: Callable[[], bool],
+    timeout: float,
+    executor: Executor | None = None,
+    what: str = "condition",
+) -> None:
+    """Spin `node` until `done()` is true; raise TimeoutError naming `what` after `timeout` s."""
+    own = executor is None
+    ex = executor or SingleThreadedExecutor(context=node.context)
+    if own:
+        ex.add_node(node)
+    try:
+        deadline = time.monotonic() + timeout
+        while not done():
+            remaining = deadline - time.monotonic()
+            if remaining <= 0:
+                raise TimeoutError(f"timed out after {timeout:.1f} s waiting for {what}")
+            ex.spin_once(timeout_sec=min(0.05, remaining))
+    finally:
+        if own:
+            ex.remove_node(node)
+            ex.shutdown(timeout_sec=0)
+
+
+def wait_for_nodes(node: Node, names: Iterable[str], timeout: float = 20.0) -> None:
+    """Wait until every node name in `names` is discoverable from `node`."""
+    wanted = {n.lstrip("/") for n in names}
+
+    def seen() -> bool:
+        return wanted <= set(node.get_node_names())
+
+    spin_until(node, seen, timeout, what=f"nodes {sorted(wanted)}")
+
+
+def call_service(
+    node: Node,
+    client: Client,
+    request: Any,
+    timeout: float = 10.0,
+    executor: Executor | None = None,
+) -> Any:
+    """Call a service and wait for the response, spinning once at a time."""
+    srv = client.srv_name
+    if not client.wait_for_service(timeout_sec=timeout):
+        raise TimeoutError(f"service {srv} not available after {timeout:.1f} s")
+    future = client.call_async(request)
+    spin_until(node, future.done, timeout, executor, what=f"response of {srv}")
+    exc = future.exception()
+    if exc is not None:
+        raise RuntimeError(f"service {srv} failed: {exc}") from exc
+    return future.result()
