@@ -1,0 +1,16 @@
+# Parameters of nodes/simulator_node.py (every one is declared with this default).
+simulator:
+  ros__parameters:
+    world: worlds/dynamic_8x8.yaml   # world file (hybridnav-world/1)
+    mode: lockstep                   # lockstep: one control period per /cmd_vel; realtime: timer
+    real_time_factor: 1.0            # realtime mode: sim seconds per wall second
+    seed: 0                          # scenario seed of the first episode
+    control_period: 0.1              # sim seconds per step (10 Hz)
+    max_episode_steps: 600           # steps before an episode times out (60 s)
+    lidar_noise_std: 0.0             # Gaussian range noise sigma [m]; LDS-01 is about 0.01
+    lidar_beams: 360                 # samples over 360 deg
+    lidar_backend: analytic          # analytic (numpy) or pybullet (rayTestBatch)
+    drive: kinematic                 # kinematic (exact arcs) or bullet (PyBullet wheels)
+    wheel_accel_limit: 0.0           # wheel-rim acceleration limit [m/s^2]; 0 disables it
+    map_resolution: 0.05             # /map cell size [m]
+    cmd_timeout: 0.5                 # realtime: a command older than this [s] becomes zero

@@ -1,0 +1,284 @@
+#!/usr/bin/env python3
+"""PyBullet TurtleBot3 Burger simulator: /scan, /odom, /tf, /clock, /map, /sim/reset.
+
+Modes: `lockstep` (each /cmd_vel advances exactly one control period, then the
+new /clock, /odom, /tf and /scan go out stamped with the new time) and
+`realtime` (a wall-clock timer steps with the latest command at
+`real_time_factor`). Sim time never goes backwards: each reset starts the next
+episode one control period after the last one ended.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from array import array
+
+import rclpy
+from geometry_msgs.msg import Pose2D, Twist
+from hybridnav_msgs.msg import EpisodeResult, SubGoal
+from hybridnav_msgs.srv import ResetEpisode
+from nav_msgs.msg import OccupancyGrid, Odometry
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import LaserScan
+from tf2_msgs.msg import TFMessage
+
+from hybridnav.episode import EpisodeEngine, SimConfig, StepResult, sanitize_command
+from hybridnav.lidar import LidarSpec
+from hybridnav.occupancy import rasterize
+from hybridnav.reward import Outcome
+from hybridnav.robot import LIDAR_HEIGHT, LIDAR_OFFSET_X, WHEEL_RADIUS
+from hybridnav.scenario import SpawnError, episode_seed
+from hybridnav.world import WorldError, load_world
+from hybridnav_ros.conversions import grid_message, to_time, transform, yaw_quaternion
+
+PARAMS: dict[str, tuple[object, str]] = {
+    "world": ("worlds/static_4x4.yaml", "world file (hybridnav-world/1)"),
+    "mode": ("lockstep", "lockstep: one control period per /cmd_vel; realtime: timer-driven"),
+    "real_time_factor": (1.0, "realtime mode: sim seconds per wall second"),
+    "seed": (0, "scenario seed of the first episode (episode 0 of this seed)"),
+    "control_period": (0.1, "seconds of sim time per step (10 Hz)"),
+    "max_episode_steps": (600, "steps before an episode times out"),
+    "lidar_noise_std": (0.0, "Gaussian range noise sigma [m] (LDS-01: 0.01)"),
+    "lidar_beams": (360, "LiDAR samples over 360 deg"),
+    "lidar_backend": ("analytic", "analytic (numpy, default) or pybullet (rayTestBatch)"),
+    "drive": ("kinematic", "kinematic (exact arcs) or bullet (PyBullet wheels, validation)"),
+    "wheel_accel_limit": (0.0, "wheel-rim acceleration limit [m/s^2]; 0 disables it"),
+    "map_resolution": (0.05, "/map cell size [m]"),
+    "cmd_timeout": (0.5, "realtime mode: a command older than this [s] becomes zero"),
+}
+
+OUTCOME_CODES = {
+    Outcome.SUCCESS: EpisodeResult.SUCCESS,
+    Outcome.COLLISION: EpisodeResult.COLLISION,
+    Outcome.TIMEOUT: EpisodeResult.TIMEOUT,
+    Outcome.ABORTED: EpisodeResult.ABORTED,
+}
+
+
+class SimulatorNode(Node):
+    def __init__(self) -> None:
+        super().__init__("simulator")
+        for name, (default, doc) in PARAMS.items():
+            self.declare_parameter(name, default, ParameterDescriptor(description=doc))
+        p = {name: self.get_parameter(name).value for name in PARAMS}
+        self.world = load_world(p["world"])  # WorldError is handled in main()
+        if p["mode"] not in ("lockstep", "realtime"):
+            raise ValueError(f"parameter mode: expected lockstep or realtime, got {p['mode']!r}")
+        accel = float(p["wheel_accel_limit"])
+        self.cfg = SimConfig(
+            control_period=float(p["control_period"]),
+            max_steps=int(p["max_episode_steps"]),
+            lidar=LidarSpec(beams=int(p["lidar_beams"]), noise_std=float(p["lidar_noise_std"])),
+            lidar_backend=p["lidar_backend"],
+            drive=p["drive"],
+            wheel_accel_limit=accel if accel > 0 else None,
+        )
+        self.engine = EpisodeEngine(self.world, self.cfg)
+        self.mode = p["mode"]
+        self.cmd_timeout = float(p["cmd_timeout"])
+
+        latched = QoSProfile(
+            depth=1,
+            durability=DurabilityPolicy.TRANSIENT_LOCAL,
+            reliability=ReliabilityPolicy.RELIABLE,
+        )
+        self.pub_clock = self.create_publisher(Clock, "/clock", 10)
+        self.pub_scan = self.create_publisher(LaserScan, "/scan", 10)
+        self.pub_odom = self.create_publisher(Odometry, "/odom", 10)
+        self.pub_tf = self.create_publisher(TFMessage, "/tf", 10)
+        self.pub_tf_static = self.create_publisher(TFMessage, "/tf_static", latched)
+        self.pub_map = self.create_publisher(OccupancyGrid, "/map", latched)
+        self.pub_result = self.create_publisher(EpisodeResult, "/navigation/result", 10)
+        self.create_subscription(Twist, "/cmd_vel", self.on_cmd_vel, 10)
+        self.create_subscription(SubGoal, "/subgoal", self.on_subgoal, 10)
+        self.create_service(ResetEpisode, "/sim/reset", self.on_reset)
+
+        self.clock_offset = 0.0  # sim time at the start of the current episode
+        self.episode_id = 0
+        self.subgoal: tuple[float, float] | None = None
+        self.cmd = (0.0, 0.0)
+        self.cmd_wall = 0.0
+        self._warned: dict[str, float] = {}
+        self._scan = self._scan_template()
+
+        grid = rasterize(self.world, self.engine.scene.fixed, float(p["map_resolution"]))
+        self.pub_map.publish(grid_message(grid, "map", to_time(0.0)))
+        self.publish_static_tf()
+        first = episode_seed(int(p["seed"]), 0)
+        self.current_seed = first
+        self.publish(self.engine.reset(first))
+        if self.mode == "realtime":
+            period = self.cfg.control_period / max(float(p["real_time_factor"]), 1e-6)
+            self.create_timer(period, self.on_timer)
+        self.get_logger().info(
+            f"world '{self.world.name}' ({p['world']}), mode {self.mode}, "
+            f"lidar {self.cfg.lidar.beams} beams ({self.cfg.lidar_backend}), drive {self.cfg.drive}"
+        )
+
+    # -- helpers ---------------------------------------------------------------------------
+    def warn_throttled(self, key: str, text: str, period: float = 2.0) -> None:
+        now = time.monotonic()
+        if now - self._warned.get(key, -math.inf) >= period:
+            self._warned[key] = now
+            self.get_logger().warning(text)
+
+    def _scan_template(self) -> LaserScan:
+        s = LaserScan()
+        s.header.frame_id = "base_scan"
+        spec = self.cfg.lidar
+        s.angle_min, s.angle_increment = 0.0, spec.angle_increment
+        s.angle_max = spec.angle_increment * (spec.beams - 1)
+        s.scan_time = s.time_increment = 0.0
+        s.scan_time = self.cfg.control_period
+        s.range_min, s.range_max = spec.range_min, spec.range_max
+        return s
+
+    def publish_static_tf(self) -> None:
+        stamp = to_time(0.0)
+        self.pub_tf_static.publish(
+            TFMessage(
+                transforms=[
+                    transform("map", "odom", 0, 0, 0, 0, stamp),
+                    transform("base_footprint", "base_link", 0, 0, WHEEL_RADIUS, 0, stamp),
+                    transform(
+                        "base_link",
+                        "base_scan",
+                        LIDAR_OFFSET_X,
+                        0,
+                        LIDAR_HEIGHT - WHEEL_RADIUS,
+                        0,
+                        stamp,
+                    ),
+                ]
+            )
+        )
+
+    def now_sim(self, r: StepResult) -> float:
+        return self.clock_offset + r.t
+
+    def publish(self, r: StepResult) -> None:
+        """/clock first, the episode result if it ended, then /odom, /tf, /scan, one stamp."""
+        stamp = to_time(self.now_sim(r))
+        self.pub_clock.publish(Clock(clock=stamp))
+        if r.done:
+            self.publish_result(r, stamp)
+        odom = Odometry()
+        odom.header.stamp, odom.header.frame_id = stamp, "odom"
+        odom.child_frame_id = "base_footprint"
+        odom.pose.pose.position.x, odom.pose.pose.position.y = r.pose.x, r.pose.y
+        odom.pose.pose.orientation = yaw_quaternion(r.pose.yaw)
+        odom.twist.twist.linear.x, odom.twist.twist.angular.z = r.v, r.w
+        self.pub_odom.publish(odom)
+        self.pub_tf.publish(
+            TFMessage(
+                transforms=[
+                    transform("odom", "base_footprint", r.pose.x, r.pose.y, 0.0, r.pose.yaw, stamp)
+                ]
+            )
+        )
+        scan = self._scan
+        scan.header.stamp = stamp
+        scan.ranges = array("f", r.ranges.astype("float32").tobytes())
+        self.pub_scan.publish(scan)
+
+    def publish_result(self, r: StepResult, stamp) -> None:
+        msg = EpisodeResult()
+        msg.header.stamp, msg.header.frame_id = stamp, "map"
+        msg.episode_id, msg.seed = self.episode_id, self.current_seed
+        msg.outcome = OUTCOME_CODES[r.outcome]
+        msg.steps, msg.sim_time = r.step, r.t
+        msg.path_length, msg.cumulative_reward = r.path_length, r.cumulative_reward
+        self.pub_result.publish(msg)
+        self.get_logger().info(
+            f"episode {self.episode_id} (seed {self.current_seed}): "
+            f"{r.outcome.name} after {r.step} steps, {r.path_length:.2f} m"
+        )
+
+    def advance(self, v: float, w: float) -> None:
+        last = self.engine.last
+        if last is None or last.done:
+            self.warn_throttled("ended", "episode has ended: call /sim/reset; /cmd_vel ignored")
+            return
+        self.publish(self.engine.step(v, w, self.subgoal))
+
+    # -- callbacks -------------------------------------------------------------------------
+    def on_cmd_vel(self, msg: Twist) -> None:
+        v, w, problem = sanitize_command(msg.linear.x, msg.angular.z)
+        if problem is not None:
+            self.warn_throttled("cmd", f"/cmd_vel: {problem}")
+        self.cmd, self.cmd_wall = (v, w), time.monotonic()
+        if self.mode == "lockstep":
+            self.advance(v, w)
+
+    def on_timer(self) -> None:
+        v, w = self.cmd
+        if time.monotonic() - self.cmd_wall > self.cmd_timeout:
+            v, w = 0.0, 0.0
+        self.advance(v, w)
+
+    def on_subgoal(self, msg: SubGoal) -> None:
+        self.subgoal = (msg.target.x, msg.target.y)
+
+    def on_reset(
+        self, req: ResetEpisode.Request, res: ResetEpisode.Response
+    ) -> ResetEpisode.Response:
+        start = (req.start.x, req.start.y, req.start.theta) if req.use_start else None
+        goal = (req.goal.x, req.goal.y) if req.use_goal else None
+        previous = self.engine.last
+        try:
+            r = self.engine.reset(int(req.seed), start, goal)
+        except SpawnError as exc:
+            res.success, res.message = False, str(exc)
+            self.get_logger().warning(f"/sim/reset refused: {exc}")
+            if previous is not None:  # the engine keeps the episode it had
+                self.engine.last = previous
+            return res
+        if previous is not None:
+            self.clock_offset += previous.t + self.cfg.control_period
+        self.episode_id += 1
+        self.current_seed = int(req.seed)
+        self.subgoal = None
+        self.cmd = (0.0, 0.0)
+        sc = self.engine.scenario
+        res.success = True
+        res.message = (
+            f"episode {self.episode_id} of world '{self.world.name}', "
+            f"seed {req.seed}, {len(sc.random)} random obstacle(s)"
+        )
+        res.start = Pose2D(x=sc.start[0], y=sc.start[1], theta=sc.start[2])
+        res.goal = Pose2D(x=sc.goal[0], y=sc.goal[1], theta=0.0)
+        self.publish(r)
+        return res
+
+
+def main(argv: list[str] | None = None) -> int:
+    rclpy.init(args=argv)
+    try:
+        node = SimulatorNode()
+    except WorldError as exc:
+        sys.stderr.write(f"simulator: malformed world: {exc}\n")
+        rclpy.try_shutdown()
+        return 2
+    except (ValueError, SpawnError) as exc:
+        sys.stderr.write(f"simulator: {exc}\n")
+        rclpy.try_shutdown()
+        return 2
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.engine.close()
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,38 @@
+"""The task's reward (paper section 3.3, design section 6) and its presets' extras."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import IntEnum
+
+
+class Outcome(IntEnum):
+    """Matches hybridnav_msgs/EpisodeResult's constants."""
+
+    RUNNING = -1
+    SUCCESS = 0
+    COLLISION = 1
+    TIMEOUT = 2
+    ABORTED = 3
+
+
+@dataclass(frozen=True)
+class RewardConfig:
+    goal: float = 100.0
+    collision: float = -120.0
+    timeout: float = -120.0
+    progress_gain: float = 300.0
+    # not in the paper: a per-step cost (design section 10 found -1 needed to learn)
+    step_penalty: float = 0.0
+
+
+def step_reward(cfg: RewardConfig, outcome: Outcome, d_prev: float, d_now: float) -> float:
+    """Reward of one step; d_prev and d_now are distances to the *same* sub-goal
+    (the one in force during the step), so switching sub-goals is never lost progress."""
+    if outcome == Outcome.SUCCESS:
+        return cfg.goal
+    if outcome == Outcome.COLLISION:
+        return cfg.collision
+    if outcome == Outcome.TIMEOUT:
+        return cfg.timeout
+    return cfg.progress_gain * (d_prev - d_now) - cfg.step_penalty

@@ -1,0 +1,56 @@
+"""Core values <-> ROS messages."""
+
+from __future__ import annotations
+
+import math
+from array import array
+
+from builtin_interfaces.msg import Time
+from geometry_msgs.msg import Quaternion, TransformStamped
+from nav_msgs.msg import OccupancyGrid
+
+from hybridnav.occupancy import Grid
+
+
+def to_time(seconds: float) -> Time:
+    ns = round(seconds * 1e9)
+    return Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
+
+
+def to_seconds(stamp: Time) -> float:
+    return stamp.sec + stamp.nanosec * 1e-9
+
+
+def stamp_ns(stamp: Time) -> int:
+    return stamp.sec * 1_000_000_000 + stamp.nanosec
+
+
+def yaw_quaternion(yaw: float) -> Quaternion:
+    return Quaternion(x=0.0, y=0.0, z=math.sin(yaw / 2), w=math.cos(yaw / 2))
+
+
+def quaternion_yaw(q: Quaternion) -> float:
+    return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+
+
+def transform(
+    parent: str, child: str, x: float, y: float, z: float, yaw: float, stamp: Time
+) -> TransformStamped:
+    t = TransformStamped()
+    t.header.stamp, t.header.frame_id, t.child_frame_id = stamp, parent, child
+    t.transform.translation.x, t.transform.translation.y = float(x), float(y)
+    t.transform.translation.z = float(z)
+    t.transform.rotation = yaw_quaternion(yaw)
+    return t
+
+
+def grid_message(grid: Grid, frame: str, stamp: Time) -> OccupancyGrid:
+    msg = OccupancyGrid()
+    msg.header.stamp, msg.header.frame_id = stamp, frame
+    msg.info.map_load_time = stamp
+    msg.info.resolution = float(grid.resolution)
+    msg.info.width, msg.info.height = grid.width, grid.height
+    msg.info.origin.position.x, msg.info.origin.position.y = map(float, grid.origin)
+    msg.info.origin.orientation.w = 1.0
+    msg.data = array("b", grid.data.reshape(-1).tobytes())
+    return msg

@@ -1,0 +1,105 @@
+"""A client that drives the simulator in lockstep: send /cmd_vel, wait for the new stamp.
+
+Used by the trainer, the benchmarks and the integration tests, so every one of
+them waits for exactly the same thing: the /scan and /odom of the step it caused.
+"""
+
+from __future__ import annotations
+
+import time
+
+from geometry_msgs.msg import Pose2D, Twist
+from hybridnav_msgs.msg import EpisodeResult
+from hybridnav_msgs.srv import ResetEpisode
+from nav_msgs.msg import Odometry
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+from sensor_msgs.msg import LaserScan
+
+from hybridnav_ros.conversions import stamp_ns
+from hybridnav_ros.waiting import call_service
+
+
+class LockstepClient:
+    def __init__(self, node: Node) -> None:
+        self.node = node
+        self.executor = SingleThreadedExecutor(context=node.context)
+        self.executor.add_node(node)
+        self.pub_cmd = node.create_publisher(Twist, "/cmd_vel", 10)
+        self.reset_client = node.create_client(ResetEpisode, "/sim/reset")
+        self.scan: LaserScan | None = None
+        self.odom: Odometry | None = None
+        self.results: list[EpisodeResult] = []
+        node.create_subscription(LaserScan, "/scan", self._on_scan, 10)
+        node.create_subscription(Odometry, "/odom", self._on_odom, 10)
+        node.create_subscription(EpisodeResult, "/navigation/result", self.results.append, 10)
+
+    def _on_scan(self, msg: LaserScan) -> None:
+        self.scan = msg
+
+    def _on_odom(self, msg: Odometry) -> None:
+        self.odom = msg
+
+    def stamp(self) -> int:
+        """Newest stamp for which both /scan and /odom have arrived (ns), or -1."""
+        if self.scan is None or self.odom is None:
+            return -1
+        s, o = stamp_ns(self.scan.header.stamp), stamp_ns(self.odom.header.stamp)
+        return s if s == o else -1
+
+    def wait_newer(self, than: int, timeout: float = 10.0) -> int:
+        deadline = time.monotonic() + timeout
+        while self.stamp() <= than:
+            if time.monotonic() > deadline:
+                raise TimeoutError(f"no /scan and /odom newer than {than} ns within {timeout} s")
+            self.executor.spin_once(timeout_sec=0.01)
+        return self.stamp()
+
+    def wait_result(self, count: int, timeout: float) -> bool:
+        """Spin until at least `count` episode results arrived; False after `timeout`."""
+        deadline = time.monotonic() + timeout
+        while len(self.results) < count:
+            if time.monotonic() > deadline:
+                return False
+            self.executor.spin_once(timeout_sec=0.005)
+        return True
+
+    def wait_connected(self, timeout: float = 20.0) -> None:
+        """Until the simulator subscribes to /cmd_vel and its reset service is up."""
+        deadline = time.monotonic() + timeout
+        while (
+            self.pub_cmd.get_subscription_count() == 0 or not self.reset_client.service_is_ready()
+        ):
+            if time.monotonic() > deadline:
+                raise TimeoutError("simulator not connected (/cmd_vel, /sim/reset)")
+            self.executor.spin_once(timeout_sec=0.05)
+
+    def reset(
+        self,
+        seed: int,
+        start: tuple[float, float, float] | None = None,
+        goal: tuple[float, float] | None = None,
+        timeout: float = 10.0,
+    ) -> ResetEpisode.Response:
+        req = ResetEpisode.Request(seed=int(seed))
+        if start is not None:
+            req.use_start, req.start = True, Pose2D(x=start[0], y=start[1], theta=start[2])
+        if goal is not None:
+            req.use_goal, req.goal = True, Pose2D(x=goal[0], y=goal[1], theta=0.0)
+        before = self.stamp()
+        res = call_service(self.node, self.reset_client, req, timeout, self.executor)
+        if res.success:
+            self.wait_newer(before, timeout)
+        return res
+
+    def step(self, v: float, w: float, timeout: float = 10.0) -> int:
+        """Send one command and wait for the observation it produced; returns its stamp."""
+        before = self.stamp()
+        msg = Twist()
+        msg.linear.x, msg.angular.z = float(v), float(w)
+        self.pub_cmd.publish(msg)
+        return self.wait_newer(before, timeout)
+
+    def close(self) -> None:
+        self.executor.remove_node(self.node)
+        self.executor.shutdown(timeout_sec=0)
