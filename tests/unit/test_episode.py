@@ -1,0 +1,157 @@
+"""The episode engine: determinism, collision, goal, timeout, rewards, random boxes."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from hybridnav.episode import EpisodeEngine, SimConfig, sanitize_command
+from hybridnav.occupancy import OCCUPIED, rasterize
+from hybridnav.reward import Outcome, RewardConfig, step_reward
+from hybridnav.scenario import SpawnError, episode_seed
+from hybridnav.world import load_world
+from tests.unit.synthetic_worlds import box_world
+
+CYL = {"id": "c", "type": "cylinder", "center": [1.0, 0.0], "radius": 0.25}
+
+
+def test_same_seed_same_scans_and_obstacles() -> None:
+    world = load_world("worlds/dynamic_8x8.yaml")
+    runs = []
+    for _ in range(2):
+        e = EpisodeEngine(world, SimConfig(lidar=SimConfig().lidar.__class__(noise_std=0.01)))
+        r = e.reset(episode_seed(4, 2))
+        scans, poses = [r.ranges], [e.scene.moving_at(r.t).circles.copy()]
+        for i in range(99):
+            if r.done:
+                r = e.reset(episode_seed(4, 3 + i))
+            r = e.step(0.3, 0.6 * math.sin(i / 7))
+            scans.append(r.ranges)
+            poses.append(e.scene.moving_at(r.t).circles.copy())
+        runs.append((np.array(scans), np.array(poses), [b.row for b in e.scene.random]))
+    np.testing.assert_array_equal(runs[0][0], runs[1][0])
+    np.testing.assert_array_equal(runs[0][1], runs[1][1])
+    assert all((a == b).all() for a, b in zip(runs[0][2], runs[1][2], strict=True))
+    e = EpisodeEngine(world)
+    assert e.reset(episode_seed(4, 2)).pose != e.reset(episode_seed(4, 5)).pose
+
+
+def test_collision_by_lidar_rule() -> None:
+    e = EpisodeEngine(box_world(static=[CYL]))
+    e.reset(1, start=(0.0, 0.0, 0.0), goal=(-1.5, 1.5))
+    outcomes = []
+    for _ in range(30):
+        r = e.step(0.5, 0.0)
+        outcomes.append(r.outcome)
+        if r.done:
+            break
+    assert r.outcome == Outcome.COLLISION
+    # the LiDAR (0.032 m behind the axle) came within 0.2 m of the surface at x = 0.75
+    assert 0.75 - (r.pose.x - 0.032) < 0.2 + 1e-9
+    assert r.reward == -120.0
+
+
+def test_footprint_check_catches_what_the_lidar_misses() -> None:
+    # a low box under the scan plane: the LiDAR never sees it, the footprint does
+    low = {"id": "low", "type": "box", "center": [0.6, 0.0], "size": [0.2, 1.0], "height": 0.1}
+    e = EpisodeEngine(box_world(static=[low]))
+    r = e.reset(1, start=(0.0, 0.0, 0.0), goal=(-1.5, 1.5))
+    assert np.isinf(r.ranges[0]) or r.ranges[0] > 1.0
+    while not r.done:
+        r = e.step(0.5, 0.0)
+    assert r.outcome == Outcome.COLLISION
+    assert r.pose.x <= 0.5 - 0.105 + 0.05 + 1e-9
+
+
+def test_goal_and_timeout() -> None:
+    e = EpisodeEngine(box_world(), SimConfig(max_steps=50))
+    e.reset(1, start=(0.0, 0.0, 0.0), goal=(1.02, 0.0))
+    for _ in range(17):
+        r = e.step(0.5, 0.0)
+        if r.done:
+            break
+    assert r.outcome == Outcome.SUCCESS and r.reward == 100.0
+    assert r.goal_distance < 0.2 and r.step == 17  # 0.85 m driven: 0.17 m short
+    e.reset(1, start=(0.0, 0.0, 0.0), goal=(1.0, 0.0))
+    for _ in range(50):
+        r = e.step(0.0, 0.5)
+    assert r.outcome == Outcome.TIMEOUT and r.reward == -120.0
+    with pytest.raises(RuntimeError, match="reset"):
+        e.step(0.1, 0.0)
+
+
+def test_reward_values() -> None:
+    cfg = RewardConfig()
+    assert step_reward(cfg, Outcome.RUNNING, 2.0, 1.95) == pytest.approx(15.0)
+    assert step_reward(cfg, Outcome.RUNNING, 2.0, 2.05) == pytest.approx(-15.0)
+    assert step_reward(cfg, Outcome.SUCCESS, 0.3, 0.1) == 100.0
+    assert step_reward(cfg, Outcome.COLLISION, 1.0, 0.9) == -120.0
+    assert step_reward(cfg, Outcome.TIMEOUT, 1.0, 0.9) == -120.0
+    shaped = RewardConfig(step_penalty=1.0)
+    assert step_reward(shaped, Outcome.RUNNING, 2.0, 1.95) == pytest.approx(14.0)
+
+
+def test_reward_is_measured_to_the_subgoal_in_force() -> None:
+    e = EpisodeEngine(box_world())
+    e.reset(1, start=(0.0, 0.0, 0.0), goal=(1.5, 1.5))
+    r = e.step(0.5, 0.0, subgoal=(1.0, 0.0))
+    assert r.reward == pytest.approx(300 * 0.05)
+    # switching to a sub-goal that is farther away costs nothing in that step
+    r = e.step(0.5, 0.0, subgoal=(0.1, 1.5))
+    d0, d1 = math.hypot(0.1 - 0.05, 1.5), math.hypot(0.1 - 0.1, 1.5)
+    assert r.reward == pytest.approx(300 * (d0 - d1))
+
+
+def test_bad_start_and_goal_are_refused() -> None:
+    e = EpisodeEngine(box_world(static=[CYL]))
+    with pytest.raises(SpawnError, match="inside an obstacle"):
+        e.reset(1, start=(1.0, 0.0, 0.0))
+    with pytest.raises(SpawnError, match="outside the arena"):
+        e.reset(1, goal=(3.0, 0.0))
+    with pytest.raises(SpawnError, match=r"needs 0\.30 m clearance"):
+        e.reset(1, start=(1.4, 0.0, 0.0))
+
+
+def test_commands_are_clamped_and_nan_refused() -> None:
+    assert sanitize_command(0.7, -3.0)[:2] == (0.5, -2.0)
+    assert sanitize_command(-0.1, 0.0)[:2] == (0.0, 0.0)
+    v, w, why = sanitize_command(float("nan"), 0.3)
+    assert (v, w) == (0.0, 0.0) and "non-finite" in why
+    e = EpisodeEngine(box_world())
+    e.reset(1)
+    with pytest.raises(ValueError, match="non-finite"):
+        e.step(0.1, float("inf"))
+
+
+def test_random_boxes_appear_during_the_episode() -> None:
+    rnd = {
+        "id": "bb",
+        "shape": {"type": "box", "size": [0.3, 0.3]},
+        "count": [2, 2],
+        "regions": [{"type": "rect", "x": [-1.5, 1.5], "y": [-1.5, 1.5]}],
+        "clearance": 0.3,
+        "appear": {"mode": "during_episode", "window": [1.0, 2.0]},
+    }
+    e = EpisodeEngine(box_world(random=[rnd]))
+    e.reset(7)
+    times = sorted(b.appear_time for b in e.scene.random)
+    assert len(times) == 2 and 1.0 <= times[0] <= times[1] <= 2.0
+    assert len(e.shapes_now(0.0).boxes) == 4  # only the arena walls
+    for _ in range(21):
+        r = e.step(0.0, 0.3)
+    assert r.t >= 2.0 and len(e.appeared) == 2
+    assert len(e.shapes_now(r.t).boxes) == 6
+
+
+def test_occupancy_grid_conventions() -> None:
+    world = box_world(static=[CYL])
+    grid = rasterize(world, EpisodeEngine(world).scene.fixed, 0.05)
+    assert grid.origin == (-2.1, -2.1) and grid.width == grid.height == 84
+    row, col = grid.cell_of(1.0, 0.0)
+    assert grid.data[row, col] == OCCUPIED
+    assert grid.data[grid.cell_of(0.0, 0.0)] == 0
+    assert grid.data[0, :].min() == OCCUPIED  # the bottom wall is row 0
+    # cell (row, col) centre maps back into the same cell
+    assert grid.cell_of(*grid.center_of(10, 20)) == (10, 20)
