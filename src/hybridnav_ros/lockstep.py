@@ -98,7 +98,11 @@ class LockstepClient:
         msg = Twist()
         msg.linear.x, msg.angular.z = float(v), float(w)
         self.pub_cmd.publish(msg)
-        return self.wait_newer(before, timeout)
+        stamp = self.wait_newer(before, timeout)
+        # the simulator sends an episode's result just before its last /odom and /scan:
+        # take it now if it is already here, so callers see the episode end with the step
+        self.executor.spin_once(timeout_sec=0)
+        return stamp
 
     def close(self) -> None:
         self.executor.remove_node(self.node)

@@ -1,0 +1,159 @@
+"""Planners on small synthetic grids and on the shipped worlds; costmap layers."""
+
+from __future__ import annotations
+
+import heapq
+import itertools
+import math
+
+import numpy as np
+import pytest
+
+from hybridnav.astar_planner import AStarPlanner, grid_astar
+from hybridnav.costmap import Costmap, CostmapConfig
+from hybridnav.occupancy import OCCUPIED, Grid, rasterize
+from hybridnav.ompl_planners import OmplPlanner
+from hybridnav.planning import NoPath, Path, path_is_free, resample, shortcut
+from hybridnav.scenario import episode_seed, sample_scenario
+from hybridnav.scene import Scene
+from hybridnav.world import load_world
+
+PLANNERS = ["rrt", "rrtconnect", "rrtstar", "prm", "astar"]
+
+
+def make(name: str):
+    return AStarPlanner() if name == "astar" else OmplPlanner(name)
+
+
+def wall_grid(gap: bool) -> Costmap:
+    """4 x 4 m, a wall across the middle (x = 0) with or without a gap at the top."""
+    data = np.zeros((80, 80), np.int8)
+    data[:, 38:42] = OCCUPIED
+    if gap:
+        data[60:75, 38:42] = 0
+    return Costmap(Grid(data, 0.05, (-2.0, -2.0)), CostmapConfig(inflation_radius=0.15))
+
+
+@pytest.mark.parametrize("name", PLANNERS)
+def test_finds_a_path_through_the_gap(name: str) -> None:
+    cm = wall_grid(gap=True)
+    res = make(name).plan(cm, (-1.5, -1.5), (1.5, -1.5), 2.0)
+    assert isinstance(res, Path), getattr(res, "reason", "")
+    assert res.points[0] == (-1.5, -1.5) and res.points[-1] == (1.5, -1.5)
+    assert path_is_free(cm, res.points)
+    assert max(p[1] for p in res.points) > 0.9  # it went through the gap
+
+
+@pytest.mark.parametrize("name", PLANNERS)
+def test_reports_no_path_when_there_is_none(name: str) -> None:
+    res = make(name).plan(wall_grid(gap=False), (-1.5, -1.5), (1.5, -1.5), 0.2)
+    assert isinstance(res, NoPath) and "no path" in res.reason
+
+
+@pytest.mark.parametrize("name", PLANNERS)
+def test_bad_requests_name_the_reason(name: str) -> None:
+    cm = wall_grid(gap=True)
+    p = make(name)
+    assert "outside the map" in p.plan(cm, (-5.0, 0.0), (1.5, 0.0), 0.2).reason
+    assert "inflated obstacle" in p.plan(cm, (-1.5, 0.0), (0.0, 0.0), 0.2).reason
+    assert "not finite" in p.plan(cm, (math.nan, 0.0), (1.5, 0.0), 0.2).reason
+
+
+@pytest.mark.parametrize("name", ["rrt", "rrtconnect", "prm", "astar"])
+def test_paths_on_the_dynamic_world_are_collision_free(name: str) -> None:
+    world = load_world("worlds/dynamic_8x8.yaml")
+    scene = Scene.of(world)
+    cm = Costmap(rasterize(world, scene.fixed, 0.05))
+    planner = make(name)
+    for k in range(15):
+        sc = sample_scenario(world, scene, episode_seed(5, k))
+        res = planner.plan(cm, sc.start[:2], sc.goal, 2.0)
+        if isinstance(res, NoPath):
+            assert "inflated obstacle" in res.reason  # spawn clearance < inflation: allowed
+            continue
+        assert path_is_free(cm, res.points)
+
+
+def dijkstra(blocked: np.ndarray, s: tuple[int, int], g: tuple[int, int]) -> float:
+    h, w = blocked.shape
+    dist = {s: 0.0}
+    heap = [(0.0, s)]
+    while heap:
+        d, (r, c) = heapq.heappop(heap)
+        if (r, c) == g:
+            return d
+        if d > dist[(r, c)]:
+            continue
+        for dr in (-1, 0, 1):
+            for dc in (-1, 0, 1):
+                nr, nc = r + dr, c + dc
+                if (dr or dc) and 0 <= nr < h and 0 <= nc < w and not blocked[nr, nc]:
+                    if dr and dc and (blocked[r + dr, c] or blocked[r, c + dc]):
+                        continue
+                    nd = d + math.hypot(dr, dc)
+                    if nd < dist.get((nr, nc), math.inf):
+                        dist[(nr, nc)] = nd
+                        heapq.heappush(heap, (nd, (nr, nc)))
+    return math.inf
+
+
+def test_astar_length_equals_dijkstra() -> None:
+    rng = np.random.default_rng(0)
+    for _ in range(20):
+        blocked = rng.random((25, 25)) < 0.25
+        blocked[0, 0] = blocked[24, 24] = False
+        cells = grid_astar(blocked, (0, 0), (24, 24), math.inf)
+        ref = dijkstra(blocked, (0, 0), (24, 24))
+        if cells is None:
+            assert ref == math.inf
+            continue
+        length = sum(math.dist(a, b) for a, b in itertools.pairwise(cells))
+        assert length == pytest.approx(ref)
+
+
+def test_shortcut_never_creates_a_collision_and_resample_keeps_ends() -> None:
+    cm = wall_grid(gap=True)
+    rng = np.random.default_rng(1)
+    res = OmplPlanner("rrt", simplify=False, waypoint_spacing=0).plan(
+        cm, (-1.5, -1.5), (1.5, -1.5), 2.0
+    )
+    for _ in range(10):
+        jittered = [res.points[0]] + [(x, y) for x, y in res.points[1:-1]] + [res.points[-1]]
+        short = shortcut(cm, jittered)
+        assert path_is_free(cm, short) and len(short) <= len(jittered)
+        rng.shuffle(jittered[1:-1])
+    pts = resample([(0.0, 0.0), (1.0, 0.0), (1.0, 1.0)], 0.25)
+    assert pts[0] == (0.0, 0.0) and pts[-1] == (1.0, 1.0)
+    gaps = [math.dist(a, b) for a, b in itertools.pairwise(pts)]
+    assert max(gaps) <= 0.25 + 1e-9 and len(pts) == 9
+
+
+def test_costmap_marks_scan_hits_and_clears_them_again() -> None:
+    cm = Costmap(
+        Grid(np.zeros((80, 80), np.int8), 0.05, (-2.0, -2.0)), CostmapConfig(inflation_radius=0.2)
+    )
+    ranges = np.full(360, np.inf)
+    ranges[0] = 1.0  # something 1 m ahead of a robot at the origin facing +x
+    cm.update_from_scan(0.0, 0.0, 0.0, ranges, 0.0, math.radians(1))
+    assert not cm.is_free(1.0, 0.0) and not cm.is_free(0.85, 0.0) and cm.is_free(0.5, 0.0)
+    ranges[0] = np.inf  # it moved away: the beam now clears the cell
+    cm.update_from_scan(0.0, 0.0, 0.0, ranges, 0.0, math.radians(1))
+    assert cm.is_free(1.0, 0.0) and not cm.marks.any()
+
+
+def test_static_cells_are_never_cleared() -> None:
+    world = load_world("worlds/static_4x4.yaml")
+    cm = Costmap(rasterize(world, Scene.of(world).fixed, 0.05))
+    cm.update_from_scan(-1.0, 0.0, 0.0, np.full(360, np.inf), 0.0, math.radians(1))
+    assert not cm.is_free(0.0, 0.0)  # the central cylinder stays
+
+
+def test_rrt_tree_reuse_after_the_robot_moved() -> None:
+    world = load_world("worlds/dynamic_8x8.yaml")
+    cm = Costmap(rasterize(world, Scene.of(world).fixed, 0.05))
+    p = OmplPlanner("rrt", reuse_tree=True)
+    first = p.plan(cm, (-3.0, 3.0), (3.0, -3.0), 2.0)
+    assert isinstance(first, Path) and first.info["tree_reused"] == 0.0
+    again = p.plan(cm, (-3.2, 2.5), (3.0, -3.0), 2.0)
+    assert isinstance(again, Path) and again.info["tree_reused"] == 1.0
+    assert path_is_free(cm, again.points)
