@@ -1,0 +1,153 @@
+#!/usr/bin/env python3
+"""Global planner server: /plan_path (nav_msgs/GetPlan) on the latest costmap; /global_plan.
+
+Plans on the newest /global_costmap, or on /map until one arrives. Cells of
+value >= 99 (obstacle or inflated) are blocked; a /map is inflated here by
+`inflation_radius`. A bad request returns an empty plan and logs one line with
+the reason; the node never dies of a request.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+
+import numpy as np
+import rclpy
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import OccupancyGrid, Path
+from nav_msgs.srv import GetPlan
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile
+
+from hybridnav.astar_planner import AStarPlanner
+from hybridnav.costmap import INFLATED, Costmap, CostmapConfig
+from hybridnav.occupancy import OCCUPIED, Grid
+from hybridnav.ompl_planners import ALGORITHMS, OmplPlanner
+from hybridnav.planning import NoPath
+
+PARAMS: dict[str, tuple[object, str]] = {
+    "algorithm": ("rrt", "rrt | rrtconnect | rrtstar | prm | astar"),
+    "planning_timeout": (1.0, "seconds a query may take"),
+    "inflation_radius": (0.35, "inflation applied to /map (a /global_costmap is inflated)"),
+    "waypoint_spacing": (0.25, "metres between the plan's waypoints"),
+    "reuse_tree": (True, "rrt: keep and extend the tree between re-plans to the same goal"),
+}
+
+
+def grid_from_msg(msg: OccupancyGrid) -> Grid:
+    data = np.frombuffer(bytes(msg.data), np.int8).reshape(msg.info.height, msg.info.width)
+    origin = (msg.info.origin.position.x, msg.info.origin.position.y)
+    return Grid(data.copy(), msg.info.resolution, origin)
+
+
+class PlannerNode(Node):
+    def __init__(self) -> None:
+        super().__init__("planner")
+        for name, (default, doc) in PARAMS.items():
+            self.declare_parameter(name, default, ParameterDescriptor(description=doc))
+        p = {name: self.get_parameter(name).value for name in PARAMS}
+        algo = str(p["algorithm"])
+        if algo == "astar":
+            self.planner = AStarPlanner()
+        elif algo in ALGORITHMS:
+            self.planner = OmplPlanner(
+                algo,
+                waypoint_spacing=float(p["waypoint_spacing"]),
+                reuse_tree=bool(p["reuse_tree"]),
+            )
+        else:
+            raise ValueError(
+                f"parameter algorithm: unknown {algo!r}; one of {[*sorted(ALGORITHMS), 'astar']}"
+            )
+        self.timeout = float(p["planning_timeout"])
+        self.inflation = float(p["inflation_radius"])
+        self.costmap: Costmap | None = None
+        self.frame = "map"
+        self.from_costmap = False
+        latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self.create_subscription(OccupancyGrid, "/map", self.on_map, latched)
+        self.create_subscription(OccupancyGrid, "/global_costmap", self.on_costmap, latched)
+        self.pub_plan = self.create_publisher(Path, "/global_plan", latched)
+        self.create_service(GetPlan, "/plan_path", self.on_plan)
+        self.calls = 0
+        self.total_time = 0.0
+        self.get_logger().info(f"planner '{algo}', timeout {self.timeout:.2f} s")
+
+    def on_map(self, msg: OccupancyGrid) -> None:
+        if self.from_costmap:
+            return
+        self.frame = msg.header.frame_id or "map"
+        self.costmap = Costmap(grid_from_msg(msg), CostmapConfig(inflation_radius=self.inflation))
+
+    def on_costmap(self, msg: OccupancyGrid) -> None:
+        grid = grid_from_msg(msg)
+        blocked = grid.data >= INFLATED
+        grid.data[:] = 0
+        grid.data[blocked] = OCCUPIED
+        self.frame = msg.header.frame_id or "map"
+        self.costmap = Costmap(grid, CostmapConfig(inflation_radius=0.0))  # already inflated
+        self.from_costmap = True
+
+    def on_plan(self, req: GetPlan.Request, res: GetPlan.Response) -> GetPlan.Response:
+        res.plan.header.frame_id = self.frame
+        res.plan.header.stamp = self.get_clock().now().to_msg()
+        reason = None
+        for what, pose in (("start", req.start), ("goal", req.goal)):
+            fid = pose.header.frame_id
+            if fid not in ("", self.frame):
+                reason = f"{what} is in frame '{fid}', the planner knows only '{self.frame}'"
+        if reason is None and self.costmap is None:
+            reason = "no /map or /global_costmap received yet"
+        if reason is None:
+            start = (req.start.pose.position.x, req.start.pose.position.y)
+            goal = (req.goal.pose.position.x, req.goal.pose.position.y)
+            t0 = time.perf_counter()
+            try:
+                out = self.planner.plan(self.costmap, start, goal, self.timeout)
+            except Exception as exc:  # a planner bug must not take the service down
+                out = NoPath(f"planner error: {exc!r}")
+            self.calls += 1
+            self.total_time += time.perf_counter() - t0
+            if isinstance(out, NoPath):
+                reason = out.reason
+            else:
+                for x, y in out.points:
+                    ps = PoseStamped()
+                    ps.header = res.plan.header
+                    ps.pose.position.x, ps.pose.position.y = float(x), float(y)
+                    ps.pose.orientation.w = 1.0
+                    res.plan.poses.append(ps)
+                self.get_logger().info(
+                    f"plan {self.calls}: {len(out.points)} waypoints, {out.length:.2f} m, "
+                    f"{out.planning_time * 1e3:.1f} ms"
+                )
+        if reason is not None:
+            self.get_logger().warning(f"/plan_path: no plan: {reason}")
+        else:
+            self.pub_plan.publish(res.plan)
+        return res
+
+
+def main(argv: list[str] | None = None) -> int:
+    rclpy.init(args=argv)
+    try:
+        node = PlannerNode()
+    except ValueError as exc:
+        sys.stderr.write(f"planner: {exc}\n")
+        rclpy.try_shutdown()
+        return 2
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
