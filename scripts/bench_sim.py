@@ -64,6 +64,35 @@ def heuristic(world_path: Path, episodes: int) -> dict[str, float]:
     return {f"{k.lower()}_rate": v / episodes for k, v in counts.items()} | {"episodes": episodes}
 
 
+def detour_fraction(world_path: Path, episodes: int, factor: float = 1.3) -> dict[str, float]:
+    """Share of seeded episodes whose A* path (inflation 0.35 m) is >= factor x straight line."""
+    from hybridnav.astar_planner import AStarPlanner
+    from hybridnav.costmap import Costmap
+    from hybridnav.occupancy import rasterize
+    from hybridnav.scenario import sample_scenario
+    from hybridnav.scene import Scene
+
+    world = load_world(world_path)
+    scene = Scene.of(world)
+    costmap = Costmap(rasterize(world, scene.fixed, 0.05))
+    planner, ratios, unplannable = AStarPlanner(), [], 0
+    for k in range(episodes):
+        sc = sample_scenario(world, scene, episode_seed(1000, k))
+        res = planner.plan(costmap, sc.start[:2], sc.goal, 10.0)
+        if not hasattr(res, "points"):
+            unplannable += 1  # start or goal within the inflation (spawn clearance is 0.3 m)
+            continue
+        straight = ((sc.goal[0] - sc.start[0]) ** 2 + (sc.goal[1] - sc.start[1]) ** 2) ** 0.5
+        ratios.append(res.length / straight)
+    return {
+        "episodes": episodes,
+        "planned": len(ratios),
+        "unplannable": unplannable,
+        f"fraction_path_ge_{factor}x_straight": sum(r >= factor for r in ratios) / len(ratios),
+        "median_path_over_straight": statistics.median(ratios),
+    }
+
+
 def drive_steps(client, steps: int) -> None:
     """Lockstep steps with a fixed arc command, starting a new episode whenever one ends."""
     k = len(client.results) + 1000
@@ -154,6 +183,8 @@ def main() -> int:
         "dynamic_8x8": heuristic(DYNAMIC, args.episodes),
     }
     print("drive-at-goal heuristic:", json.dumps(result["drive_at_goal_heuristic"]))
+    result["detour_need_dynamic_8x8"] = detour_fraction(DYNAMIC, 200)
+    print("detours:", json.dumps(result["detour_need_dynamic_8x8"]))
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_suffix(".json.tmp")

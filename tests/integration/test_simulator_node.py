@@ -152,3 +152,18 @@ def test_malformed_world_exits_2_naming_file_and_key(tmp_path: Path, ros_domain:
     )
     assert proc.returncode == 2
     assert str(bad) in proc.stderr and "static_obstacles[0].radius" in proc.stderr
+
+
+def test_realtime_mode_advances_the_clock_by_itself(node_procs: ProcessGroup, ros_node) -> None:
+    from rosgraph_msgs.msg import Clock
+
+    from hybridnav_ros.conversions import to_seconds
+    from hybridnav_ros.waiting import spin_until
+
+    start_sim(node_procs, mode="realtime", real_time_factor=5.0)
+    stamps: list[float] = []
+    ros_node.create_subscription(Clock, "/clock", lambda m: stamps.append(to_seconds(m.clock)), 10)
+    spin_until(ros_node, lambda: len(stamps) >= 20, 30, what="20 /clock messages")
+    steps = np.diff(stamps)
+    assert np.all(steps > 0)
+    assert np.median(steps) == pytest.approx(0.1, abs=1e-6)
