@@ -13,12 +13,10 @@ import sys
 import time
 
 import numpy as np
-import rclpy
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import OccupancyGrid, Path
 from nav_msgs.srv import GetPlan
 from rcl_interfaces.msg import ParameterDescriptor
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
 
@@ -27,6 +25,7 @@ from hybridnav.costmap import INFLATED, Costmap, CostmapConfig
 from hybridnav.occupancy import OCCUPIED, Grid
 from hybridnav.ompl_planners import ALGORITHMS, OmplPlanner
 from hybridnav.planning import NoPath
+from hybridnav_ros.node_main import run_node
 
 PARAMS: dict[str, tuple[object, str]] = {
     "algorithm": ("rrt", "rrt | rrtconnect | rrtstar | prm | astar"),
@@ -132,21 +131,7 @@ class PlannerNode(Node):
 
 
 def main(argv: list[str] | None = None) -> int:
-    rclpy.init(args=argv)
-    try:
-        node = PlannerNode()
-    except ValueError as exc:
-        sys.stderr.write(f"planner: {exc}\n")
-        rclpy.try_shutdown()
-        return 2
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    return run_node("planner", PlannerNode, argv)
 
 
 if __name__ == "__main__":

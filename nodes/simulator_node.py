@@ -15,13 +15,11 @@ import sys
 import time
 from array import array
 
-import rclpy
 from geometry_msgs.msg import Pose2D, Twist
 from hybridnav_msgs.msg import EpisodeResult, SubGoal
 from hybridnav_msgs.srv import ResetEpisode
 from nav_msgs.msg import OccupancyGrid, Odometry
 from rcl_interfaces.msg import ParameterDescriptor
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rosgraph_msgs.msg import Clock
@@ -36,6 +34,7 @@ from hybridnav.robot import LIDAR_HEIGHT, LIDAR_OFFSET_X, WHEEL_RADIUS
 from hybridnav.scenario import SpawnError, episode_seed
 from hybridnav.world import WorldError, load_world
 from hybridnav_ros.conversions import grid_message, to_time, transform, yaw_quaternion
+from hybridnav_ros.node_main import run_node
 
 PARAMS: dict[str, tuple[object, str]] = {
     "world": ("worlds/static_4x4.yaml", "world file (hybridnav-world/1)"),
@@ -258,26 +257,14 @@ class SimulatorNode(Node):
 
 
 def main(argv: list[str] | None = None) -> int:
-    rclpy.init(args=argv)
-    try:
-        node = SimulatorNode()
-    except WorldError as exc:
-        sys.stderr.write(f"simulator: malformed world: {exc}\n")
-        rclpy.try_shutdown()
-        return 2
-    except (ValueError, SpawnError) as exc:
-        sys.stderr.write(f"simulator: {exc}\n")
-        rclpy.try_shutdown()
-        return 2
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.engine.close()
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    # a malformed world or a bad parameter: exit code 2 and one line naming file and key
+    return run_node(
+        "simulator",
+        SimulatorNode,
+        argv,
+        fatal=(WorldError, SpawnError, ValueError),
+        on_exit=lambda node: node.engine.close(),
+    )
 
 
 if __name__ == "__main__":

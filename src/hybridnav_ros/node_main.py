@@ -1,0 +1,37 @@
+"""The `main()` every node shares: init, build, spin until Ctrl-C, shut down cleanly."""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Callable
+
+import rclpy
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+
+
+def run_node(
+    name: str,
+    make: Callable[[], Node],
+    argv: list[str] | None = None,
+    fatal: tuple[type[Exception], ...] = (ValueError,),
+    on_exit: Callable[[Node], None] | None = None,
+) -> int:
+    """Exit code 2 with one line naming the problem when `make` raises one of `fatal`."""
+    rclpy.init(args=argv)
+    try:
+        node = make()
+    except fatal as exc:
+        sys.stderr.write(f"{name}: {exc}\n")
+        rclpy.try_shutdown()
+        return 2
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if on_exit is not None:
+            on_exit(node)
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0

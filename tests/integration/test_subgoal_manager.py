@@ -1,0 +1,77 @@
+"""Simulator, planner and sub-goal manager as processes; a scripted robot drives the plan."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from hybridnav.process_group import ProcessGroup, ros_args
+
+REPO = Path(__file__).resolve().parents[2]
+pytestmark = pytest.mark.integration
+
+
+def test_subgoal_advances_as_a_scripted_robot_drives_the_plan(
+    node_procs: ProcessGroup, ros_node
+) -> None:
+    from hybridnav_msgs.msg import SubGoal
+    from nav_msgs.srv import GetPlan
+
+    from hybridnav.go_to_goal import go_to_goal
+    from hybridnav_ros.conversions import quaternion_yaw, stamp_ns
+    from hybridnav_ros.lockstep import LockstepClient
+    from hybridnav_ros.waiting import call_service, spin_until
+
+    world = REPO / "worlds" / "static_4x4.yaml"
+    node_procs.start(
+        "simulator", REPO / "nodes" / "simulator_node.py", ros_args({"world": str(world)})
+    )
+    node_procs.start("planner", REPO / "nodes" / "planner_node.py", ros_args({}))
+    manager = node_procs.start(
+        "subgoal_manager", REPO / "nodes" / "subgoal_manager_node.py", ros_args({"lookahead": 0.8})
+    )
+    subgoals: list[SubGoal] = []
+    ros_node.create_subscription(SubGoal, "/subgoal", subgoals.append, 10)
+    client = LockstepClient(ros_node)
+    client.wait_connected(30)
+    start, goal = (-1.5, 0.5, 0.0), (1.5, 0.5)
+    assert client.reset(1, start=start, goal=goal).success
+    req = GetPlan.Request()
+    req.start.header.frame_id = req.goal.header.frame_id = "map"
+    req.start.pose.position.x, req.start.pose.position.y = start[0], start[1]
+    req.goal.pose.position.x, req.goal.pose.position.y = goal
+    plan = []
+    planner_client = ros_node.create_client(GetPlan, "/plan_path")
+    for _ in range(50):  # until the planner has /map
+        plan = call_service(ros_node, planner_client, req, 30, client.executor).plan.poses
+        if plan:
+            break
+    assert plan
+    client.step(0.0, 0.0)
+    spin_until(ros_node, lambda: bool(subgoals), 10, client.executor, what="a first /subgoal")
+    indices = []
+    for _ in range(200):
+        stamp = stamp_ns(client.odom.header.stamp)
+        spin_until(
+            ros_node,
+            lambda s=stamp: stamp_ns(subgoals[-1].header.stamp) >= s,
+            5,
+            executor=client.executor,
+            what="the /subgoal of this step",
+        )
+        sg = subgoals[-1]
+        indices.append(sg.index)
+        o = client.odom.pose.pose
+        cmd = go_to_goal(
+            o.position.x, o.position.y, quaternion_yaw(o.orientation), sg.target.x, sg.target.y
+        )
+        client.step(*cmd)
+        if client.wait_result(1, 0.0):
+            break
+    assert client.results, "the scripted robot did not finish"
+    assert client.results[-1].outcome == 0, "expected SUCCESS following the plan"
+    assert indices == sorted(indices) and indices[-1] == len(plan) - 1
+    assert subgoals[-1].is_final and subgoals[-1].count == len(plan)
+    assert len(set(indices)) > 3
+    assert manager.poll() is None
