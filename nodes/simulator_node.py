@@ -133,7 +133,7 @@ class SimulatorNode(Node):
         spec = self.cfg.lidar
         s.angle_min, s.angle_increment = 0.0, spec.angle_increment
         s.angle_max = spec.angle_increment * (spec.beams - 1)
-        s.scan_time = s.time_increment = 0.0
+        s.time_increment = 0.0
         s.scan_time = self.cfg.control_period
         s.range_min, s.range_max = spec.range_min, spec.range_max
         return s
@@ -235,9 +235,7 @@ class SimulatorNode(Node):
         except SpawnError as exc:
             res.success, res.message = False, str(exc)
             self.get_logger().warning(f"/sim/reset refused: {exc}")
-            if previous is not None:  # the engine keeps the episode it had
-                self.engine.last = previous
-            return res
+            return res  # sample_scenario raised before the engine changed: episode intact
         if previous is not None:
             self.clock_offset += previous.t + self.cfg.control_period
         self.episode_id += 1
@@ -262,7 +260,7 @@ def main(argv: list[str] | None = None) -> int:
         "simulator",
         SimulatorNode,
         argv,
-        fatal=(WorldError, SpawnError, ValueError),
+        fatal=(WorldError, ValueError),
         on_exit=lambda node: node.engine.close(),
     )
 

@@ -53,21 +53,23 @@ class Costmap:
         self.marks[:] = False
         self._inflated = None
 
+    def _refresh(self) -> None:
+        if self._inflated is not None:
+            return
+        self._lethal = (self.static.data == OCCUPIED) | self.marks
+        r = self.cfg.inflation_radius / self.resolution
+        if r <= 0:
+            self._inflated = self._lethal.copy()
+        else:
+            self._inflated = ndimage.distance_transform_edt(~self._lethal) <= r
+
     def lethal(self) -> NDArray[np.bool_]:
-        if self._lethal is None or self._inflated is None:
-            self._lethal = (self.static.data == OCCUPIED) | self.marks
+        self._refresh()
         return self._lethal
 
     def blocked(self) -> NDArray[np.bool_]:
         """Cells within inflation_radius of an obstacle (static or marked)."""
-        if self._inflated is None:
-            self._lethal = (self.static.data == OCCUPIED) | self.marks
-            r = self.cfg.inflation_radius / self.resolution
-            if r <= 0:
-                self._inflated = self._lethal.copy()
-            else:
-                dist = ndimage.distance_transform_edt(~self._lethal)
-                self._inflated = dist <= r
+        self._refresh()
         return self._inflated
 
     def is_free(self, x: float, y: float) -> bool:

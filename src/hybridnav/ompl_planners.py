@@ -172,7 +172,3 @@ class OmplPlanner:
             pts = final
         dt = time.perf_counter() - t0
         return Path(pts, dt, self.name, {"tree_reused": float(reused)})
-
-
-def make_planner(algorithm: str, **kwargs) -> OmplPlanner:
-    return OmplPlanner(algorithm, **kwargs)

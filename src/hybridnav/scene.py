@@ -66,6 +66,18 @@ def shape_row(shape: CylinderShape | BoxShape, x: float, y: float) -> tuple[bool
     return False, np.array([x, y, shape.size[0] / 2, shape.size[1] / 2, shape.yaw])
 
 
+def shape_set(rows: list[tuple[bool, F, float]]) -> ShapeSet:
+    """A ShapeSet from (is_circle, row, height) triples."""
+    circles = [r for c, r, _ in rows if c]
+    boxes = [r for c, r, _ in rows if not c]
+    return ShapeSet(
+        np.array(circles, float).reshape(-1, 3),
+        np.array([h for c, _, h in rows if c], float),
+        np.array(boxes, float).reshape(-1, 5),
+        np.array([h for c, _, h in rows if not c], float),
+    )
+
+
 def static_shapes(world: World) -> ShapeSet:
     """Arena walls (inner faces exactly on the arena boundary), interior walls, fixed obstacles."""
     hx, hy = world.half_extent
@@ -135,17 +147,12 @@ class Scene:
 
     def random_at(self, t: float, appeared: set[int] | None = None) -> ShapeSet:
         """Random obstacles present at t (or exactly those indexed by `appeared`)."""
-        circles, ch, boxes, bh = [], [], [], []
-        for i, rb in enumerate(self.random):
-            present = (i in appeared) if appeared is not None else rb.appear_time <= t
-            if present:
-                (circles if rb.is_circle else boxes).append(rb.row)
-                (ch if rb.is_circle else bh).append(rb.height)
-        return ShapeSet(
-            np.array(circles, float).reshape(-1, 3),
-            np.array(ch, float),
-            np.array(boxes, float).reshape(-1, 5),
-            np.array(bh, float),
+        return shape_set(
+            [
+                (rb.is_circle, rb.row, rb.height)
+                for i, rb in enumerate(self.random)
+                if ((i in appeared) if appeared is not None else rb.appear_time <= t)
+            ]
         )
 
     def at(self, t: float, appeared: set[int] | None = None) -> ShapeSet:

@@ -118,10 +118,16 @@ def test_shortcut_never_creates_a_collision_and_resample_keeps_ends() -> None:
         cm, (-1.5, -1.5), (1.5, -1.5), 2.0
     )
     for _ in range(10):
-        jittered = [res.points[0]] + [(x, y) for x, y in res.points[1:-1]] + [res.points[-1]]
-        short = shortcut(cm, jittered)
-        assert path_is_free(cm, short) and len(short) <= len(jittered)
-        rng.shuffle(jittered[1:-1])
+        middle = list(res.points[1:-1])
+        rng.shuffle(middle)  # scrambled waypoints: shortcut may only keep free segments
+        scrambled = [res.points[0], *middle, res.points[-1]]
+        short = shortcut(cm, scrambled)
+        assert short[0] == scrambled[0] and short[-1] == scrambled[-1]
+        free = [cm.segment_free(*a, *b) for a, b in itertools.pairwise(scrambled)]
+        kept_bad = [(a, b) for a, b in itertools.pairwise(short) if not cm.segment_free(*a, *b)]
+        # a segment shortcut made is always free; only original unfree hops may remain
+        assert all((a, b) in itertools.pairwise(scrambled) for a, b in kept_bad)
+        assert len(short) <= len(scrambled) and (all(free) <= path_is_free(cm, short))
     pts = resample([(0.0, 0.0), (1.0, 0.0), (1.0, 1.0)], 0.25)
     assert pts[0] == (0.0, 0.0) and pts[-1] == (1.0, 1.0)
     gaps = [math.dist(a, b) for a, b in itertools.pairwise(pts)]
