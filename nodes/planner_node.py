@@ -10,7 +10,6 @@ the reason; the node never dies of a request.
 from __future__ import annotations
 
 import sys
-import time
 
 import numpy as np
 from geometry_msgs.msg import PoseStamped
@@ -72,7 +71,6 @@ class PlannerNode(Node):
         self.pub_plan = self.create_publisher(Path, "/global_plan", latched)
         self.create_service(GetPlan, "/plan_path", self.on_plan)
         self.calls = 0
-        self.total_time = 0.0
         self.get_logger().info(f"planner '{algo}', timeout {self.timeout:.2f} s")
 
     def on_map(self, msg: OccupancyGrid) -> None:
@@ -103,13 +101,11 @@ class PlannerNode(Node):
         if reason is None:
             start = (req.start.pose.position.x, req.start.pose.position.y)
             goal = (req.goal.pose.position.x, req.goal.pose.position.y)
-            t0 = time.perf_counter()
             try:
                 out = self.planner.plan(self.costmap, start, goal, self.timeout)
             except Exception as exc:  # a planner bug must not take the service down
                 out = NoPath(f"planner error: {exc!r}")
             self.calls += 1
-            self.total_time += time.perf_counter() - t0
             if isinstance(out, NoPath):
                 reason = out.reason
             else:

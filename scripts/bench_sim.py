@@ -69,6 +69,7 @@ def detour_fraction(world_path: Path, episodes: int, factor: float = 1.3) -> dic
     from hybridnav.astar_planner import AStarPlanner
     from hybridnav.costmap import Costmap
     from hybridnav.occupancy import rasterize
+    from hybridnav.planning import NoPath
     from hybridnav.scenario import sample_scenario
     from hybridnav.scene import Scene
 
@@ -79,7 +80,7 @@ def detour_fraction(world_path: Path, episodes: int, factor: float = 1.3) -> dic
     for k in range(episodes):
         sc = sample_scenario(world, scene, episode_seed(1000, k))
         res = planner.plan(costmap, sc.start[:2], sc.goal, 10.0)
-        if not hasattr(res, "points"):
+        if isinstance(res, NoPath):
             unplannable += 1  # start or goal within the inflation (spawn clearance is 0.3 m)
             continue
         straight = ((sc.goal[0] - sc.start[0]) ** 2 + (sc.goal[1] - sc.start[1]) ** 2) ** 0.5
@@ -95,19 +96,18 @@ def detour_fraction(world_path: Path, episodes: int, factor: float = 1.3) -> dic
 
 def drive_steps(client, steps: int) -> None:
     """Lockstep steps with a fixed arc command, starting a new episode whenever one ends."""
+    from hybridnav_ros.lockstep import EpisodeEndedError
+
     k = len(client.results) + 1000
     client.reset(episode_seed(0, k))
-    n0, done_steps = len(client.results), 0
+    done_steps = 0
     while done_steps < steps:
-        if len(client.results) > n0:  # the episode ended: start the next one
-            k, n0 = k + 1, len(client.results)
-            client.reset(episode_seed(0, k))
         try:
-            client.step(0.3, 0.4, timeout=1.0)
-        except TimeoutError:  # the last step ended the episode; its result is on the way
-            client.wait_result(n0 + 1, 1.0)
-            continue
-        done_steps += 1
+            client.step(0.3, 0.4)
+            done_steps += 1
+        except EpisodeEndedError:
+            k += 1
+            client.reset(episode_seed(0, k))
 
 
 def ros_rate(steps: int, beams: int) -> float:

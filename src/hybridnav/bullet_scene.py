@@ -38,7 +38,6 @@ class BulletScene:
 
     def __init__(self, scene: Scene) -> None:
         self.client = pb.connect(pb.DIRECT)
-        self.scene = scene
         fixed: ShapeSet = scene.fixed
         for row, h in zip(fixed.circles, fixed.circle_height, strict=True):
             _body(self.client, True, row, float(h))
@@ -47,28 +46,29 @@ class BulletScene:
         self.moving = []
         for ob in scene.world.moving_obstacles:
             is_circle, row = shape_row(ob.shape, *moving_position(ob, 0.0))
-            self.moving.append((_body(self.client, is_circle, row, ob.shape.height), ob))
-        self.random: list[tuple[int, float, list[float]]] = []
+            yaw = 0.0 if is_circle else float(row[4])
+            q = pb.getQuaternionFromEuler([0, 0, yaw])
+            self.moving.append((_body(self.client, is_circle, row, ob.shape.height), ob, q))
+        self.random: list[tuple[int, float, list[float], tuple[float, ...]]] = []
 
     def set_random(self, scene: Scene) -> None:
         """Replace the random obstacles with those of a new episode."""
-        for body, _, _ in self.random:
+        for body, *_ in self.random:
             pb.removeBody(body, physicsClientId=self.client)
-        self.scene = scene
         self.random = []
         for rb in scene.random:
             body = _body(self.client, rb.is_circle, rb.row, rb.height)
-            self.random.append((body, rb.height, [float(rb.row[0]), float(rb.row[1])]))
+            q = pb.getQuaternionFromEuler([0, 0, 0.0 if rb.is_circle else float(rb.row[4])])
+            self.random.append((body, rb.height, [float(rb.row[0]), float(rb.row[1])], q))
 
     def update(self, t: float, appeared: set[int]) -> None:
-        for body, ob in self.moving:
+        for body, ob, q in self.moving:
             x, y = moving_position(ob, t)
             pb.resetBasePositionAndOrientation(
-                body, [x, y, ob.shape.height / 2], [0, 0, 0, 1], physicsClientId=self.client
+                body, [x, y, ob.shape.height / 2], q, physicsClientId=self.client
             )
-        for i, (body, h, xy) in enumerate(self.random):
+        for i, (body, h, xy, q) in enumerate(self.random):
             z = h / 2 if i in appeared else HIDDEN_Z
-            _, q = pb.getBasePositionAndOrientation(body, physicsClientId=self.client)
             pb.resetBasePositionAndOrientation(
                 body, [xy[0], xy[1], z], q, physicsClientId=self.client
             )

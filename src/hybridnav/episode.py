@@ -115,22 +115,14 @@ class EpisodeEngine:
         for i, rb in enumerate(self.scene.random):
             if i in self.appeared or rb.appear_time > t:
                 continue
-            one = self.scene.random_at(t, {i})
-            d = float(signed_distance(one, np.array([pose.x]), np.array([pose.y]))[0])
+            d = float(signed_distance(rb.shapes(), np.array([pose.x]), np.array([pose.y]))[0])
             if d > self.cfg.footprint_radius + 0.1:  # never drop a box onto the robot
                 self.appeared.add(i)
 
     def _observe(
-        self,
-        t: float,
-        step: int,
-        pose: Pose2,
-        reward: float,
-        outcome: Outcome,
-        path: float,
-        cum: float,
-        substeps: list[Pose2],
-    ) -> StepResult:
+        self, t: float, step: int, pose: Pose2, substeps: list[Pose2]
+    ) -> tuple[F, float, float, Outcome, float]:
+        """Scan at t and judge the step: (true ranges, min range, clearance, outcome, d_goal)."""
         self._update_appeared(t, pose)
         shapes = self.shapes_now(t)
         if self.lidar_bullet is not None:
@@ -141,20 +133,37 @@ class EpisodeEngine:
         xs = np.array([p.x for p in substeps] + [pose.x])
         ys = np.array([p.y for p in substeps] + [pose.y])
         sd = signed_distance(shapes, xs, ys)
-        clearance = float(sd[-1]) - self.cfg.footprint_radius
         min_true = float(true.min()) if len(true) else math.inf
         gx, gy = self.scenario.goal
         dgoal = math.hypot(gx - pose.x, gy - pose.y)
-        if outcome == Outcome.RUNNING and step > 0:
-            if (
-                min_true < self.cfg.collision_distance
-                or float(sd.min()) < self.cfg.footprint_radius
-            ):
+        outcome = Outcome.RUNNING
+        if step > 0:
+            hit_lidar = min_true < self.cfg.collision_distance
+            if hit_lidar or float(sd.min()) < self.cfg.footprint_radius:
                 outcome = Outcome.COLLISION
             elif dgoal < self.cfg.goal_tolerance:
                 outcome = Outcome.SUCCESS
             elif step >= self.cfg.max_steps:
                 outcome = Outcome.TIMEOUT
+        return true, min_true, float(sd[-1]) - self.cfg.footprint_radius, outcome, dgoal
+
+    def _result(
+        self,
+        t: float,
+        step: int,
+        substeps: list[Pose2],
+        d_prev: float | None,
+        target: tuple[float, float],
+        path: float,
+        cum_before: float,
+    ) -> StepResult:
+        """Observe at t and score the step against `target` (no reward when d_prev is None)."""
+        pose = self.drive.pose
+        true, min_true, clearance, outcome, dgoal = self._observe(t, step, pose, substeps)
+        reward = 0.0
+        if d_prev is not None:
+            d_now = math.hypot(target[0] - pose.x, target[1] - pose.y)
+            reward = step_reward(self.cfg.reward, outcome, d_prev, d_now)
         return StepResult(
             t,
             step,
@@ -168,7 +177,7 @@ class EpisodeEngine:
             outcome,
             dgoal,
             path,
-            cum,
+            cum_before + reward,
         )
 
     # -- the two entry points ------------------------------------------------------------
@@ -188,7 +197,7 @@ class EpisodeEngine:
         self.appeared = set()
         self.rng = np.random.default_rng([seed, 1])  # LiDAR noise, independent of the draws
         self.drive.reset(Pose2(*scenario.start))
-        self.last = self._observe(0.0, 0, self.drive.pose, 0.0, Outcome.RUNNING, 0.0, 0.0, [])
+        self.last = self._result(0.0, 0, [], None, scenario.goal, 0.0, 0.0)
         return self.last
 
     def step(self, v: float, w: float, subgoal: tuple[float, float] | None = None) -> StepResult:
@@ -211,12 +220,10 @@ class EpisodeEngine:
         ]
         t = (prev.step + 1) * dt
         path = prev.path_length + math.hypot(pose.x - prev.pose.x, pose.y - prev.pose.y)
-        res = self._observe(t, prev.step + 1, pose, 0.0, Outcome.RUNNING, path, 0.0, substeps)
-        d_now = math.hypot(target[0] - pose.x, target[1] - pose.y)
-        res.reward = step_reward(self.cfg.reward, res.outcome, d_prev, d_now)
-        res.cumulative_reward = prev.cumulative_reward + res.reward
-        self.last = res
-        return res
+        self.last = self._result(
+            t, prev.step + 1, substeps, d_prev, target, path, prev.cumulative_reward
+        )
+        return self.last
 
     def close(self) -> None:
         if self._bullet is not None:

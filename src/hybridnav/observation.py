@@ -7,7 +7,6 @@ normalising distance, capped at 1) and its angle in the robot frame divided by p
 
 from __future__ import annotations
 
-import itertools
 import math
 from dataclasses import dataclass
 
@@ -41,11 +40,8 @@ def pool_scan(spec: ObservationSpec, ranges: F, angle_increment: float) -> F:
     # beam i looks at angle i * increment; the view is [-fov/2, fov/2) around 0
     idx = (np.arange(beams) - beams // 2) % n
     view = r[idx]
-    if beams % spec.sectors == 0:
-        pooled = view.reshape(spec.sectors, -1).min(axis=1)
-    else:
-        edges = np.linspace(0, beams, spec.sectors + 1).astype(int)
-        pooled = np.array([view[a : max(b, a + 1)].min() for a, b in itertools.pairwise(edges)])
+    edges = np.linspace(0, beams, spec.sectors + 1).astype(int)[:-1]
+    pooled = np.minimum.reduceat(view, edges)
     return pooled / spec.range_max
 
 

@@ -134,34 +134,26 @@ class OmplPlanner:
             return bad
         self._load(costmap, (start, goal))
         key = (costmap.origin, costmap.static.data.shape, costmap.resolution)
-        reused = False
-        if self.reuse_tree:
-            # grow from the goal: the robot's position is the query's "goal"
-            same = self._ss is not None and self._key == key and self._tree_goal == goal
-            if not same:
-                self._ss, self._key, self._tree_goal = self._setup(costmap), key, goal
-            pts = self._solve(self._ss, goal, start, timeout, keep_tree=same)
-            if pts is not None:
-                pts = pts[::-1]
-                reused = same
-                if same and not path_is_free(costmap, pts):
-                    left = max(1e-3, timeout - (time.perf_counter() - t0))
-                    pts = self._solve(self._ss, goal, start, left, keep_tree=False)
-                    pts = pts[::-1] if pts is not None else None
-                    reused = False
-        else:
-            if self._ss is None or self._key != key:
-                self._ss, self._key = self._setup(costmap), key
-            pts = self._solve(self._ss, start, goal, timeout, keep_tree=False)
-        # OMPL samples motions; the costmap check is exact. A path that clips a cell corner
-        # near the start or goal is planned again while time is left, never returned.
+        if self._ss is None or self._key != key:
+            self._ss, self._key, self._tree_goal = self._setup(costmap), key, None
+        # with reuse the tree is rooted at the goal and the robot's position is the target,
+        # so a robot that moved only has to connect to the existing tree
+        root, target = (goal, start) if self.reuse_tree else (start, goal)
+        keep = self.reuse_tree and self._tree_goal == goal
+        self._tree_goal = goal if self.reuse_tree else None
+        pts = self._solve(self._ss, root, target, timeout, keep_tree=keep)
+        reused = keep and pts is not None
+        # a stale tree (an obstacle appeared on it) or a corner clipped near the ends: the
+        # exact costmap check rejects the path and the planner starts afresh while time is left
         while pts is not None and not path_is_free(costmap, pts):
             left = timeout - (time.perf_counter() - t0)
             if left <= 0:
                 pts = None
                 break
-            pts = self._solve(self._ss, start, goal, left, keep_tree=False)
+            pts = self._solve(self._ss, root, target, left, keep_tree=False)
             reused = False
+        if pts is not None and self.reuse_tree:
+            pts = pts[::-1]
         dt = time.perf_counter() - t0
         if pts is None:
             reason = "no path within the timeout" if dt >= timeout * 0.99 else "no path"

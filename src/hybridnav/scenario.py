@@ -144,6 +144,5 @@ def sample_scenario(
             else:
                 t = 0.0
             boxes.append(RandomBox(f"{ro.id}_{k}", is_circle, row, ro.shape.height, t))
-            one = Scene(world, ShapeSet.empty(), [boxes[-1]]).random_at(0.0, {0})
-            placed = ShapeSet.concat(placed, one)
+            placed = ShapeSet.concat(placed, boxes[-1].shapes())
     return Scenario(int(seed), (sx, sy, syaw), (gx, gy), boxes)

@@ -18,8 +18,6 @@ from hybridnav.world import (
     CylinderShape,
     MovingObstacle,
     OrbitMotion,
-    StaticBox,
-    StaticCylinder,
     WaypointMotion,
     World,
 )
@@ -82,30 +80,16 @@ def static_shapes(world: World) -> ShapeSet:
     """Arena walls (inner faces exactly on the arena boundary), interior walls, fixed obstacles."""
     hx, hy = world.half_extent
     t, h = world.arena.wall_thickness, world.arena.wall_height
-    boxes = [
+    arena = [
         [hx + t / 2, 0.0, t / 2, hy + t, 0.0],
         [-hx - t / 2, 0.0, t / 2, hy + t, 0.0],
         [0.0, hy + t / 2, hx + t, t / 2, 0.0],
         [0.0, -hy - t / 2, hx + t, t / 2, 0.0],
     ]
-    heights = [h] * 4
-    for w in world.walls:
-        boxes.append(list(segment_box(w.from_, w.to, w.thickness)))
-        heights.append(w.height)
-    circles, cheights = [], []
-    for o in world.static_obstacles:
-        if isinstance(o, StaticCylinder):
-            circles.append([o.center[0], o.center[1], o.radius])
-            cheights.append(o.height)
-        elif isinstance(o, StaticBox):
-            boxes.append([o.center[0], o.center[1], o.size[0] / 2, o.size[1] / 2, o.yaw])
-            heights.append(o.height)
-    return ShapeSet(
-        np.array(circles, float).reshape(-1, 3),
-        np.array(cheights, float),
-        np.array(boxes, float).reshape(-1, 5),
-        np.array(heights, float),
-    )
+    rows = [(False, np.array(b), h) for b in arena]
+    rows += [(False, segment_box(w.from_, w.to, w.thickness), w.height) for w in world.walls]
+    rows += [(*shape_row(o, *o.center), o.height) for o in world.static_obstacles]
+    return shape_set(rows)
 
 
 @dataclass
@@ -117,6 +101,9 @@ class RandomBox:
     row: F
     height: float
     appear_time: float
+
+    def shapes(self) -> ShapeSet:
+        return shape_set([(self.is_circle, self.row, self.height)])
 
 
 @dataclass
@@ -132,17 +119,11 @@ class Scene:
         return Scene(world, static_shapes(world))
 
     def moving_at(self, t: float) -> ShapeSet:
-        circles, ch, boxes, bh = [], [], [], []
-        for ob in self.world.moving_obstacles:
-            x, y = moving_position(ob, t)
-            is_circle, row = shape_row(ob.shape, x, y)
-            (circles if is_circle else boxes).append(row)
-            (ch if is_circle else bh).append(ob.shape.height)
-        return ShapeSet(
-            np.array(circles, float).reshape(-1, 3),
-            np.array(ch, float),
-            np.array(boxes, float).reshape(-1, 5),
-            np.array(bh, float),
+        return shape_set(
+            [
+                (*shape_row(ob.shape, *moving_position(ob, t)), ob.shape.height)
+                for ob in self.world.moving_obstacles
+            ]
         )
 
     def random_at(self, t: float, appeared: set[int] | None = None) -> ShapeSet:

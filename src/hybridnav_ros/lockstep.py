@@ -20,6 +20,10 @@ from hybridnav_ros.conversions import stamp_ns
 from hybridnav_ros.waiting import call_service
 
 
+class EpisodeEndedError(RuntimeError):
+    """The episode of the current observation has ended; /sim/reset before the next step."""
+
+
 class LockstepClient:
     def __init__(self, node: Node) -> None:
         self.node = node
@@ -47,9 +51,17 @@ class LockstepClient:
         s, o = stamp_ns(self.scan.header.stamp), stamp_ns(self.odom.header.stamp)
         return s if s == o else -1
 
+    def ended_at(self, stamp: int) -> bool:
+        """An episode result carries the stamp of its last observation."""
+        return bool(self.results) and stamp_ns(self.results[-1].header.stamp) == stamp
+
     def wait_newer(self, than: int, timeout: float = 10.0) -> int:
+        """Spin until /scan and /odom newer than `than` arrive; raise EpisodeEndedError as soon as
+        the result of the episode that ended at `than` arrives instead."""
         deadline = time.monotonic() + timeout
         while self.stamp() <= than:
+            if than >= 0 and self.ended_at(than):
+                raise EpisodeEndedError(f"the episode ended at stamp {than} ns; reset first")
             if time.monotonic() > deadline:
                 raise TimeoutError(f"no /scan and /odom newer than {than} ns within {timeout} s")
             self.executor.spin_once(timeout_sec=0.01)
@@ -93,16 +105,18 @@ class LockstepClient:
         return res
 
     def step(self, v: float, w: float, timeout: float = 10.0) -> int:
-        """Send one command and wait for the observation it produced; returns its stamp."""
+        """Send one command and wait for the observation it produced; returns its stamp.
+
+        Raises EpisodeEndedError when the previous observation ended the episode (the simulator
+        ignores the command then)."""
         before = self.stamp()
+        self.executor.spin_once(timeout_sec=0)  # a result that is already here ends it now
+        if before >= 0 and self.ended_at(before):
+            raise EpisodeEndedError(f"the episode ended at stamp {before} ns; reset first")
         msg = Twist()
         msg.linear.x, msg.angular.z = float(v), float(w)
         self.pub_cmd.publish(msg)
-        stamp = self.wait_newer(before, timeout)
-        # the simulator sends an episode's result just before its last /odom and /scan:
-        # take it now if it is already here, so callers see the episode end with the step
-        self.executor.spin_once(timeout_sec=0)
-        return stamp
+        return self.wait_newer(before, timeout)
 
     def close(self) -> None:
         self.executor.remove_node(self.node)

@@ -102,10 +102,11 @@ def test_same_seed_same_episode_and_result_published(lockstep) -> None:
     np.testing.assert_array_equal(scan_a, scan_b)
     # drive into the cylinder at the centre: the episode ends with a collision result
     assert client.reset(1, start=(-1.0, 0.0, 0.0), goal=(0.0, 1.6)).success
-    for _ in range(60):
-        client.step(0.5, 0.0)
-        if client.wait_result(1, 0.05):
-            break
+    from hybridnav_ros.lockstep import EpisodeEndedError
+
+    with pytest.raises(EpisodeEndedError):
+        for _ in range(60):
+            client.step(0.5, 0.0)
     from hybridnav_msgs.msg import EpisodeResult
 
     assert client.results, "no /navigation/result after driving into an obstacle"

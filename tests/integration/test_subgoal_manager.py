@@ -20,7 +20,7 @@ def test_subgoal_advances_as_a_scripted_robot_drives_the_plan(
 
     from hybridnav.go_to_goal import go_to_goal
     from hybridnav_ros.conversions import quaternion_yaw, stamp_ns
-    from hybridnav_ros.lockstep import LockstepClient
+    from hybridnav_ros.lockstep import EpisodeEndedError, LockstepClient
     from hybridnav_ros.waiting import call_service, spin_until
 
     world = REPO / "worlds" / "static_4x4.yaml"
@@ -66,8 +66,9 @@ def test_subgoal_advances_as_a_scripted_robot_drives_the_plan(
         cmd = go_to_goal(
             o.position.x, o.position.y, quaternion_yaw(o.orientation), sg.target.x, sg.target.y
         )
-        client.step(*cmd)
-        if client.wait_result(1, 0.0):
+        try:
+            client.step(*cmd)
+        except EpisodeEndedError:
             break
     assert client.results, "the scripted robot did not finish"
     assert client.results[-1].outcome == 0, "expected SUCCESS following the plan"

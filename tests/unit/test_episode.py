@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from hybridnav.episode import EpisodeEngine, SimConfig, sanitize_command
+from hybridnav.lidar import LidarSpec
 from hybridnav.occupancy import OCCUPIED, rasterize
 from hybridnav.reward import Outcome, RewardConfig, step_reward
 from hybridnav.scenario import SpawnError, episode_seed
@@ -21,7 +22,7 @@ def test_same_seed_same_scans_and_obstacles() -> None:
     world = load_world("worlds/dynamic_8x8.yaml")
     runs = []
     for _ in range(2):
-        e = EpisodeEngine(world, SimConfig(lidar=SimConfig().lidar.__class__(noise_std=0.01)))
+        e = EpisodeEngine(world, SimConfig(lidar=LidarSpec(noise_std=0.01)))
         r = e.reset(episode_seed(4, 2))
         scans, poses = [r.ranges], [e.scene.moving_at(r.t).circles.copy()]
         for i in range(99):

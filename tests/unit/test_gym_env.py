@@ -28,3 +28,23 @@ def test_env_episode_ends_and_reset_is_seeded() -> None:
     again, _ = env.reset(seed=3)
     np.testing.assert_array_equal(first, again)
     env.close()
+
+
+def test_scan_is_min_pooled_over_the_front_field_of_view() -> None:
+    import math
+
+    from hybridnav.observation import ObservationSpec, build_observation
+
+    spec = ObservationSpec(fov_deg=180.0, sectors=90)
+    ranges = np.full(360, np.inf)
+    ranges[0] = 1.0  # straight ahead
+    ranges[89] = 0.05  # 89 deg left: too close -> clipped to range_min
+    ranges[180] = 0.5  # behind: outside the view
+    ranges[271] = -np.inf  # 89 deg right, too close (REP-117)
+    obs = build_observation(spec, ranges, math.radians(1), 20.0, -math.pi / 2)
+    assert obs.shape == (92,)
+    # sectors of two beams, from -90 deg (right) to +90 deg (left); beam 0 is in sector 45
+    assert obs[45] == np.float32(1.0 / 3.5)
+    assert obs[89] == obs[0] == np.float32(0.12 / 3.5)
+    assert np.count_nonzero(obs[:90] < 1.0) == 3  # the beam behind is not seen
+    assert obs[90] == 1.0 and obs[91] == -0.5
