@@ -163,3 +163,31 @@ def test_rrt_tree_reuse_after_the_robot_moved() -> None:
     again = p.plan(cm, (-3.2, 2.5), (3.0, -3.0), 2.0)
     assert isinstance(again, Path) and again.info["tree_reused"] == 1.0
     assert path_is_free(cm, again.points)
+
+
+def test_rrt_tree_reuse_survives_a_stale_tree() -> None:
+    world = load_world("worlds/dynamic_8x8.yaml")
+    cm = Costmap(rasterize(world, Scene.of(world).fixed, 0.05))
+    p = OmplPlanner("rrt", reuse_tree=True, simplify=False, waypoint_spacing=0)
+    goal = (3.0, -3.0)
+
+    def check(res: Path | NoPath, start: tuple[float, float]) -> None:
+        assert isinstance(res, Path)
+        assert res.points[0] == start and res.points[-1] == goal
+        assert path_is_free(cm, res.points)
+        # unsimplified, every hop is one RRT edge (range 0.5 m), the ends included
+        assert max(math.dist(a, b) for a, b in itertools.pairwise(res.points)) <= 0.5 + 1e-6
+
+    first = p.plan(cm, (-3.0, 3.0), goal, 2.0)
+    check(first, (-3.0, 3.0))
+    # an obstacle appears on the middle of that path: the old tree is now partly invalid
+    mx, my = first.points[len(first.points) // 2]
+    ranges = np.full(360, np.inf)
+    ranges[0] = 0.5  # seen from 0.5 m to its west
+    cm.update_from_scan(mx - 0.5, my, 0.0, ranges, 0.0, math.radians(1))
+    assert not path_is_free(cm, first.points)
+    results = []
+    for start in [(-3.2, 2.5), (-3.4, 2.0), (-3.0, 1.5)]:
+        results.append(p.plan(cm, start, goal, 2.0))
+        check(results[-1], start)
+    assert results[-1].info["tree_reused"] == 1.0  # the tree is kept again after the repair
