@@ -158,12 +158,9 @@ class SimulatorNode(Node):
             )
         )
 
-    def now_sim(self, r: StepResult) -> float:
-        return self.clock_offset + r.t
-
     def publish(self, r: StepResult) -> None:
         """/clock first, the episode result if it ended, then /odom, /tf, /scan, one stamp."""
-        stamp = to_time(self.now_sim(r))
+        stamp = to_time(self.clock_offset + r.t)
         self.pub_clock.publish(Clock(clock=stamp))
         if r.done:
             self.publish_result(r, stamp)

@@ -106,12 +106,8 @@ class BulletWheelDrive:
         self.accel_limit = accel_limit
         pb.setGravity(0, 0, -9.81, physicsClientId=client)
         pb.setTimeStep(1.0 / self.SUBSTEPS_PER_SECOND, physicsClientId=client)
-        if not any(
-            pb.getBodyInfo(i, physicsClientId=client)[1] == b"floor"
-            for i in range(pb.getNumBodies(physicsClientId=client))
-        ):
-            plane = pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=client)
-            pb.createMultiBody(0, plane, physicsClientId=client)
+        plane = pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=client)
+        pb.createMultiBody(0, plane, physicsClientId=client)  # the floor
         self.body = pb.loadURDF(urdf, [0, 0, 0.001], physicsClientId=client)
         names = {
             pb.getJointInfo(self.body, j, physicsClientId=client)[1].decode(): j
