@@ -77,13 +77,23 @@ class LockstepClient:
         return True
 
     def wait_connected(self, timeout: float = 20.0) -> None:
-        """Until the simulator subscribes to /cmd_vel and its reset service is up."""
+        """Until the simulator subscribes to /cmd_vel, publishes /scan and /odom, and its reset
+        service is up: an observation sent before that would be lost."""
         deadline = time.monotonic() + timeout
-        while (
-            self.pub_cmd.get_subscription_count() == 0 or not self.reset_client.service_is_ready()
-        ):
+
+        def ready() -> bool:
+            node = self.node
+            return (
+                self.pub_cmd.get_subscription_count() > 0
+                and node.count_publishers("/scan") > 0
+                and node.count_publishers("/odom") > 0
+                and node.count_publishers("/navigation/result") > 0
+                and self.reset_client.service_is_ready()
+            )
+
+        while not ready():
             if time.monotonic() > deadline:
-                raise TimeoutError("simulator not connected (/cmd_vel, /sim/reset)")
+                raise TimeoutError("simulator not connected (/cmd_vel, /scan, /odom, /sim/reset)")
             self.executor.spin_once(timeout_sec=0.05)
 
     def reset(

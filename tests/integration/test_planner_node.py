@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from hybridnav.process_group import ProcessGroup, ros_args
+from tests.integration.plan_client import plan_when_map_ready
 
 REPO = Path(__file__).resolve().parents[2]
 pytestmark = pytest.mark.integration
@@ -43,11 +44,7 @@ def test_plan_path_service(node_procs: ProcessGroup, ros_node, algorithm: str) -
         "planner", REPO / "nodes" / "planner_node.py", ros_args({"algorithm": algorithm})
     )
     client = ros_node.create_client(GetPlan, "/plan_path")
-    # the planner may answer before /map reached it; ask until it has one
-    for _ in range(50):
-        res = call_service(ros_node, client, request(-3.0, 3.0, 3.0, -3.0), 30)
-        if res.plan.poses or "no /map" not in planner.log_tail():
-            break
+    res = plan_when_map_ready(ros_node, client, request(-3.0, 3.0, 3.0, -3.0))
     pts = [(p.pose.position.x, p.pose.position.y) for p in res.plan.poses]
     assert len(pts) > 5 and pts[0] == pytest.approx((-3.0, 3.0)) and pts[-1] == (3.0, -3.0)
     w = load_world(world)

@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import contextlib
 from pathlib import Path
 
 import pytest
 
 from hybridnav.process_group import ProcessGroup, ros_args
+from tests.integration.plan_client import plan_when_map_ready
 
 REPO = Path(__file__).resolve().parents[2]
 pytestmark = pytest.mark.integration
@@ -21,7 +23,7 @@ def test_subgoal_advances_as_a_scripted_robot_drives_the_plan(
     from hybridnav.go_to_goal import go_to_goal
     from hybridnav_ros.conversions import quaternion_yaw, stamp_ns
     from hybridnav_ros.lockstep import EpisodeEndedError, LockstepClient
-    from hybridnav_ros.waiting import call_service, spin_until
+    from hybridnav_ros.waiting import spin_until
 
     world = REPO / "worlds" / "static_4x4.yaml"
     node_procs.start(
@@ -41,15 +43,17 @@ def test_subgoal_advances_as_a_scripted_robot_drives_the_plan(
     req.start.header.frame_id = req.goal.header.frame_id = "map"
     req.start.pose.position.x, req.start.pose.position.y = start[0], start[1]
     req.goal.pose.position.x, req.goal.pose.position.y = goal
-    plan = []
     planner_client = ros_node.create_client(GetPlan, "/plan_path")
-    for _ in range(50):  # until the planner has /map
-        plan = call_service(ros_node, planner_client, req, 30, client.executor).plan.poses
-        if plan:
-            break
+    plan = plan_when_map_ready(ros_node, planner_client, req, client.executor).plan.poses
     assert plan
-    client.step(0.0, 0.0)
-    spin_until(ros_node, lambda: bool(subgoals), 10, client.executor, what="a first /subgoal")
+    # standing still until the manager is connected: an /odom sent before it subscribed is lost
+    for _ in range(100):
+        client.step(0.0, 0.0)
+        with contextlib.suppress(TimeoutError):
+            spin_until(ros_node, lambda: bool(subgoals), 0.1, client.executor, what="/subgoal")
+        if subgoals:
+            break
+    assert subgoals, "no /subgoal from the sub-goal manager"
     indices = []
     for _ in range(200):
         stamp = stamp_ns(client.odom.header.stamp)
