@@ -20,15 +20,14 @@ import tempfile
 import time
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "src"))
+from hybridnav.episode import EpisodeEngine, SimConfig
+from hybridnav.go_to_goal import go_to_goal
+from hybridnav.lidar import LidarSpec
+from hybridnav.process_group import process_group, ros_args
+from hybridnav.scenario import episode_seed
+from hybridnav.world import load_world
 
-from hybridnav.episode import EpisodeEngine, SimConfig  # noqa: E402
-from hybridnav.go_to_goal import go_to_goal  # noqa: E402
-from hybridnav.lidar import LidarSpec  # noqa: E402
-from hybridnav.process_group import process_group, ros_args  # noqa: E402
-from hybridnav.scenario import episode_seed  # noqa: E402
-from hybridnav.world import load_world  # noqa: E402
+REPO = Path(__file__).resolve().parents[1]
 
 DYNAMIC = REPO / "worlds" / "dynamic_8x8.yaml"
 STATIC = REPO / "worlds" / "static_4x4.yaml"
