@@ -22,6 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from hybridnav.astar_planner import AStarPlanner
+from hybridnav.atomic_write import write_json_atomic
 from hybridnav.costmap import Costmap
 from hybridnav.occupancy import rasterize
 from hybridnav.ompl_planners import OmplPlanner
@@ -152,12 +153,7 @@ def main() -> int:
             )
     result["rrt_reuse_dynamic_8x8"] = reuse_events("dynamic_8x8", args.queries, args.timeout)
     print("reuse:", json.dumps(result["rrt_reuse_dynamic_8x8"]))
-    out = Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_suffix(".json.tmp")
-    tmp.write_text(json.dumps(result, indent=2) + "\n")
-    tmp.replace(out)
-    print(f"wrote {out}")
+    print(f"wrote {write_json_atomic(args.out, result)}")
     return 0
 
 

@@ -20,6 +20,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from hybridnav.atomic_write import write_json_atomic
 from hybridnav.episode import EpisodeEngine, SimConfig
 from hybridnav.go_to_goal import go_to_goal
 from hybridnav.lidar import LidarSpec
@@ -184,12 +185,7 @@ def main() -> int:
     print("drive-at-goal heuristic:", json.dumps(result["drive_at_goal_heuristic"]))
     result["detour_need_dynamic_8x8"] = detour_fraction(DYNAMIC, 200)
     print("detours:", json.dumps(result["detour_need_dynamic_8x8"]))
-    out = Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_suffix(".json.tmp")
-    tmp.write_text(json.dumps(result, indent=2) + "\n")
-    tmp.replace(out)
-    print(f"wrote {out}")
+    print(f"wrote {write_json_atomic(args.out, result)}")
     return 0
 
 

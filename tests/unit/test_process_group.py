@@ -74,3 +74,15 @@ def test_ros_args_formats_parameters() -> None:
         "-p",
         "realtime:=false",
     ]
+
+
+def test_atomic_json_write_replaces_whole_file(tmp_path: Path) -> None:
+    import json
+
+    from hybridnav.atomic_write import write_json_atomic
+
+    out = tmp_path / "sub" / "r.json"
+    write_json_atomic(out, {"a": 1})
+    write_json_atomic(out, {"b": [1, 2]})
+    assert json.loads(out.read_text()) == {"b": [1, 2]}
+    assert sorted(p.name for p in out.parent.iterdir()) == ["r.json"]  # no temp left behind
