@@ -21,9 +21,10 @@ from rclpy.qos import DurabilityPolicy, QoSProfile
 
 from hybridnav.astar_planner import AStarPlanner
 from hybridnav.costmap import INFLATED, Costmap, CostmapConfig
-from hybridnav.occupancy import OCCUPIED, Grid
+from hybridnav.occupancy import OCCUPIED
 from hybridnav.ompl_planners import ALGORITHMS, OmplPlanner
-from hybridnav.planning import NoPath
+from hybridnav.planning import NoPath, plan_with_escape
+from hybridnav_ros.conversions import grid_from_msg
 from hybridnav_ros.node_main import run_node
 
 PARAMS: dict[str, tuple[object, str]] = {
@@ -32,13 +33,12 @@ PARAMS: dict[str, tuple[object, str]] = {
     "inflation_radius": (0.35, "inflation applied to /map (a /global_costmap is inflated)"),
     "waypoint_spacing": (0.25, "metres between the plan's waypoints"),
     "reuse_tree": (True, "rrt: keep and extend the tree between re-plans to the same goal"),
+    "escape_distance": (
+        0.3,
+        "a start or goal this close [m] to free space, inside the inflation but not in an "
+        "obstacle, is planned from / to the nearest free cell (0 disables)",
+    ),
 }
-
-
-def grid_from_msg(msg: OccupancyGrid) -> Grid:
-    data = np.frombuffer(bytes(msg.data), np.int8).reshape(msg.info.height, msg.info.width)
-    origin = (msg.info.origin.position.x, msg.info.origin.position.y)
-    return Grid(data.copy(), msg.info.resolution, origin)
 
 
 class PlannerNode(Node):
@@ -62,6 +62,8 @@ class PlannerNode(Node):
             )
         self.timeout = float(p["planning_timeout"])
         self.inflation = float(p["inflation_radius"])
+        self.escape = float(p["escape_distance"])
+        self.hard: np.ndarray | None = None  # obstacle cells (None: the costmap's lethal cells)
         self.costmap: Costmap | None = None
         self.frame = "map"
         self.from_costmap = False
@@ -82,6 +84,7 @@ class PlannerNode(Node):
     def on_costmap(self, msg: OccupancyGrid) -> None:
         grid = grid_from_msg(msg)
         blocked = grid.data >= INFLATED
+        self.hard = grid.data == OCCUPIED
         grid.data[:] = 0
         grid.data[blocked] = OCCUPIED
         self.frame = msg.header.frame_id or "map"
@@ -102,7 +105,9 @@ class PlannerNode(Node):
             start = (req.start.pose.position.x, req.start.pose.position.y)
             goal = (req.goal.pose.position.x, req.goal.pose.position.y)
             try:
-                out = self.planner.plan(self.costmap, start, goal, self.timeout)
+                out = plan_with_escape(
+                    self.planner, self.costmap, start, goal, self.timeout, self.escape, self.hard
+                )
             except Exception as exc:  # a planner bug must not take the service down
                 out = NoPath(f"planner error: {exc!r}")
             self.calls += 1

@@ -15,7 +15,7 @@ import sys
 import time
 from array import array
 
-from geometry_msgs.msg import Pose2D, Twist
+from geometry_msgs.msg import Pose2D, PoseStamped, Twist
 from hybridnav_msgs.msg import EpisodeResult, SubGoal
 from hybridnav_msgs.srv import ResetEpisode
 from nav_msgs.msg import OccupancyGrid, Odometry
@@ -50,6 +50,10 @@ PARAMS: dict[str, tuple[object, str]] = {
     "wheel_accel_limit": (0.0, "wheel-rim acceleration limit [m/s^2]; 0 disables it"),
     "map_resolution": (0.05, "/map cell size [m]"),
     "cmd_timeout": (0.5, "realtime mode: a command older than this [s] becomes zero"),
+    "publish_goal": (
+        True,
+        "publish each episode's goal on /goal_pose (latched) for the planner chain",
+    ),
 }
 
 OUTCOME_CODES = {
@@ -81,6 +85,7 @@ class SimulatorNode(Node):
         self.engine = EpisodeEngine(self.world, self.cfg)
         self.mode = p["mode"]
         self.cmd_timeout = float(p["cmd_timeout"])
+        self.publish_goal = bool(p["publish_goal"])
 
         latched = QoSProfile(
             depth=1,
@@ -94,6 +99,7 @@ class SimulatorNode(Node):
         self.pub_tf_static = self.create_publisher(TFMessage, "/tf_static", latched)
         self.pub_map = self.create_publisher(OccupancyGrid, "/map", latched)
         self.pub_result = self.create_publisher(EpisodeResult, "/navigation/result", 10)
+        self.pub_goal = self.create_publisher(PoseStamped, "/goal_pose", latched)
         self.create_subscription(Twist, "/cmd_vel", self.on_cmd_vel, 10)
         self.create_subscription(SubGoal, "/subgoal", self.on_subgoal, 10)
         self.create_service(ResetEpisode, "/sim/reset", self.on_reset)
@@ -111,7 +117,7 @@ class SimulatorNode(Node):
         self.publish_static_tf()
         first = episode_seed(int(p["seed"]), 0)
         self.current_seed = first
-        self.publish(self.engine.reset(first))
+        self.start_episode(self.engine.reset(first))
         if self.mode == "realtime":
             period = self.cfg.control_period / max(float(p["real_time_factor"]), 1e-6)
             self.create_timer(period, self.on_timer)
@@ -183,6 +189,17 @@ class SimulatorNode(Node):
         scan.ranges = array("f", r.ranges.astype("float32").tobytes())
         self.pub_scan.publish(scan)
 
+    def start_episode(self, r: StepResult) -> None:
+        """The episode's goal on /goal_pose (so the planning chain can plan), then its first
+        observation; both carry the episode's first stamp."""
+        if self.publish_goal:
+            goal = PoseStamped()
+            goal.header.stamp, goal.header.frame_id = to_time(self.clock_offset + r.t), "map"
+            goal.pose.position.x, goal.pose.position.y = self.engine.scenario.goal
+            goal.pose.orientation.w = 1.0
+            self.pub_goal.publish(goal)
+        self.publish(r)
+
     def publish_result(self, r: StepResult, stamp) -> None:
         msg = EpisodeResult()
         msg.header.stamp, msg.header.frame_id = stamp, "map"
@@ -247,7 +264,7 @@ class SimulatorNode(Node):
         )
         res.start = Pose2D(x=sc.start[0], y=sc.start[1], theta=sc.start[2])
         res.goal = Pose2D(x=sc.goal[0], y=sc.goal[1], theta=0.0)
-        self.publish(r)
+        self.start_episode(r)
         return res
 
 

@@ -3,14 +3,18 @@
 
 Publishes one sub-goal per /odom message (each control period in lockstep),
 stamped with that odometry's stamp, so a consumer can match it to the scan of
-the same step.
+the same step. Once a `/goal_pose` is known, only a plan that ends at that goal
+is used: an /odom that arrives before the new episode's plan is held and
+answered when the plan comes, never with the previous episode's plan.
 """
 
 from __future__ import annotations
 
+import math
 import sys
 
-from hybridnav_msgs.msg import SubGoal
+from geometry_msgs.msg import PoseStamped
+from hybridnav_msgs.msg import EpisodeResult, SubGoal
 from nav_msgs.msg import Odometry, Path
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
@@ -18,12 +22,13 @@ from rclpy.qos import DurabilityPolicy, QoSProfile
 
 from hybridnav.observation import relative_target
 from hybridnav.subgoals import SubGoalSelector
-from hybridnav_ros.conversions import quaternion_yaw
+from hybridnav_ros.conversions import quaternion_yaw, stamp_ns
 from hybridnav_ros.node_main import run_node
 
 PARAMS: dict[str, tuple[object, str]] = {
     "lookahead": (1.5, "farthest distance [m] of a sub-goal along the plan"),
     "reached_distance": (0.3, "a waypoint this close [m] counts as passed"),
+    "goal_tolerance": (0.05, "a plan ending this close [m] to /goal_pose is a plan for it"),
 }
 
 
@@ -36,17 +41,52 @@ class SubGoalManagerNode(Node):
             lookahead=float(self.get_parameter("lookahead").value),
             reached=float(self.get_parameter("reached_distance").value),
         )
+        self.tolerance = float(self.get_parameter("goal_tolerance").value)
         self.frame = "map"
+        self.goal: tuple[float, float] | None = None
+        self.plan_end: tuple[float, float] | None = None
+        self.held: Odometry | None = None  # the newest /odom not answered yet
+        self.ended_at: int | None = None  # stamp [ns] of the last episode result
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.create_subscription(Path, "/global_plan", self.on_plan, latched)
+        self.create_subscription(PoseStamped, "/goal_pose", self.on_goal, latched)
         self.create_subscription(Odometry, "/odom", self.on_odom, 10)
+        self.create_subscription(EpisodeResult, "/navigation/result", self.on_result, 10)
         self.pub = self.create_publisher(SubGoal, "/subgoal", 10)
 
+    def plan_is_current(self) -> bool:
+        if self.plan_end is None:
+            return False
+        if self.goal is None:  # no goal known: any plan, unless an episode ended since
+            return self.ended_at is None
+        return math.dist(self.plan_end, self.goal) <= self.tolerance
+
+    def on_result(self, msg: EpisodeResult) -> None:
+        """Episode over: wait for the next episode's goal and its plan."""
+        self.goal, self.plan_end, self.ended_at = None, None, stamp_ns(msg.header.stamp)
+
+    def on_goal(self, msg: PoseStamped) -> None:
+        if self.ended_at is not None and stamp_ns(msg.header.stamp) <= self.ended_at:
+            return  # the goal of an episode that has ended
+        self.goal = (msg.pose.position.x, msg.pose.position.y)
+        if self.held is not None and self.plan_is_current():
+            self.on_odom(self.held)
+
     def on_plan(self, msg: Path) -> None:
+        if not msg.poses:
+            return
         self.frame = msg.header.frame_id or "map"
-        self.selector.set_path([(p.pose.position.x, p.pose.position.y) for p in msg.poses])
+        points = [(p.pose.position.x, p.pose.position.y) for p in msg.poses]
+        self.selector.set_path(points)
+        self.plan_end = points[-1]
+        if self.held is not None and self.plan_is_current():
+            self.on_odom(self.held)
 
     def on_odom(self, msg: Odometry) -> None:
+        if not self.plan_is_current():
+            self.held = msg
+            return
+        self.held = None
         x, y = msg.pose.pose.position.x, msg.pose.pose.position.y
         sg = self.selector.select((x, y))
         if sg is None:

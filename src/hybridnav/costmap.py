@@ -40,6 +40,7 @@ class Costmap:
         self.marks = np.zeros(static.data.shape, bool)
         self._inflated: NDArray[np.bool_] | None = None
         self._lethal: NDArray[np.bool_] | None = None
+        self._obstructed: NDArray[np.bool_] | None = None
 
     @property
     def resolution(self) -> float:
@@ -53,6 +54,13 @@ class Costmap:
         self.marks[:] = False
         self._inflated = None
 
+    def mark(self, x: float, y: float) -> None:
+        """Mark the cell under (x, y) as an obstacle seen by a sensor."""
+        row, col = self.static.cell_of(x, y)
+        if self.static.contains(row, col):
+            self.marks[row, col] = True
+            self._inflated = None
+
     def _refresh(self) -> None:
         if self._inflated is not None:
             return
@@ -60,8 +68,11 @@ class Costmap:
         r = self.cfg.inflation_radius / self.resolution
         if r <= 0:
             self._inflated = self._lethal.copy()
+            self._obstructed = self._lethal.copy()
         else:
             self._inflated = ndimage.distance_transform_edt(~self._lethal) <= r
+            near_marks = ndimage.distance_transform_edt(~self.marks) <= r if self.marks.any() else 0
+            self._obstructed = self._lethal | near_marks
 
     def lethal(self) -> NDArray[np.bool_]:
         self._refresh()
@@ -71,6 +82,12 @@ class Costmap:
         """Cells within inflation_radius of an obstacle (static or marked)."""
         self._refresh()
         return self._inflated
+
+    def obstructed(self) -> NDArray[np.bool_]:
+        """Obstacle cells, plus the inflation of the obstacles seen by the scan only: what makes
+        a plan stale (a plan may start or end inside a static obstacle's inflation)."""
+        self._refresh()
+        return self._obstructed
 
     def is_free(self, x: float, y: float) -> bool:
         row, col = self.static.cell_of(x, y)
@@ -101,9 +118,11 @@ class Costmap:
             cells.append((r, c))
         return cells
 
-    def segment_free(self, x0: float, y0: float, x1: float, y1: float) -> bool:
-        """No cell the segment passes through is blocked (or off the map)."""
-        blocked = self.blocked()
+    def segment_free(
+        self, x0: float, y0: float, x1: float, y1: float, mask: NDArray[np.bool_] | None = None
+    ) -> bool:
+        """No cell the segment passes through is blocked (or in `mask`, or off the map)."""
+        blocked = self.blocked() if mask is None else mask
         h, w = blocked.shape
         for r, c in self.segment_cells(x0, y0, x1, y1):
             if not (0 <= r < h and 0 <= c < w) or blocked[r, c]:

@@ -3,6 +3,9 @@
 Scan (a field of view min-pooled into sectors), clipped to [range_min, range_max]
 and divided by range_max; then the distance to the sub-goal (divided by a
 normalising distance, capped at 1) and its angle in the robot frame divided by pi.
+The `paper` preset stops there. Other presets may add (design section 10) the
+previous `frames - 1` pooled scans (motion cues), the final goal's distance and
+angle, and the previous normalised action; `ObservationBuilder` keeps that state.
 """
 
 from __future__ import annotations
@@ -22,10 +25,17 @@ class ObservationSpec:
     range_min: float = 0.12
     range_max: float = 3.5
     distance_scale: float = 10.0
+    frames: int = 1  # pooled scans: the current one first, then older ones
+    goal_input: bool = False  # also the final goal's distance and angle
+    previous_action: bool = False  # also the previous normalised action (2 values)
+
+    def __post_init__(self) -> None:
+        if self.sectors < 1 or self.frames < 1 or not 0 < self.fov_deg <= 360:
+            raise ValueError(f"observation: bad spec {self}")
 
     @property
     def size(self) -> int:
-        return self.sectors + 2
+        return self.sectors * self.frames + 2 + 2 * self.goal_input + 2 * self.previous_action
 
 
 def pool_scan(spec: ObservationSpec, ranges: F, angle_increment: float) -> F:
@@ -52,11 +62,50 @@ def build_observation(
     subgoal_distance: float,
     subgoal_angle: float,
 ) -> np.ndarray:
-    obs = np.empty(spec.size, np.float32)
-    obs[: spec.sectors] = pool_scan(spec, ranges, angle_increment)
-    obs[spec.sectors] = min(subgoal_distance / spec.distance_scale, 1.0)
-    obs[spec.sectors + 1] = subgoal_angle / math.pi
-    return obs
+    """The observation of a one-frame spec without extras (stateless)."""
+    return ObservationBuilder(spec).build(ranges, angle_increment, subgoal_distance, subgoal_angle)
+
+
+class ObservationBuilder:
+    """Builds observations of one episode; `reset` at each episode start (scan history)."""
+
+    def __init__(self, spec: ObservationSpec) -> None:
+        self.spec = spec
+        self.history: list[F] = []
+
+    def reset(self) -> None:
+        self.history = []
+
+    def build(
+        self,
+        ranges: F,
+        angle_increment: float,
+        subgoal_distance: float,
+        subgoal_angle: float,
+        goal: tuple[float, float] | None = None,
+        previous_action: F | None = None,
+    ) -> np.ndarray:
+        """`goal` is the final goal's (distance, angle); `previous_action` in [-1, 1]^2."""
+        spec = self.spec
+        pooled = pool_scan(spec, ranges, angle_increment)
+        self.history = [pooled, *self.history][: spec.frames]
+        while len(self.history) < spec.frames:  # an episode's first step repeats its scan
+            self.history.append(pooled)
+        n = spec.sectors * spec.frames
+        obs = np.empty(spec.size, np.float32)
+        obs[:n] = np.concatenate(self.history)
+        obs[n] = min(subgoal_distance / spec.distance_scale, 1.0)
+        obs[n + 1] = subgoal_angle / math.pi
+        i = n + 2
+        if spec.goal_input:
+            if goal is None:
+                raise ValueError("observation: this spec needs the final goal's distance and angle")
+            obs[i] = min(goal[0] / spec.distance_scale, 1.0)
+            obs[i + 1] = goal[1] / math.pi
+            i += 2
+        if spec.previous_action:
+            obs[i : i + 2] = 0.0 if previous_action is None else previous_action
+        return obs
 
 
 def relative_target(x: float, y: float, yaw: float, tx: float, ty: float) -> tuple[float, float]:

@@ -12,6 +12,9 @@ import math
 from dataclasses import dataclass, field
 from typing import Protocol
 
+import numpy as np
+from numpy.typing import NDArray
+
 from hybridnav.costmap import Costmap
 
 Point = tuple[float, float]
@@ -112,4 +115,63 @@ def resample(points: list[Point], spacing: float) -> list[Point]:
             out[-1] = points[-1]
         else:
             out.append(points[-1])
+    return out
+
+
+def nearest_free(
+    costmap: Costmap, p: Point, max_distance: float, hard: NDArray[np.bool_] | None = None
+) -> Point | None:
+    """The centre of the nearest plannable cell within `max_distance` of `p`, or None.
+
+    A robot inside the inflation (but not in an obstacle: `hard`, default the lethal
+    cells) can still drive out; this is where to."""
+    g = costmap.static
+    row, col = g.cell_of(*p)
+    if not g.contains(row, col):
+        return None
+    hard = costmap.lethal() if hard is None else hard
+    if hard[row, col]:
+        return None
+    blocked = costmap.blocked()
+    if not blocked[row, col]:
+        return p
+    k = math.ceil(max_distance / g.resolution)
+    r0, r1 = max(row - k, 0), min(row + k + 1, blocked.shape[0])
+    c0, c1 = max(col - k, 0), min(col + k + 1, blocked.shape[1])
+    rows, cols = np.nonzero(~blocked[r0:r1, c0:c1])
+    if len(rows) == 0:
+        return None
+    xs = g.origin[0] + (cols + c0 + 0.5) * g.resolution
+    ys = g.origin[1] + (rows + r0 + 0.5) * g.resolution
+    d = np.hypot(xs - p[0], ys - p[1])
+    i = int(np.argmin(d))
+    return (float(xs[i]), float(ys[i])) if d[i] <= max_distance else None
+
+
+def plan_with_escape(
+    planner: Planner,
+    costmap: Costmap,
+    start: Point,
+    goal: Point,
+    timeout: float,
+    escape: float,
+    hard: NDArray[np.bool_] | None = None,
+) -> Path | NoPath:
+    """Plan; a start or goal inside the inflation (within `escape` of free space) is planned
+    from / to the nearest free cell and joined to it by a straight segment."""
+    if escape <= 0:
+        return planner.plan(costmap, start, goal, timeout)
+    s = nearest_free(costmap, start, escape, hard)
+    g = nearest_free(costmap, goal, escape, hard)
+    if s is None or g is None:  # let the planner name the reason
+        return planner.plan(costmap, start, goal, timeout)
+    out = planner.plan(costmap, s, g, timeout)
+    if isinstance(out, NoPath):
+        return out
+    pts = list(out.points)
+    if s != start:
+        pts.insert(0, start)
+    if g != goal:
+        pts.append(goal)
+    out.points = pts
     return out

@@ -84,7 +84,8 @@ class ReplanTriggers:
         if distance_to_polyline(robot, remaining) > self.max_deviation:
             return f"deviation above {self.max_deviation:.2f} m"
         if costmap is not None:
+            mask = costmap.obstructed()
             for a, b in itertools.pairwise(remaining):
-                if not costmap.segment_free(*a, *b):
+                if not costmap.segment_free(*a, *b, mask=mask):
                     return "remaining path blocked"
         return None

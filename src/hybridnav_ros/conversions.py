@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 from array import array
 
+import numpy as np
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import Quaternion, TransformStamped
 from nav_msgs.msg import OccupancyGrid
@@ -54,3 +55,9 @@ def grid_message(grid: Grid, frame: str, stamp: Time) -> OccupancyGrid:
     msg.info.origin.orientation.w = 1.0
     msg.data = array("b", grid.data.reshape(-1).tobytes())
     return msg
+
+
+def grid_from_msg(msg: OccupancyGrid) -> Grid:
+    data = np.frombuffer(bytes(msg.data), np.int8).reshape(msg.info.height, msg.info.width)
+    origin = (msg.info.origin.position.x, msg.info.origin.position.y)
+    return Grid(data.copy(), msg.info.resolution, origin)

@@ -46,6 +46,13 @@ def test_replan_triggers() -> None:
     cm = empty_costmap()
     assert trig.check((1.0, 0.2), PATH, 4, cm) is None
     assert "deviation" in trig.check((1.0, 0.7), PATH, 4, cm)
+    # an obstacle seen by the scan blocks the path when its inflation reaches it ...
+    cm.mark(2.0, 0.3)
+    assert trig.check((1.0, 0.0), PATH, 4, cm) is None  # 0.3 m away: beyond the inflation
+    cm.mark(2.0, 0.08)
+    assert trig.check((1.0, 0.0), PATH, 4, cm) == "remaining path blocked"
+    cm.clear_marks()
+    # ... and so does an obstacle on the map
     row, col = cm.static.cell_of(2.0, 0.0)
     cm.static.data[row, col] = OCCUPIED
     cm.clear_marks()

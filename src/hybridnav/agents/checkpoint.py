@@ -119,7 +119,9 @@ class OffPolicyAgent:
         """Transfer: copy networks and targets from another checkpoint of the same shape."""
         data = read_checkpoint(path)
         if data.get("algorithm") != self.algorithm:
-            raise CheckpointError(f"{path}: holds {data.get('algorithm')!r}, not {self.algorithm!r}")
+            raise CheckpointError(
+                f"{path}: holds {data.get('algorithm')!r}, not {self.algorithm!r}"
+            )
         if (data.get("obs_size"), data.get("action_size")) != (self.obs_size, self.action_size):
             raise CheckpointError(
                 f"{path}: observation/action sizes {data.get('obs_size')}/"

@@ -70,11 +70,14 @@ class ReplayBuffer:
         try:
             with np.load(Path(path), allow_pickle=False) as z:
                 pos, size, capacity = (int(v) for v in z["pos"])
-                if capacity != self.capacity or z["obs"].shape[1:] != self.obs.shape[1:]:
-                    raise ValueError(
-                        f"buffer of capacity {capacity} and obs {z['obs'].shape[1:]} does not "
-                        f"match capacity {self.capacity} and obs {self.obs.shape[1:]}"
-                    )
+                if z["obs"].shape[1:] != self.obs.shape[1:]:
+                    raise ValueError(f"obs {z['obs'].shape[1:]}, expected {self.obs.shape[1:]}")
+                if capacity != self.capacity:  # a ring that never wrapped moves over as is
+                    if size >= capacity or size > self.capacity:
+                        raise ValueError(
+                            f"a full ring of capacity {capacity} cannot become {self.capacity}"
+                        )
+                    pos = size % self.capacity
                 for name in ("obs", "next_obs", "actions", "rewards", "dones"):
                     getattr(self, name)[:size] = z[name]
         except (OSError, KeyError, ValueError) as e:

@@ -40,7 +40,9 @@ class TD3(DeterministicAgent):
     def target_q(self, b: Batch) -> torch.Tensor:
         c = self.cfg
         with torch.no_grad():
-            noise = (torch.randn_like(b.actions) * c.policy_noise).clamp(-c.noise_clip, c.noise_clip)
+            noise = (torch.randn_like(b.actions) * c.policy_noise).clamp(
+                -c.noise_clip, c.noise_clip
+            )
             next_action = (self.actor_target(b.next_obs) + noise).clamp(-1.0, 1.0)
             q_next = self.critic_target(b.next_obs, next_action).min(0).values
             return b.rewards + c.gamma * (1.0 - b.dones) * q_next

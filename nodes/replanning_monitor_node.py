@@ -1,0 +1,209 @@
+#!/usr/bin/env python3
+"""Re-planning monitor: keeps /global_costmap and asks /plan_path for a new route when needed.
+
+/map plus the obstacles the scan sees (marked at the hits, cleared along the beams,
+so moving obstacles leave no trail) is the costmap; it is published on
+/global_costmap, which the planner plans on. On every scan the monitor checks the
+re-plan triggers (design section 4, paper section 3.5): a new goal (/goal_pose, which
+the simulator sends at each episode start), no plan, the robot off the plan by more
+than `max_deviation`, or the rest of the plan blocked by a seen obstacle. It then
+calls /plan_path from the robot's current pose. When no plan can be found it
+publishes a plan that is only the goal (the controller heads for it) and tries
+again after `replan_interval`. Re-plans per episode go to /navigation/replans and
+the planner's wall time per call to /navigation/planning_time.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+
+import numpy as np
+from geometry_msgs.msg import PoseStamped
+from hybridnav_msgs.msg import EpisodeResult
+from nav_msgs.msg import OccupancyGrid, Odometry, Path
+from nav_msgs.srv import GetPlan
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile
+from sensor_msgs.msg import LaserScan
+from std_msgs.msg import Float64, UInt32
+
+from hybridnav.costmap import Costmap, CostmapConfig
+from hybridnav.robot import LIDAR_OFFSET_X
+from hybridnav.subgoals import ReplanTriggers
+from hybridnav_ros.conversions import grid_from_msg, grid_message, quaternion_yaw, stamp_ns
+from hybridnav_ros.node_main import run_node
+
+PARAMS: dict[str, tuple[object, str]] = {
+    "max_deviation": (0.5, "re-plan when the robot is farther than this [m] from the plan"),
+    "inflation_radius": (0.35, "costmap inflation [m]; must exceed the 0.2 m collision rule"),
+    "mark_max_range": (3.0, "scan hits closer than this [m] mark obstacles"),
+    "replan_interval": (1.0, "least sim time [s] between two re-plans (a new goal waits not)"),
+    "costmap_period": (0.5, "sim time [s] between /global_costmap updates"),
+}
+
+
+class ReplanningMonitorNode(Node):
+    def __init__(self) -> None:
+        super().__init__("replanning_monitor")
+        for name, (default, doc) in PARAMS.items():
+            self.declare_parameter(name, default, ParameterDescriptor(description=doc))
+        p = {name: self.get_parameter(name).value for name in PARAMS}
+        self.cm_cfg = CostmapConfig(
+            inflation_radius=float(p["inflation_radius"]), mark_max_range=float(p["mark_max_range"])
+        )
+        self.triggers = ReplanTriggers(max_deviation=float(p["max_deviation"]))
+        self.replan_interval = float(p["replan_interval"])
+        self.costmap_period = float(p["costmap_period"])
+        self.costmap: Costmap | None = None
+        self.frame = "map"
+        self.odom: Odometry | None = None
+        self.goal: tuple[float, float] | None = None
+        self.goal_stamp = -1  # ns
+        self.ended_at = -1  # stamp [ns] of the last episode result: older goals are stale
+        self.planned_goal: tuple[float, float] | None = None  # goal of the last request
+        self.path: list[tuple[float, float]] = []
+        self.progress = 0
+        self.pending = None  # the /plan_path future in flight
+        self.last_request = -math.inf  # sim time [s]
+        self.last_costmap = -math.inf
+        self.replans = 0  # this episode, after its first plan
+
+        latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self.create_subscription(OccupancyGrid, "/map", self.on_map, latched)
+        self.create_subscription(PoseStamped, "/goal_pose", self.on_goal, latched)
+        self.create_subscription(Path, "/global_plan", self.on_plan, latched)
+        self.create_subscription(Odometry, "/odom", self.on_odom, 10)
+        self.create_subscription(LaserScan, "/scan", self.on_scan, 10)
+        self.create_subscription(EpisodeResult, "/navigation/result", self.on_result, 10)
+        self.pub_costmap = self.create_publisher(OccupancyGrid, "/global_costmap", latched)
+        self.pub_plan = self.create_publisher(Path, "/global_plan", latched)
+        self.pub_replans = self.create_publisher(UInt32, "/navigation/replans", 10)
+        self.pub_time = self.create_publisher(Float64, "/navigation/planning_time", 10)
+        self.client = self.create_client(GetPlan, "/plan_path")
+
+    # -- inputs ----------------------------------------------------------------------------
+    def on_map(self, msg: OccupancyGrid) -> None:
+        self.frame = msg.header.frame_id or "map"
+        self.costmap = Costmap(grid_from_msg(msg), self.cm_cfg)
+        self.publish_costmap(msg.header.stamp)
+
+    def on_goal(self, msg: PoseStamped) -> None:
+        if msg.header.frame_id not in ("", self.frame):
+            self.get_logger().warning(
+                f"/goal_pose in frame '{msg.header.frame_id}' ignored: only '{self.frame}' is known"
+            )
+            return
+        x, y = msg.pose.position.x, msg.pose.position.y
+        if not (math.isfinite(x) and math.isfinite(y)):
+            self.get_logger().warning(f"/goal_pose ({x}, {y}) ignored: not finite")
+            return
+        stamp = stamp_ns(msg.header.stamp)
+        if stamp <= self.ended_at:
+            return  # the goal of an episode that has ended
+        self.goal, self.goal_stamp = (x, y), stamp
+        odom = self.odom
+        if odom is not None and stamp_ns(odom.header.stamp) >= stamp and self.pending is None:
+            self.request_plan(odom, "new goal", stamp * 1e-9)
+
+    def on_plan(self, msg: Path) -> None:
+        self.path = [(p.pose.position.x, p.pose.position.y) for p in msg.poses]
+        self.progress = 0
+
+    def on_odom(self, msg: Odometry) -> None:
+        self.odom = msg
+
+    def on_result(self, msg: EpisodeResult) -> None:
+        """Episode over: forget its obstacles, plan and count; the next goal starts afresh."""
+        if self.costmap is not None:
+            self.costmap.clear_marks()
+        self.path, self.planned_goal, self.replans = [], None, 0
+        self.goal, self.ended_at = None, stamp_ns(msg.header.stamp)
+
+    # -- the work --------------------------------------------------------------------------
+    def publish_costmap(self, stamp) -> None:
+        self.pub_costmap.publish(grid_message(self.costmap.as_grid(), self.frame, stamp))
+
+    def on_scan(self, msg: LaserScan) -> None:
+        odom = self.odom
+        if self.costmap is None or odom is None or self.goal is None:
+            return
+        if stamp_ns(odom.header.stamp) != stamp_ns(msg.header.stamp):
+            return  # lockstep and realtime both publish /odom just before its /scan
+        x, y = odom.pose.pose.position.x, odom.pose.pose.position.y
+        yaw = quaternion_yaw(odom.pose.pose.orientation)
+        self.costmap.update_from_scan(
+            x,
+            y,
+            yaw,
+            np.asarray(msg.ranges, float),
+            msg.angle_min,
+            msg.angle_increment,
+            (LIDAR_OFFSET_X, 0.0),
+        )
+        now = stamp_ns(msg.header.stamp) * 1e-9
+        if now - self.last_costmap >= self.costmap_period:
+            self.publish_costmap(msg.header.stamp)
+            self.last_costmap = now
+        if self.pending is not None or stamp_ns(odom.header.stamp) < self.goal_stamp:
+            return
+        reason = self.reason_to_plan((x, y), now)
+        if reason is not None:
+            self.request_plan(odom, reason, now)
+
+    def reason_to_plan(self, robot: tuple[float, float], now: float) -> str | None:
+        if self.planned_goal != self.goal:
+            return "new goal"
+        if now - self.last_request < self.replan_interval:
+            return None
+        n = len(self.path)
+        if n:
+            near = min(range(self.progress, n), key=lambda i: math.dist(robot, self.path[i]))
+            self.progress = max(self.progress, near)
+        return self.triggers.check(robot, self.path, self.progress, self.costmap)
+
+    def request_plan(self, odom: Odometry, reason: str, now: float) -> None:
+        if not self.client.service_is_ready() or self.costmap is None:
+            self.get_logger().warning(f"cannot plan ({reason}): no /plan_path or /map yet")
+            return
+        self.publish_costmap(odom.header.stamp)  # plan on what the monitor knows now
+        self.last_costmap = now
+        req = GetPlan.Request()
+        req.start.header.frame_id = req.goal.header.frame_id = self.frame
+        req.start.header.stamp = req.goal.header.stamp = odom.header.stamp
+        req.start.pose = odom.pose.pose
+        req.goal.pose.position.x, req.goal.pose.position.y = self.goal
+        req.goal.pose.orientation.w = 1.0
+        first = reason == "new goal"
+        if first:
+            self.replans = 0
+        self.planned_goal, self.last_request = self.goal, now
+        t0 = time.perf_counter()
+        self.pending = self.client.call_async(req)
+        self.pending.add_done_callback(lambda f: self.on_planned(f, reason, first, t0, req))
+
+    def on_planned(self, future, reason: str, first: bool, t0: float, req) -> None:
+        self.pending = None
+        self.pub_time.publish(Float64(data=time.perf_counter() - t0))
+        if not first:
+            self.replans += 1
+            self.pub_replans.publish(UInt32(data=self.replans))
+        res = future.result()
+        if res is not None and res.plan.poses:
+            self.get_logger().info(f"planned ({reason}): {len(res.plan.poses)} waypoints")
+            return  # the planner publishes /global_plan itself
+        self.get_logger().warning(f"no plan ({reason}): heading straight for the goal for now")
+        fallback = Path()
+        fallback.header = req.goal.header
+        fallback.poses = [req.goal]
+        self.pub_plan.publish(fallback)
+
+
+def main(argv: list[str] | None = None) -> int:
+    return run_node("replanning_monitor", ReplanningMonitorNode, argv)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,100 @@
+"""The whole planning chain as processes: a box appears on the plan, the monitor re-plans."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+
+from hybridnav.process_group import ProcessGroup, ros_args
+
+REPO = Path(__file__).resolve().parents[2]
+pytestmark = pytest.mark.integration
+
+
+def test_a_box_that_appears_on_the_path_triggers_a_replan_around_it(
+    node_procs: ProcessGroup, ros_node
+) -> None:
+    from hybridnav_msgs.msg import SubGoal
+    from nav_msgs.msg import OccupancyGrid
+    from nav_msgs.msg import Path as PathMsg
+    from rclpy.qos import DurabilityPolicy, QoSProfile
+    from std_msgs.msg import UInt32
+
+    from hybridnav.go_to_goal import go_to_goal
+    from hybridnav_ros.conversions import quaternion_yaw, stamp_ns
+    from hybridnav_ros.lockstep import EpisodeEndedError, LockstepClient
+    from hybridnav_ros.waiting import spin_until
+
+    world = REPO / "tests" / "integration" / "worlds" / "box_on_path.yaml"
+    node_procs.start(
+        "simulator", REPO / "nodes" / "simulator_node.py", ros_args({"world": str(world)})
+    )
+    node_procs.start("planner", REPO / "nodes" / "planner_node.py", ros_args({}))
+    node_procs.start("subgoal_manager", REPO / "nodes" / "subgoal_manager_node.py", ros_args({}))
+    monitor = node_procs.start(
+        "replanning_monitor", REPO / "nodes" / "replanning_monitor_node.py", ros_args({})
+    )
+    latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+    subgoals: list[SubGoal] = []
+    plans: list[PathMsg] = []
+    replans: list[int] = []
+    costmaps: list[OccupancyGrid] = []
+    ros_node.create_subscription(SubGoal, "/subgoal", subgoals.append, 10)
+    ros_node.create_subscription(PathMsg, "/global_plan", plans.append, latched)
+    ros_node.create_subscription(
+        UInt32, "/navigation/replans", lambda m: replans.append(m.data), 10
+    )
+    ros_node.create_subscription(OccupancyGrid, "/global_costmap", costmaps.append, latched)
+    client = LockstepClient(ros_node)
+    client.wait_connected(30)
+    spin_until(
+        ros_node,
+        lambda: (
+            ros_node.count_subscribers("/subgoal") > 0
+            and ros_node.count_publishers("/global_costmap") > 0
+            and ros_node.count_subscribers("/goal_pose") >= 2
+        ),
+        30,
+        client.executor,
+        what="the planning chain",
+    )
+    # the chain plans when the episode's /goal_pose arrives and answers with the first /subgoal
+    assert client.reset(1, start=(-1.5, 0.0, 0.0), goal=(1.5, 0.0)).success
+    first_stamp = client.stamp()
+    spin_until(
+        ros_node,
+        lambda: bool(subgoals) and stamp_ns(subgoals[-1].header.stamp) == first_stamp,
+        30,
+        client.executor,
+        what="the first /subgoal of the episode",
+    )
+    first_plan = [(p.pose.position.x, p.pose.position.y) for p in plans[-1].poses]
+    assert min(math.hypot(x, y) for x, y in first_plan) < 0.1  # straight through (0, 0)
+    for _ in range(300):
+        stamp = client.stamp()
+        spin_until(
+            ros_node,
+            lambda s=stamp: stamp_ns(subgoals[-1].header.stamp) >= s,
+            10,
+            client.executor,
+            what="the /subgoal of this step",
+        )
+        sg = subgoals[-1]
+        o = client.odom.pose.pose
+        cmd = go_to_goal(
+            o.position.x, o.position.y, quaternion_yaw(o.orientation), sg.target.x, sg.target.y
+        )
+        try:
+            client.step(*cmd)
+        except EpisodeEndedError:
+            break
+    assert client.results, "the scripted robot did not finish"
+    assert replans, "no re-plan after the box appeared"
+    new_plan = [(p.pose.position.x, p.pose.position.y) for p in plans[-1].poses]
+    # the box is 0.4 m square at (0, 0): the new route keeps the inflation (0.35 m) off it
+    assert min(max(abs(x), abs(y)) for x, y in new_plan) > 0.2 + 0.3
+    assert client.results[-1].outcome == 0, "expected SUCCESS along the re-planned route"
+    assert any(100 in bytes(c.data) or -1 for c in costmaps)
+    assert monitor.poll() is None
