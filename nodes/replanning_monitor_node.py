@@ -186,6 +186,15 @@ class ReplanningMonitorNode(Node):
 
     def on_planned(self, future, reason: str, first: bool, t0: float, req) -> None:
         self.pending = None
+        goal = (req.goal.pose.position.x, req.goal.pose.position.y)
+        if goal != self.goal:
+            # a goal came while this plan was in flight: plan for it now, from the newest /odom
+            # (in lockstep no new scan comes before the episode's first sub-goal)
+            odom = self.odom
+            if self.goal is not None and odom is not None:
+                if stamp_ns(odom.header.stamp) >= self.goal_stamp:
+                    self.request_plan(odom, "new goal", stamp_ns(odom.header.stamp) * 1e-9)
+            return
         self.pub_time.publish(Float64(data=time.perf_counter() - t0))
         if not first:
             self.replans += 1

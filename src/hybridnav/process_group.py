@@ -138,18 +138,22 @@ class ProcessGroup:
         script: str | Path,
         args: Sequence[str] = (),
         env: dict[str, str] | None = None,
+        to_terminal: bool = False,
     ) -> NodeProcess:
+        """Start `script` with `args`; its output goes to LOG_DIR/NAME.log, or to our terminal
+        with `to_terminal` (a progress bar the user should see)."""
         self.log_dir.mkdir(parents=True, exist_ok=True)
-        log_path = self.log_dir / f"{name}.log"
-        log = open(log_path, "wb")  # noqa: SIM115 - the child owns it until it exits
+        log_path = None if to_terminal else self.log_dir / f"{name}.log"
+        log = None if log_path is None else open(log_path, "wb")  # noqa: SIM115
         popen = subprocess.Popen(
             [self.python, str(script), *args],
             stdout=log,
-            stderr=subprocess.STDOUT,
+            stderr=None if log is None else subprocess.STDOUT,
             env=ros_env(self.domain_id, env),
             start_new_session=True,  # our Ctrl-C reaches children only through stop()
         )
-        log.close()
+        if log is not None:
+            log.close()  # the child owns it until it exits
         child = NodeProcess(name, popen, log_path)
         self.children.append(child)
         return child

@@ -114,10 +114,10 @@ class LockstepClient:
             self.wait_newer(before, timeout)
         return res
 
-    def step(self, v: float, w: float, timeout: float = 10.0) -> int:
-        """Send one command and wait for the observation it produced; returns its stamp.
+    def send(self, v: float, w: float) -> int:
+        """Send one command; returns the stamp it answers (pass it to `wait_newer`).
 
-        Raises EpisodeEndedError when the previous observation ended the episode (the simulator
+        Raises EpisodeEndedError when the current observation ended the episode (the simulator
         ignores the command then)."""
         before = self.stamp()
         self.executor.spin_once(timeout_sec=0)  # a result that is already here ends it now
@@ -126,7 +126,11 @@ class LockstepClient:
         msg = Twist()
         msg.linear.x, msg.angular.z = float(v), float(w)
         self.pub_cmd.publish(msg)
-        return self.wait_newer(before, timeout)
+        return before
+
+    def step(self, v: float, w: float, timeout: float = 10.0) -> int:
+        """Send one command and wait for the observation it produced; returns its stamp."""
+        return self.wait_newer(self.send(v, w), timeout)
 
     def close(self) -> None:
         self.executor.remove_node(self.node)

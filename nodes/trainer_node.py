@@ -1,0 +1,145 @@
+#!/usr/bin/env python3
+"""Trainer: learns TD3, DDPG or SAC against the simulator node in lockstep, over ROS.
+
+Resets episodes through /sim/reset, publishes /cmd_vel, and builds each observation
+from the /scan, /odom and (hybrid) /subgoal of the matching stamp. Writes to `out`:
+episodes.csv, train.csv, eval.csv, tensorboard/, checkpoint.pt (+ buffer.npz), and at
+the end final_eval.json (the fixed evaluation set). Ctrl-C saves and exits; running
+it again with the same `out` resumes. `scripts/launch.py train` starts it with the
+simulator (and the planning chain) on a private domain.
+"""
+
+from __future__ import annotations
+
+import json
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import rclpy
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.node import Node
+
+from hybridnav.agents import ALGORITHMS, CheckpointError
+from hybridnav.atomic_write import write_json_atomic
+from hybridnav.presets import load_preset
+from hybridnav.training import RunConfig, Trainer, evaluate, set_threads
+from hybridnav_ros.ros_env import RosNavigationEnv
+
+REPO = Path(__file__).resolve().parents[1]
+
+PARAMS: dict[str, tuple[object, str]] = {
+    "algorithm": ("td3", "td3 | ddpg | sac"),
+    "preset": ("default", "paper | default | quick, or a path to a preset YAML"),
+    "use_subgoals": (True, "hybrid: act towards /subgoal (false: TD3 alone, the final goal)"),
+    "steps": (300_000, "total environment steps to reach (resumes below it)"),
+    "seed": (0, "training seed: agent initialisation, noise, and the episode scenarios"),
+    "out": ("runs/train", "output directory (resumed when it holds a checkpoint)"),
+    "init_from": ("", "transfer: initialise networks and targets from this checkpoint"),
+    "world": ("", "the simulator's world file, recorded in the run's metadata"),
+    "progress": (True, "show a progress bar"),
+}
+
+
+class TrainerNode(Node):
+    def __init__(self) -> None:
+        super().__init__("trainer")
+        for name, (default, doc) in PARAMS.items():
+            self.declare_parameter(name, default, ParameterDescriptor(description=doc))
+        self.p = {name: self.get_parameter(name).value for name in PARAMS}
+        algo = str(self.p["algorithm"])
+        if algo not in ALGORITHMS:
+            raise ValueError(f"parameter algorithm: {algo!r} is not one of {sorted(ALGORITHMS)}")
+        self.preset = load_preset(str(self.p["preset"]))
+        t = self.preset.training
+        set_threads(t.torch_threads)
+        agent_cls, cfg_cls = ALGORITHMS[algo]
+        try:
+            cfg = cfg_cls(**self.preset.agent.get(algo, {}))
+        except TypeError as e:
+            raise ValueError(f"preset {self.preset.name}: key 'agent.{algo}': {e}") from e
+        self.agent = agent_cls(self.preset.observation.size, 2, cfg, seed=int(self.p["seed"]))
+        self.out = Path(str(self.p["out"]))
+        if self.p["init_from"] and not (self.out / "checkpoint.pt").exists():
+            self.agent.init_from(str(self.p["init_from"]))
+            self.get_logger().info(f"networks initialised from {self.p['init_from']}")
+        self.env = RosNavigationEnv(
+            self, self.preset.observation, self.preset.reward, bool(self.p["use_subgoals"])
+        )
+        self.run_cfg = RunConfig(
+            total_steps=int(self.p["steps"]),
+            seed=int(self.p["seed"]),
+            learning_starts=t.learning_starts,
+            buffer_size=t.buffer_size,
+            log_every=t.log_every,
+            checkpoint_every=t.checkpoint_every,
+            eval_every=t.eval_every,
+            eval_episodes=t.eval_episodes,
+            eval_seed=t.eval_seed,
+            gamma=cfg.gamma,
+            progress=bool(self.p["progress"]),
+        )
+
+    def meta(self) -> dict:
+        try:
+            commit = subprocess.run(
+                ["git", "rev-parse", "HEAD"], cwd=REPO, capture_output=True, text=True, timeout=5
+            ).stdout.strip()
+        except OSError:
+            commit = ""
+        return {
+            "algorithm": self.p["algorithm"],
+            "preset": self.preset.to_dict(),
+            "planner": "subgoals" if self.p["use_subgoals"] else "none",
+            "world": self.p["world"],
+            "seed": int(self.p["seed"]),
+            "init_from": self.p["init_from"],
+            "commit": commit,
+        }
+
+    def train(self) -> int:
+        self.env.wait_connected(60)
+        trainer = Trainer(self.agent, self.env, self.run_cfg, self.out, meta=self.meta())
+        if trainer.resumed:
+            self.get_logger().info(f"resuming {self.out} at step {trainer.global_step}")
+        t0 = time.perf_counter()
+        summary = trainer.run()
+        summary["wall_s"] = round(time.perf_counter() - t0, 1)
+        if summary["interrupted"]:
+            return 130
+        final = self.preset.training.final_eval_episodes
+        if final > 0:
+            t1 = time.perf_counter()
+            ev = evaluate(trainer.agent, self.env, self.run_cfg.eval_seed, final)
+            ev["wall_s"] = round(time.perf_counter() - t1, 1)
+            ev["global_step"] = trainer.global_step
+            write_json_atomic(self.out / "final_eval.json", ev)
+            summary["final_eval"] = {k: ev[k] for k in ("episodes", "success", "collision")}
+        write_json_atomic(self.out / "progress.json", summary)
+        print(json.dumps(summary), flush=True)
+        return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    rclpy.init(args=argv)
+    signal.signal(signal.SIGTERM, signal.default_int_handler)  # SIGTERM saves like Ctrl-C
+    try:
+        try:
+            node = TrainerNode()
+        except (ValueError, CheckpointError) as exc:
+            sys.stderr.write(f"trainer: {exc}\n")
+            return 2
+        try:
+            return node.train()
+        except KeyboardInterrupt:
+            return 130
+        finally:
+            node.destroy_node()
+    finally:
+        rclpy.try_shutdown()
+
+
+if __name__ == "__main__":
+    sys.exit(main())

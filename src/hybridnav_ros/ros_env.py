@@ -1,0 +1,159 @@
+"""The training environment over ROS: the simulator node (and the planning chain) in lockstep.
+
+`send` publishes /cmd_vel and returns; `receive` waits for the /scan and /odom of
+the new stamp, and in hybrid mode for the /subgoal of that stamp, then builds the
+observation with the same `ObservationBuilder` the controller node uses. The
+reward is computed here from odometry, against the sub-goal that was in force
+during the step (design section 6), with the outcome the simulator reports.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+from hybridnav_msgs.msg import SubGoal
+from rclpy.node import Node
+
+from hybridnav.actions import to_command
+from hybridnav.observation import ObservationBuilder, ObservationSpec, relative_target
+from hybridnav.reward import Outcome, RewardConfig, step_reward
+from hybridnav.training import Step
+from hybridnav_ros.conversions import quaternion_yaw, stamp_ns
+from hybridnav_ros.lockstep import LockstepClient
+from hybridnav_ros.waiting import spin_until
+
+OUTCOMES = {0: Outcome.SUCCESS, 1: Outcome.COLLISION, 2: Outcome.TIMEOUT, 3: Outcome.ABORTED}
+
+
+class RosNavigationEnv:
+    def __init__(
+        self,
+        node: Node,
+        spec: ObservationSpec,
+        reward: RewardConfig,
+        use_subgoals: bool,
+        timeout: float = 10.0,
+    ) -> None:
+        self.node, self.reward, self.use_subgoals, self.timeout = (
+            node,
+            reward,
+            use_subgoals,
+            timeout,
+        )
+        self.client = LockstepClient(node)
+        self.builder = ObservationBuilder(spec)
+        self.subgoals: dict[int, SubGoal] = {}
+        node.create_subscription(SubGoal, "/subgoal", self._on_subgoal, 10)
+        self.goal = (0.0, 0.0)
+        self.target = (0.0, 0.0)  # the sub-goal in force for the next step
+        self.action = np.zeros(2, np.float32)
+        self.pending = -1
+
+    def _on_subgoal(self, msg: SubGoal) -> None:
+        self.subgoals[stamp_ns(msg.header.stamp)] = msg
+        if len(self.subgoals) > 32:
+            del self.subgoals[min(self.subgoals)]
+
+    def wait_connected(self, timeout: float = 30.0) -> None:
+        self.client.wait_connected(timeout)
+        if self.use_subgoals:
+            spin_until(
+                self.node,
+                lambda: (
+                    self.node.count_publishers("/subgoal") > 0
+                    and self.node.count_publishers("/global_costmap") > 0
+                    and any(n == "/plan_path" for n, _ in self.node.get_service_names_and_types())
+                ),
+                timeout,
+                self.client.executor,
+                what="the planning chain (/subgoal, /global_costmap, /plan_path)",
+            )
+
+    def _pose(self) -> tuple[float, float, float]:
+        o = self.client.odom.pose.pose
+        return o.position.x, o.position.y, quaternion_yaw(o.orientation)
+
+    def _wait_subgoal(self, stamp: int, timeout: float) -> SubGoal | None:
+        try:
+            spin_until(
+                self.node,
+                lambda: stamp in self.subgoals,
+                timeout,
+                self.client.executor,
+                what=f"the /subgoal of stamp {stamp} ns",
+            )
+        except TimeoutError:
+            return None
+        return self.subgoals[stamp]
+
+    def _observe(self, stamp: int | None) -> np.ndarray:
+        """The observation now; the sub-goal of `stamp` becomes the target (None: keep it)."""
+        x, y, yaw = self._pose()
+        if stamp is not None:
+            if self.use_subgoals:
+                sg = self.subgoals[stamp]
+                self.target = (sg.target.x, sg.target.y)
+            else:
+                self.target = self.goal
+        d, a = relative_target(x, y, yaw, *self.target)
+        scan = self.client.scan
+        ranges = np.asarray(scan.ranges, float)
+        goal = relative_target(x, y, yaw, *self.goal)
+        return self.builder.build(ranges, scan.angle_increment, d, a, goal, self.action)
+
+    def reset(self, seed: int) -> np.ndarray:
+        """Start episode `seed`; in hybrid mode wait for its first sub-goal. A reset whose
+        first /odom a freshly started chain missed is repeated (a reset is idempotent)."""
+        for _ in range(3):
+            res = self.client.reset(seed, timeout=self.timeout)
+            if not res.success:
+                raise RuntimeError(f"/sim/reset refused seed {seed}: {res.message}")
+            self.goal = (res.goal.x, res.goal.y)
+            stamp = self.client.stamp()
+            if not self.use_subgoals or self._wait_subgoal(stamp, 5.0) is not None:
+                break
+        else:
+            raise TimeoutError(f"no /subgoal for the start of episode seed {seed}")
+        self.builder.reset()
+        self.action = np.zeros(2, np.float32)
+        return self._observe(stamp)
+
+    def send(self, action: np.ndarray) -> None:
+        self.action = np.asarray(action, np.float32)
+        self.prev_pose = self._pose()
+        self.pending = self.client.send(*to_command(self.action))
+
+    def _settle(self, stamp: int) -> bool:
+        """After the observation of `stamp`: True if it ended the episode. The simulator sends
+        the result before /odom and /scan, but the three are separate topics, so take what is
+        already delivered; in hybrid mode wait for the sub-goal of `stamp` or the result."""
+        deadline = time.monotonic() + self.timeout
+        while True:
+            for _ in range(3):
+                self.client.executor.spin_once(timeout_sec=0)
+            if self.client.ended_at(stamp):
+                return True
+            if not self.use_subgoals or stamp in self.subgoals:
+                return False
+            if time.monotonic() > deadline:
+                raise TimeoutError(f"no /subgoal for stamp {stamp} ns within {self.timeout} s")
+            self.client.executor.spin_once(timeout_sec=0.005)
+
+    def receive(self) -> Step:
+        stamp = self.client.wait_newer(self.pending, self.timeout)
+        x, y, _ = self._pose()
+        px, py, _ = self.prev_pose
+        tx, ty = self.target
+        d_prev, d_now = math.hypot(tx - px, ty - py), math.hypot(tx - x, ty - y)
+        if self._settle(stamp):
+            res = self.client.results[-1]
+            outcome = OUTCOMES.get(res.outcome, Outcome.ABORTED)
+            r = step_reward(self.reward, outcome, d_prev, d_now)
+            obs = self._observe(None)  # no sub-goal comes for a terminal step
+            info = {"outcome": outcome.name, "path_length": res.path_length, "steps": res.steps}
+            terminated = outcome in (Outcome.SUCCESS, Outcome.COLLISION)
+            return Step(obs, r, terminated, not terminated, info)
+        r = step_reward(self.reward, Outcome.RUNNING, d_prev, d_now)
+        return Step(self._observe(stamp), r, False, False)
