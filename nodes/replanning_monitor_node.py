@@ -191,9 +191,9 @@ class ReplanningMonitorNode(Node):
             # a goal came while this plan was in flight: plan for it now, from the newest /odom
             # (in lockstep no new scan comes before the episode's first sub-goal)
             odom = self.odom
-            if self.goal is not None and odom is not None:
-                if stamp_ns(odom.header.stamp) >= self.goal_stamp:
-                    self.request_plan(odom, "new goal", stamp_ns(odom.header.stamp) * 1e-9)
+            ready = self.goal is not None and odom is not None
+            if ready and stamp_ns(odom.header.stamp) >= self.goal_stamp:
+                self.request_plan(odom, "new goal", stamp_ns(odom.header.stamp) * 1e-9)
             return
         self.pub_time.publish(Float64(data=time.perf_counter() - t0))
         if not first:

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import signal
+import subprocess
 import sys
 import time
 from pathlib import Path
@@ -29,12 +30,186 @@ def not_built(what: str, needs: str) -> int:
     return NOT_BUILT
 
 
+class ChildDiedError(RuntimeError):
+    pass
+
+
+def versions() -> dict[str, str]:
+    from importlib.metadata import PackageNotFoundError, version
+
+    out = {"python": sys.version.split()[0]}
+    for pkg in ("torch", "ompl", "pybullet", "numpy", "ros-jazzy-rclpy"):
+        try:
+            out[pkg] = version(pkg)
+        except PackageNotFoundError:
+            out[pkg] = "missing"
+    try:
+        out["hybridnav_commit"] = subprocess.run(
+            ["git", "rev-parse", "HEAD"], cwd=REPO, capture_output=True, text=True, timeout=5
+        ).stdout.strip()
+    except OSError:
+        out["hybridnav_commit"] = ""
+    return out
+
+
+def print_summary(records: list[dict]) -> dict:
+    import numpy as np
+
+    n = len(records)
+    out = {k: sum(r["outcome"] == k.upper() for r in records) / max(n, 1)
+           for k in ("success", "collision", "timeout")}  # fmt: skip
+    keys = ("steps", "path_length", "planning_time_total", "computation_time", "replans",
+            "smoothness", "min_clearance", "cumulative_reward")  # fmt: skip
+    print(f"\n{'metric':<22}{'mean':>12}{'std':>12}")
+    for k, v in out.items():
+        print(f"{k + ' rate':<22}{v:>12.2f}")
+    for k in keys:
+        vals = np.array([r[k] for r in records if r[k] is not None], float)
+        if len(vals):
+            out[k] = {"mean": float(vals.mean()), "std": float(vals.std())}
+            print(f"{k:<22}{vals.mean():>12.3f}{vals.std():>12.3f}")
+    return out
+
+
 def cmd_navigate(args: argparse.Namespace) -> int:
-    return not_built(
-        "navigate",
-        "the TD3 controller node, the planner chain and a trained policy "
-        f"({args.policy}); train one with `scripts/launch.py train` once it exists",
-    )
+    import os
+
+    from hybridnav.agents import CheckpointError
+    from hybridnav.atomic_write import write_json_atomic
+    from hybridnav.policy import load_policy
+    from hybridnav.process_group import process_group, ros_args
+    from hybridnav.scenario import episode_seed
+
+    try:
+        policy = load_policy(args.policy)
+    except CheckpointError as e:
+        sys.stderr.write(f"launch.py navigate: {e}\n")
+        return 2
+    if args.record and Path(args.record).exists():
+        sys.stderr.write(f"launch.py navigate: {args.record} exists; choose another --record\n")
+        return 2
+    hybrid = args.planner != "none"
+    lookahead = float(policy.meta.get("preset", {}).get("lookahead", 1.5))
+    run_dir = Path(args.summary).parent if args.summary else Path("runs/navigate")
+    sim_time = {"use_sim_time": True}
+    with process_group(run_dir / "logs") as group:
+        mode = "realtime" if args.realtime else "lockstep"
+        group.start(
+            "simulator",
+            REPO / "nodes/simulator_node.py",
+            ros_args({"world": args.world, "seed": args.seed, "mode": mode},
+                     REPO / "config/simulator.yaml"),
+        )  # fmt: skip
+        if hybrid:
+            group.start(
+                "planner",
+                REPO / "nodes/planner_node.py",
+                ros_args({"algorithm": args.planner, **sim_time}, REPO / "config/planner.yaml"),
+            )
+            group.start(
+                "subgoal_manager",
+                REPO / "nodes/subgoal_manager_node.py",
+                ros_args({"lookahead": lookahead, **sim_time}),
+            )
+            group.start(
+                "replanning_monitor", REPO / "nodes/replanning_monitor_node.py", ros_args(sim_time)
+            )
+        group.start(
+            "td3_controller",
+            REPO / "nodes/td3_controller_node.py",
+            ros_args({"policy": str(Path(args.policy).resolve()), "use_subgoals": hybrid,
+                      **sim_time}),
+        )  # fmt: skip
+        recorder = None
+        if args.record:
+            recorder = group.start(
+                "recorder",
+                REPO / "nodes/recorder_node.py",
+                ros_args({"output": str(Path(args.record).resolve()), **sim_time}),
+            )
+
+        def alive() -> None:
+            dead = group.first_dead()
+            if dead is not None:
+                raise ChildDiedError(f"node '{dead.name}' died with exit code {dead.poll()}")
+
+        import rclpy
+        from rclpy.context import Context
+
+        from hybridnav_ros.episode_monitor import EpisodeMonitor
+        from hybridnav_ros.waiting import spin_until
+
+        os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+        ctx = Context()
+        rclpy.init(context=ctx, domain_id=group.domain_id)
+        node = rclpy.create_node("launcher", context=ctx)
+        records: list[dict] = []
+        rc = 0
+        try:
+            mon = EpisodeMonitor(node)
+            mon.client.wait_connected(60)
+            spin_until(
+                node,
+                lambda: (
+                    (alive() or True)
+                    and node.count_publishers("/cmd_vel") > 0
+                    and (not hybrid or node.count_publishers("/subgoal") > 0)
+                    and (recorder is None or node.count_subscribers("/scan") >= 3)
+                ),
+                60,
+                mon.client.executor,
+                what="the controller (and planning chain, recorder)",
+            )
+            limit = 60.0 * 10 if args.realtime else 300.0
+            for k in range(args.episodes):
+                rec = mon.run_episode(k, episode_seed(args.seed, k), limit, alive).as_dict()
+                records.append(rec)
+                print(
+                    f"episode {k}: {rec['outcome']:<9} {rec['sim_time']:6.1f} s sim  "
+                    f"{rec['path_length']:5.2f} m  re-plans {rec['replans']}  "
+                    f"({rec['wall_time']:.1f} s wall)",
+                    flush=True,
+                )
+        except ChildDiedError as e:
+            sys.stderr.write(f"launch.py: {e}; stopping the others\n")
+            rc = 1
+        except KeyboardInterrupt:
+            sys.stderr.write("launch.py: Ctrl-C: stopping every node\n")
+            rc = 130
+        except (TimeoutError, RuntimeError) as e:
+            sys.stderr.write(f"launch.py: {e}\n")
+            rc = 1
+        finally:
+            node.destroy_node()
+            ctx.try_shutdown()
+            codes = group.stop_all()
+        if recorder is not None:
+            print(f"bag: {args.record} (recorder exit code {codes.get('recorder')})")
+    if records:
+        summary = print_summary(records)
+        steps = sum(r["steps"] for r in records)
+        wall = sum(r["wall_time"] for r in records)
+        lat = [r["inference_latency_median"] for r in records if r["inference_latency_median"]]
+        print(f"{steps} control steps in {wall:.1f} s: {steps / max(wall, 1e-9):.0f} steps/s; "
+              f"controller latency median {1e3 * float(sorted(lat)[len(lat) // 2]):.2f} ms"
+              if lat else "")  # fmt: skip
+        if args.summary:
+            write_json_atomic(
+                args.summary,
+                {
+                    "command": sys.argv,
+                    "versions": versions(),
+                    "seed": args.seed,
+                    "world": args.world,
+                    "policy": args.policy,
+                    "planner": args.planner,
+                    "mode": "realtime" if args.realtime else "lockstep",
+                    "episodes": records,
+                    "summary": summary,
+                    "steps_per_s": steps / max(wall, 1e-9),
+                },
+            )
+    return rc
 
 
 def watch(group, main, others_grace: float = 60.0) -> int:

@@ -55,12 +55,13 @@ class LockstepClient:
         """An episode result carries the stamp of its last observation."""
         return bool(self.results) and stamp_ns(self.results[-1].header.stamp) == stamp
 
-    def wait_newer(self, than: int, timeout: float = 10.0) -> int:
+    def wait_newer(self, than: int, timeout: float = 10.0, after_reset: bool = False) -> int:
         """Spin until /scan and /odom newer than `than` arrive; raise EpisodeEndedError as soon as
-        the result of the episode that ended at `than` arrives instead."""
+        the result of the episode that ended at `than` arrives instead (unless `after_reset`:
+        then the next episode's first observation is on its way)."""
         deadline = time.monotonic() + timeout
         while self.stamp() <= than:
-            if than >= 0 and self.ended_at(than):
+            if not after_reset and than >= 0 and self.ended_at(than):
                 raise EpisodeEndedError(f"the episode ended at stamp {than} ns; reset first")
             if time.monotonic() > deadline:
                 raise TimeoutError(f"no /scan and /odom newer than {than} ns within {timeout} s")
@@ -111,7 +112,7 @@ class LockstepClient:
         before = self.stamp()
         res = call_service(self.node, self.reset_client, req, timeout, self.executor)
         if res.success:
-            self.wait_newer(before, timeout)
+            self.wait_newer(before, timeout, after_reset=True)
         return res
 
     def send(self, v: float, w: float) -> int:

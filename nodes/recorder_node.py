@@ -1,0 +1,62 @@
+#!/usr/bin/env python3
+"""Recorder: every topic of the run into a rosbag2 MCAP bag (`output`), closed cleanly.
+
+Subscribes raw (serialized CDR, no decode) to the topics in `hybridnav_ros.bag.TOPICS`;
+latched topics with transient-local QoS so /map, /tf_static and the plan are there
+even when published before the recorder started. Timestamps are sim time (/clock).
+Ctrl-C or SIGTERM closes the bag (metadata.yaml written, DIR.partial renamed to DIR).
+"""
+
+from __future__ import annotations
+
+import signal
+import sys
+
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+
+from hybridnav_ros.bag import TOPICS, BagWriter, message_class
+from hybridnav_ros.node_main import run_node
+
+
+class RecorderNode(Node):
+    def __init__(self) -> None:
+        super().__init__("recorder")
+        self.declare_parameter(
+            "output", "runs/bag", ParameterDescriptor(description="bag directory to create")
+        )
+        self.bag = BagWriter(str(self.get_parameter("output").value))
+        latched = QoSProfile(
+            depth=10,
+            durability=DurabilityPolicy.TRANSIENT_LOCAL,
+            reliability=ReliabilityPolicy.RELIABLE,
+        )
+        for topic, msgtype, is_latched in TOPICS:
+            self.create_subscription(
+                message_class(msgtype),
+                topic,
+                lambda data, t=topic: self.on_message(t, data),
+                latched if is_latched else 100,
+                raw=True,
+            )
+        self.get_logger().info(f"recording {len(TOPICS)} topics to {self.bag.path}")
+
+    def on_message(self, topic: str, data: bytes) -> None:
+        self.bag.write(topic, self.get_clock().now().nanoseconds, data)
+
+
+def close(node: RecorderNode) -> None:
+    path = node.bag.close()
+    node.get_logger().info(f"bag closed: {path} ({node.bag.count} messages)")
+
+
+def main(argv: list[str] | None = None) -> int:
+    signal.signal(signal.SIGTERM, signal.default_int_handler)
+    return run_node(
+        "recorder", RecorderNode, argv, fatal=(ValueError, FileExistsError), on_exit=close
+    )
+
+
+if __name__ == "__main__":
+    sys.exit(main())

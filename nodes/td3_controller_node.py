@@ -1,0 +1,179 @@
+#!/usr/bin/env python3
+"""Learned local controller: /scan + /odom + /subgoal -> /cmd_vel, with a trained policy.
+
+Acts once per observation: when the /scan, /odom and (with `use_subgoals`) the
+/subgoal of one stamp are all in, it builds the observation with the same
+`ObservationBuilder` training used (the spec is read from the policy file) and
+publishes /cmd_vel. A sim-time watchdog publishes a zero twist and warns when the
+scan or sub-goal is older than `input_timeout`. Each step's latency, from the
+scan's arrival to /cmd_vel, goes to /navigation/control_latency (seconds).
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+
+import numpy as np
+from geometry_msgs.msg import PoseStamped, Twist
+from hybridnav_msgs.msg import EpisodeResult, SubGoal
+from nav_msgs.msg import Odometry
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile
+from sensor_msgs.msg import LaserScan
+from std_msgs.msg import Float64
+
+from hybridnav.actions import to_command
+from hybridnav.agents import CheckpointError
+from hybridnav.observation import ObservationBuilder, relative_target
+from hybridnav.policy import load_policy
+from hybridnav.training import set_threads
+from hybridnav_ros.conversions import quaternion_yaw, stamp_ns
+from hybridnav_ros.node_main import run_node
+
+PARAMS: dict[str, tuple[object, str]] = {
+    "policy": ("models/td3_rrt_default.pt", "trained policy file (scripts/launch.py train)"),
+    "use_subgoals": (True, "act towards /subgoal (false: towards /goal_pose, TD3 alone)"),
+    "input_timeout": (0.5, "sim seconds after which a stale scan or sub-goal stops the robot"),
+}
+
+
+class ControllerNode(Node):
+    def __init__(self) -> None:
+        super().__init__("td3_controller")
+        for name, (default, doc) in PARAMS.items():
+            self.declare_parameter(name, default, ParameterDescriptor(description=doc))
+        p = {name: self.get_parameter(name).value for name in PARAMS}
+        set_threads(1)
+        self.policy = load_policy(str(p["policy"]))
+        self.builder = ObservationBuilder(self.policy.spec)
+        self.use_subgoals = bool(p["use_subgoals"])
+        self.timeout_ns = int(float(p["input_timeout"]) * 1e9)
+        self.scan: LaserScan | None = None
+        self.scan_wall = 0.0
+        self.odom: dict[int, Odometry] = {}
+        self.subgoals: dict[int, SubGoal] = {}
+        self.goal: tuple[float, float] | None = None
+        self.goal_stamp = -1
+        self.ended_at = -1
+        self.acted = -1  # stamp of the last observation acted on
+        self.action = np.zeros(2, np.float32)
+        self.latencies: list[float] = []
+        latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self.pub = self.create_publisher(Twist, "/cmd_vel", 10)
+        self.pub_latency = self.create_publisher(Float64, "/navigation/control_latency", 10)
+        self.create_subscription(LaserScan, "/scan", self.on_scan, 10)
+        self.create_subscription(Odometry, "/odom", self.on_odom, 10)
+        self.create_subscription(SubGoal, "/subgoal", self.on_subgoal, 10)
+        self.create_subscription(PoseStamped, "/goal_pose", self.on_goal, latched)
+        self.create_subscription(EpisodeResult, "/navigation/result", self.on_result, 10)
+        self.create_timer(0.1, self.watchdog)  # sim time: ticks with /clock
+        self.get_logger().info(
+            f"policy {p['policy']} ({self.policy.meta.get('algorithm')}, "
+            f"{self.policy.spec.size} inputs), sub-goals {'on' if self.use_subgoals else 'off'}"
+        )
+
+    # -- inputs ----------------------------------------------------------------------------
+    def on_goal(self, msg: PoseStamped) -> None:
+        stamp = stamp_ns(msg.header.stamp)
+        if stamp > self.ended_at:
+            self.goal, self.goal_stamp = (msg.pose.position.x, msg.pose.position.y), stamp
+            self.builder.reset()
+            self.action = np.zeros(2, np.float32)
+
+    def on_result(self, msg: EpisodeResult) -> None:
+        self.ended_at, self.goal = stamp_ns(msg.header.stamp), None
+
+    def on_odom(self, msg: Odometry) -> None:
+        self.odom[stamp_ns(msg.header.stamp)] = msg
+        self._trim(self.odom)
+        self.try_act()
+
+    def on_subgoal(self, msg: SubGoal) -> None:
+        self.subgoals[stamp_ns(msg.header.stamp)] = msg
+        self._trim(self.subgoals)
+        self.try_act()
+
+    def on_scan(self, msg: LaserScan) -> None:
+        self.scan, self.scan_wall = msg, time.perf_counter()
+        self.try_act()
+
+    @staticmethod
+    def _trim(d: dict) -> None:
+        while len(d) > 16:
+            del d[min(d)]
+
+    # -- acting ----------------------------------------------------------------------------
+    def try_act(self) -> None:
+        scan, goal = self.scan, self.goal
+        if scan is None or goal is None:
+            return
+        stamp = stamp_ns(scan.header.stamp)
+        if stamp <= self.acted or stamp < self.goal_stamp or stamp <= self.ended_at:
+            return
+        odom = self.odom.get(stamp)
+        if odom is None:
+            return
+        o = odom.pose.pose
+        x, y, yaw = o.position.x, o.position.y, quaternion_yaw(o.orientation)
+        if self.use_subgoals:
+            sg = self.subgoals.get(stamp)
+            if sg is None:
+                return
+            target = (sg.target.x, sg.target.y)
+        else:
+            target = goal
+        d, a = relative_target(x, y, yaw, *target)
+        obs = self.builder.build(
+            np.asarray(scan.ranges, float),
+            scan.angle_increment,
+            d,
+            a,
+            relative_target(x, y, yaw, *goal),
+            self.action,
+        )
+        self.action = self.policy.act(obs)
+        v, w = to_command(self.action)
+        cmd = Twist()
+        cmd.linear.x, cmd.angular.z = v, w
+        self.acted = stamp
+        self.pub.publish(cmd)
+        latency = time.perf_counter() - self.scan_wall
+        self.latencies.append(latency)
+        self.pub_latency.publish(Float64(data=latency))
+
+    def watchdog(self) -> None:
+        """Zero twist when the inputs are stale (a realtime simulator keeps running)."""
+        if self.goal is None or self.scan is None:
+            return
+        now = self.get_clock().now().nanoseconds
+        newest_sg = max(self.subgoals, default=-1) if self.use_subgoals else now
+        # an episode's inputs are never older than its start
+        age = now - max(min(stamp_ns(self.scan.header.stamp), newest_sg), self.goal_stamp)
+        if age > self.timeout_ns:
+            self.pub.publish(Twist())
+            self.get_logger().warning(
+                f"inputs {age * 1e-9:.2f} s old (> {self.timeout_ns * 1e-9:.2f} s): "
+                "stopping the robot",
+                throttle_duration_sec=2.0,
+            )
+
+
+def report(node: ControllerNode) -> None:
+    if node.latencies:
+        lat = np.array(node.latencies) * 1e3
+        node.get_logger().info(
+            f"{len(lat)} steps, latency scan->cmd_vel median {np.median(lat):.2f} ms, "
+            f"p95 {np.percentile(lat, 95):.2f} ms"
+        )
+
+
+def main(argv: list[str] | None = None) -> int:
+    return run_node(
+        "td3_controller", ControllerNode, argv, fatal=(ValueError, CheckpointError), on_exit=report
+    )
+
+
+if __name__ == "__main__":
+    sys.exit(main())

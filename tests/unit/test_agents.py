@@ -1,0 +1,182 @@
+"""TD3, DDPG and SAC: they learn a tiny task; the update's pieces; checkpoints."""
+
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from hybridnav.agents import DDPG, SAC, TD3, CheckpointError, ReplayBuffer, TD3Config
+from hybridnav.agents.networks import CriticEnsemble, soft_update
+from hybridnav.training import RunConfig, Step, Trainer
+
+
+class PointGoal:
+    """A point in the unit square must reach the origin; action = velocity in [-1, 1]^2 x 0.1."""
+
+    def __init__(self) -> None:
+        self.rng = np.random.default_rng(0)
+        self.p = np.zeros(2)
+
+    def reset(self, seed: int) -> np.ndarray:
+        self.rng = np.random.default_rng(seed % 2**32)
+        self.p, self.t = self.rng.uniform(-1, 1, 2), 0
+        return self.p.astype(np.float32)
+
+    def send(self, action: np.ndarray) -> None:
+        before = np.linalg.norm(self.p)
+        self.p = np.clip(self.p + 0.1 * np.asarray(action), -1.5, 1.5)
+        self.t += 1
+        d = np.linalg.norm(self.p)
+        done = d < 0.15
+        reward = 10.0 if done else 10 * (before - d) - 0.1
+        self.step = Step(self.p.astype(np.float32), reward, done, self.t >= 50 and not done)
+        if self.step.done:
+            self.step.info = {"outcome": "SUCCESS" if done else "TIMEOUT", "path_length": 0.0}
+
+    def receive(self) -> Step:
+        return self.step
+
+
+@pytest.mark.parametrize("cls", [TD3, DDPG, SAC])
+def test_agent_solves_the_point_goal_task(cls, tmp_path: Path) -> None:
+    torch.set_num_threads(1)
+    agent = cls(2, 2, seed=1)
+    agent.cfg.batch_size = 64
+    env = PointGoal()
+    cfg = RunConfig(
+        total_steps=4000, learning_starts=300, buffer_size=10_000, eval_every=10**9,
+        checkpoint_every=10**9, eval_episodes=0, progress=False, seed=1,
+    )  # fmt: skip
+    Trainer(agent, env, cfg, tmp_path).run()
+    from hybridnav.training import evaluate
+
+    ev = evaluate(agent, env, scenario_seed=99, episodes=20)
+    assert ev["success"] >= 0.9, ev
+
+
+def batch(n: int = 8, obs: int = 3) -> ReplayBuffer:
+    rb = ReplayBuffer(obs, 2, 100)
+    rng = np.random.default_rng(0)
+    for i in range(n):
+        rb.add(rng.random(obs), rng.uniform(-1, 1, 2), float(i), rng.random(obs), i % 3 == 0)
+    return rb
+
+
+def test_td3_target_uses_clipped_noise_and_the_smaller_critic() -> None:
+    agent = TD3(3, 2, TD3Config(policy_noise=10.0, noise_clip=0.5), seed=0)
+    b = batch().sample(8, np.random.default_rng(1))
+    torch.manual_seed(5)
+    noise = (torch.randn_like(b.actions) * 10.0).clamp(-0.5, 0.5)
+    a = (agent.actor_target(b.next_obs) + noise).clamp(-1, 1)
+    q = agent.critic_target(b.next_obs, a)
+    expected = b.rewards + 0.99 * (1 - b.dones) * torch.minimum(q[0], q[1])
+    torch.manual_seed(5)
+    assert torch.allclose(agent.target_q(b), expected)
+    assert noise.abs().max() <= 0.5
+
+
+def test_td3_actor_and_targets_move_every_second_update_only() -> None:
+    agent = TD3(3, 2, seed=0)
+    rb = batch()
+    actor0 = copy.deepcopy(agent.actor.state_dict())
+    target0 = copy.deepcopy(agent.critic_target.state_dict())
+    info = agent.update(rb.sample(8, agent.rng))
+    assert "actor_loss" not in info
+    assert all(torch.equal(actor0[k], v) for k, v in agent.actor.state_dict().items())
+    assert all(torch.equal(target0[k], v) for k, v in agent.critic_target.state_dict().items())
+    info = agent.update(rb.sample(8, agent.rng))
+    assert "actor_loss" in info
+    assert not all(torch.equal(actor0[k], v) for k, v in agent.actor.state_dict().items())
+
+
+def test_soft_update_is_polyak_averaging() -> None:
+    a, b = CriticEnsemble(2, 1, 2, (4,)), CriticEnsemble(2, 1, 2, (4,))
+    before = [p.clone() for p in a.parameters()]
+    soft_update(a, b, 0.1)
+    for p0, p, q in zip(before, a.parameters(), b.parameters(), strict=True):
+        assert torch.allclose(p, 0.9 * p0 + 0.1 * q)
+
+
+def test_actor_update_leaves_critic_gradients_alone() -> None:
+    agent = TD3(3, 2, seed=0)
+    rb = batch()
+    agent.update(rb.sample(8, agent.rng))
+    agent.critic.zero_grad(set_to_none=True)
+    agent.actor_step(rb.sample(8, agent.rng).obs)
+    assert all(p.grad is None for p in agent.critic.parameters())
+    assert all(p.requires_grad for p in agent.critic.parameters())
+
+
+@pytest.mark.parametrize("cls", [TD3, DDPG, SAC])
+def test_save_and_load_continue_identically(cls, tmp_path: Path) -> None:
+    agent = cls(3, 2, seed=3)
+    rb = batch(20)
+    for _ in range(3):
+        agent.update(rb.sample(8, agent.rng))
+    agent.save(tmp_path / "a.pt")
+    twin, _ = cls.load(tmp_path / "a.pt")
+    obs = np.array([0.1, 0.2, 0.3], np.float32)
+    assert np.array_equal(agent.act(obs), twin.act(obs))
+    rng = torch.get_rng_state()  # the agents share torch's global generator in one process
+    la = agent.update(rb.sample(8, agent.rng))
+    torch.set_rng_state(rng)
+    lb = twin.update(rb.sample(8, twin.rng))
+    assert la == lb
+    rng = torch.get_rng_state()
+    a = agent.act(obs, explore=True)
+    torch.set_rng_state(rng)
+    assert np.array_equal(a, twin.act(obs, explore=True))
+
+
+def test_corrupt_missing_and_mismatched_checkpoints_say_so(tmp_path: Path) -> None:
+    with pytest.raises(CheckpointError, match="no such checkpoint"):
+        TD3.load(tmp_path / "missing.pt")
+    bad = tmp_path / "bad.pt"
+    bad.write_bytes(b"not a checkpoint at all")
+    with pytest.raises(CheckpointError, match=r"bad\.pt: not a readable checkpoint"):
+        TD3.load(bad)
+    TD3(3, 2).save(tmp_path / "td3.pt")
+    with pytest.raises(CheckpointError, match="holds a 'td3' agent, not 'sac'"):
+        SAC.load(tmp_path / "td3.pt")
+    with pytest.raises(CheckpointError, match="sizes 3/2 differ from 5/2"):
+        TD3(5, 2).init_from(tmp_path / "td3.pt")
+    truncated = tmp_path / "truncated.pt"
+    truncated.write_bytes((tmp_path / "td3.pt").read_bytes()[:500])
+    with pytest.raises(CheckpointError, match="not a readable checkpoint"):
+        TD3.load(truncated)
+
+
+def test_transfer_copies_networks_but_not_counters(tmp_path: Path) -> None:
+    src = TD3(3, 2, seed=1)
+    rb = batch()
+    for _ in range(4):
+        src.update(rb.sample(8, src.rng))
+    src.save(tmp_path / "src.pt")
+    dst = TD3(3, 2, seed=2)
+    dst.init_from(tmp_path / "src.pt")
+    assert dst.updates == 0
+    for k, v in src.actor_target.state_dict().items():
+        assert torch.equal(v, dst.actor_target.state_dict()[k])
+
+
+def test_training_resumes_exactly(tmp_path: Path) -> None:
+    def run(out: Path, steps: int) -> None:
+        agent = TD3(2, 2, seed=4)
+        agent.cfg.batch_size = 16
+        cfg = RunConfig(
+            total_steps=steps, learning_starts=50, buffer_size=1000, eval_every=10**9,
+            checkpoint_every=10**9, progress=False, seed=4,
+        )  # fmt: skip
+        Trainer(agent, PointGoal(), cfg, out).run()
+
+    run(tmp_path / "straight", 400)
+    run(tmp_path / "split", 200)
+    run(tmp_path / "split", 400)
+    a, _ = TD3.load(tmp_path / "straight" / "checkpoint.pt")
+    b, _ = TD3.load(tmp_path / "split" / "checkpoint.pt")
+    for k, v in a.actor.state_dict().items():
+        assert torch.equal(v, b.actor.state_dict()[k])
