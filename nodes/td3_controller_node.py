@@ -81,6 +81,7 @@ class ControllerNode(Node):
             self.goal, self.goal_stamp = (msg.pose.position.x, msg.pose.position.y), stamp
             self.builder.reset()
             self.action = np.zeros(2, np.float32)
+            self.try_act()  # the goal may come after the episode's first observation
 
     def on_result(self, msg: EpisodeResult) -> None:
         self.ended_at, self.goal = stamp_ns(msg.header.stamp), None

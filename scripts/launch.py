@@ -128,6 +128,8 @@ def cmd_navigate(args: argparse.Namespace) -> int:
                 ros_args({"output": str(Path(args.record).resolve()), **sim_time}),
             )
 
+        print("nodes: " + ", ".join(f"{c.name} (pid {c.pid})" for c in group.children), flush=True)
+
         def alive() -> None:
             dead = group.first_dead()
             if dead is not None:
@@ -148,17 +150,21 @@ def cmd_navigate(args: argparse.Namespace) -> int:
         try:
             mon = EpisodeMonitor(node)
             mon.client.wait_connected(60)
+            names = {c.name for c in group.children}
+            metric_topics = ["/navigation/control_latency"]
+            if hybrid:
+                metric_topics += ["/subgoal", "/navigation/planning_time"]
             spin_until(
                 node,
                 lambda: (
                     (alive() or True)
-                    and node.count_publishers("/cmd_vel") > 0
-                    and (not hybrid or node.count_publishers("/subgoal") > 0)
-                    and (recorder is None or node.count_subscribers("/scan") >= 3)
+                    and names <= set(node.get_node_names())
+                    and node.count_publishers("/cmd_vel") >= 2  # the controller's and ours
+                    and all(node.count_publishers(t) > 0 for t in metric_topics)
                 ),
                 60,
                 mon.client.executor,
-                what="the controller (and planning chain, recorder)",
+                what=f"nodes {sorted(names)} and their topics",
             )
             limit = 60.0 * 10 if args.realtime else 300.0
             for k in range(args.episodes):

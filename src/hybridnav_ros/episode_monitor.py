@@ -111,8 +111,8 @@ class EpisodeMonitor:
         """Reset to `seed` and wait for its result. `alive()` raises if a child died. An episode
         whose first observation a node missed (no /clock progress for `stall` s right after
         the reset) is reset again: a reset is deterministic."""
+        self._reset_episode()  # a repeated reset keeps what the first one measured (its plan)
         for attempt in range(3):
-            self._reset_episode()
             n_results = len(self.client.results)
             self.active = True
             res = self.client.reset(seed, timeout=30.0)

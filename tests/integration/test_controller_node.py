@@ -1,0 +1,81 @@
+"""The controller node on its own: it stops the robot when its inputs go stale."""
+
+from __future__ import annotations
+
+import contextlib
+from pathlib import Path
+
+import pytest
+
+from hybridnav.process_group import ProcessGroup, ros_args
+
+REPO = Path(__file__).resolve().parents[2]
+pytestmark = pytest.mark.integration
+
+
+def untrained_policy(path: Path) -> Path:
+    """A policy file in the trainer's format (networks untrained: only the plumbing is tested)."""
+    from hybridnav.agents import TD3
+    from hybridnav.presets import load_preset
+
+    preset = load_preset("quick")
+    TD3(preset.observation.size, 2).save(path, {"meta": {"preset": preset.to_dict()}})
+    return path
+
+
+def test_stale_inputs_give_a_zero_twist_and_a_warning(
+    node_procs: ProcessGroup, ros_node, tmp_path: Path
+) -> None:
+    from builtin_interfaces.msg import Time
+    from geometry_msgs.msg import PoseStamped, Twist
+    from nav_msgs.msg import Odometry
+    from rclpy.qos import DurabilityPolicy, QoSProfile
+    from rosgraph_msgs.msg import Clock
+    from sensor_msgs.msg import LaserScan
+
+    from hybridnav_ros.waiting import spin_until
+
+    policy = untrained_policy(tmp_path / "p.pt")
+    ctrl = node_procs.start(
+        "td3_controller",
+        REPO / "nodes/td3_controller_node.py",
+        ros_args({"policy": str(policy), "use_sim_time": True, "input_timeout": 0.5}),
+    )
+    latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+    clock = ros_node.create_publisher(Clock, "/clock", 10)
+    goal = ros_node.create_publisher(PoseStamped, "/goal_pose", latched)
+    odom = ros_node.create_publisher(Odometry, "/odom", 10)
+    scan = ros_node.create_publisher(LaserScan, "/scan", 10)
+    twists: list[Twist] = []
+    ros_node.create_subscription(Twist, "/cmd_vel", twists.append, 10)
+    spin_until(
+        ros_node, lambda: scan.get_subscription_count() > 0, 30, what="the controller subscribing"
+    )
+    t1 = Time(sec=1)
+    clock.publish(Clock(clock=t1))
+    g = PoseStamped()
+    g.header.stamp, g.header.frame_id = t1, "map"
+    g.pose.position.x = 1.0
+    goal.publish(g)
+    o = Odometry()
+    o.header.stamp = t1
+    o.pose.pose.orientation.w = 1.0
+    odom.publish(o)
+    s = LaserScan()
+    s.header.stamp = t1
+    s.angle_increment = 6.283185307179586 / 360
+    s.ranges = [2.0] * 360
+    scan.publish(s)
+    # no /subgoal comes: the controller must not act, and once its inputs are 0.5 s old
+    # (sim time) it must publish a zero twist
+    for tick in range(1, 40):  # sim time 1.1 s, 1.2 s, ...
+        clock.publish(Clock(clock=Time(sec=1 + tick // 10, nanosec=100_000_000 * (tick % 10))))
+        with contextlib.suppress(TimeoutError):
+            spin_until(ros_node, lambda: bool(twists), 0.1, what="a zero twist")
+        if twists:
+            break
+    assert twists, "no zero twist for stale inputs"
+    assert tick >= 5, "the controller stopped the robot before its inputs were 0.5 s old"
+    assert all(t.linear.x == 0.0 and t.angular.z == 0.0 for t in twists)
+    spin_until(ros_node, lambda: "stopping the robot" in ctrl.log_tail(), 5, what="the warning")
+    assert ctrl.poll() is None

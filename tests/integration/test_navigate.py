@@ -1,0 +1,97 @@
+"""`launch.py navigate`: the whole system as processes, recorded, summarised, and torn down."""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+from collections import Counter
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+POLICY = REPO / "models" / "td3_rrt_default.pt"
+pytestmark = pytest.mark.integration
+
+METRICS = {
+    "outcome", "steps", "path_length", "planning_time_total", "planning_time_per_call",
+    "computation_time", "replans", "smoothness", "min_clearance", "cumulative_reward",
+}  # fmt: skip
+
+
+def navigate(tmp: Path, episodes: int, *extra: str) -> list[str]:
+    return [
+        sys.executable, str(REPO / "scripts/launch.py"), "navigate",
+        "--world", str(REPO / "worlds/static_4x4.yaml"), "--episodes", str(episodes),
+        "--seed", "5", "--policy", str(POLICY), "--planner", "rrt",
+        "--record", str(tmp / "bag"), "--summary", str(tmp / "summary.json"), *extra,
+    ]  # fmt: skip
+
+
+def read_bag(path: Path) -> Counter:
+    from rosbags.highlevel import AnyReader
+
+    from hybridnav_ros.bag import typestore
+
+    with AnyReader([path], default_typestore=typestore()) as reader:
+        return Counter(con.topic for con, _, _ in reader.messages())
+
+
+def test_navigate_records_every_topic_and_summarises(tmp_path: Path) -> None:
+    run = subprocess.run(navigate(tmp_path, 2), capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-3000:]
+    assert len(re.findall(r"^episode \d: ", run.stdout, re.M)) == 2
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert {"command", "versions", "seed", "episodes"} <= set(summary)
+    assert len(summary["episodes"]) == 2
+    for rec in summary["episodes"]:
+        assert set(rec) >= METRICS, METRICS - set(rec)
+        assert rec["outcome"] in ("SUCCESS", "COLLISION", "TIMEOUT")
+        assert rec["planning_calls"] >= 1 and rec["planning_time_total"] > 0
+    counts = read_bag(tmp_path / "bag")
+    steps = sum(r["steps"] for r in summary["episodes"])
+    for topic in ("/scan", "/odom", "/tf", "/tf_static", "/clock", "/map", "/cmd_vel",
+                  "/goal_pose", "/global_costmap", "/global_plan", "/subgoal",
+                  "/navigation/result"):  # fmt: skip
+        assert counts[topic] > 0, f"{topic} missing from the bag"
+    assert counts["/navigation/result"] == 2
+    assert counts["/cmd_vel"] >= steps  # one command per step (plus any watchdog stop)
+    assert counts["/odom"] >= steps + 2  # each step, plus each episode's first observation
+    assert abs(counts["/scan"] - counts["/odom"]) <= 1  # the recorder may stop between the two
+
+
+def test_a_dead_child_stops_the_run_and_the_bag_is_readable(tmp_path: Path) -> None:
+    proc = subprocess.Popen(
+        navigate(tmp_path, 50), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    )
+    pids: dict[str, int] = {}
+    for line in proc.stdout:
+        if line.startswith("nodes: "):
+            pids = {m[0]: int(m[1]) for m in re.findall(r"(\w+) \(pid (\d+)\)", line)}
+        if line.startswith("episode 0:"):
+            break
+    assert "replanning_monitor" in pids, pids
+    os.kill(pids["replanning_monitor"], signal.SIGKILL)
+    t0 = time.monotonic()
+    out, err = proc.communicate(timeout=60)
+    assert time.monotonic() - t0 < 15
+    assert proc.returncode != 0
+    assert "node 'replanning_monitor' died with exit code -9" in err
+    for name, pid in pids.items():  # every other node was stopped
+        with pytest.raises(ProcessLookupError):
+            os.kill(pid, 0)
+        del name
+    assert read_bag(tmp_path / "bag")["/scan"] > 0
+
+
+def test_a_missing_policy_says_how_to_train_one(tmp_path: Path) -> None:
+    cmd = navigate(tmp_path, 1)
+    cmd[cmd.index(str(POLICY))] = str(tmp_path / "none.pt")
+    run = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
+    assert run.returncode == 2
+    assert "none.pt: no such policy file" in run.stderr and "launch.py train" in run.stderr

@@ -1,0 +1,46 @@
+"""A smoke training run through ROS (simulator, planner chain and trainer as processes)."""
+
+from __future__ import annotations
+
+import csv
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+pytestmark = pytest.mark.integration
+
+
+def train(out: Path, steps: int) -> subprocess.CompletedProcess:
+    cmd = [
+        sys.executable, str(REPO / "scripts/launch.py"), "train", "--algorithm", "td3",
+        "--planner", "rrt", "--world", str(REPO / "worlds/static_4x4.yaml"),
+        "--steps", str(steps), "--preset", "quick", "--seed", "3", "--out", str(out),
+    ]  # fmt: skip
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+
+
+def test_hybrid_training_through_ros_writes_metrics_and_resumes(tmp_path: Path) -> None:
+    out = tmp_path / "run"
+    first = train(out, 1500)
+    assert first.returncode == 0, first.stderr[-3000:]
+    for name in ("checkpoint.pt", "buffer.npz", "episodes.csv", "train.csv", "eval.csv"):
+        assert (out / name).is_file(), name
+    assert list((out / "tensorboard").iterdir()), "no TensorBoard event file"
+    with open(out / "episodes.csv") as f:
+        episodes = list(csv.DictReader(f))
+    assert episodes and {"return", "outcome", "length", "path_length"} <= set(episodes[0])
+    with open(out / "train.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert [int(r["global_step"]) for r in rows] == list(range(200, 1501, 200))
+    assert float(rows[-1]["steps_per_s"]) > 0 and rows[-1]["critic_loss"] != "nan"
+    assert (out / "final_eval.json").is_file()
+
+    second = train(out, 2000)
+    assert second.returncode == 0, second.stderr[-3000:]
+    assert "resuming" in second.stderr and "at step 1500" in second.stderr
+    with open(out / "train.csv") as f:
+        steps = [int(r["global_step"]) for r in csv.DictReader(f)]
+    assert steps == list(range(200, 2001, 200))  # no rows lost, none twice
