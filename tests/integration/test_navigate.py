@@ -78,7 +78,7 @@ def test_a_dead_child_stops_the_run_and_the_bag_is_readable(tmp_path: Path) -> N
     assert "replanning_monitor" in pids, pids
     os.kill(pids["replanning_monitor"], signal.SIGKILL)
     t0 = time.monotonic()
-    out, err = proc.communicate(timeout=60)
+    _, err = proc.communicate(timeout=60)
     assert time.monotonic() - t0 < 15
     assert proc.returncode != 0
     assert "node 'replanning_monitor' died with exit code -9" in err
