@@ -98,7 +98,7 @@ def point_along(points: list[tuple[float, float]], distance: float) -> tuple[flo
 def reuse_events(world_name: str, n: int, timeout: float) -> dict[str, object]:
     """Re-plan after the robot moved 1 m and an obstacle was seen ahead on its path."""
     base, queries = pairs(world_name, n)
-    reuse_t, scratch_t, reused = [], [], 0
+    reuse_t, scratch_t, reused, path_reused = [], [], 0, 0
     for start, goal in queries:
         keep = OmplPlanner("rrt", reuse_tree=True)
         cm = Costmap(base.static, base.cfg)
@@ -118,9 +118,11 @@ def reuse_events(world_name: str, n: int, timeout: float) -> dict[str, object]:
             reuse_t.append(a.planning_time)
             scratch_t.append(b.planning_time)
             reused += int(a.info["tree_reused"])
+            path_reused += int(a.info["path_reused"])
     med_r, med_s = statistics.median(reuse_t), statistics.median(scratch_t)
     return {
         "events": len(reuse_t),
+        "path_repaired_in": path_reused,
         "tree_kept_in": reused,
         "reuse_ms_median": med_r * 1e3,
         "scratch_ms_median": med_s * 1e3,

@@ -157,7 +157,7 @@ def test_static_cells_are_never_cleared() -> None:
 def test_rrt_tree_reuse_after_the_robot_moved() -> None:
     world = load_world("worlds/dynamic_8x8.yaml")
     cm = Costmap(rasterize(world, Scene.of(world).fixed, 0.05))
-    p = OmplPlanner("rrt", reuse_tree=True)
+    p = OmplPlanner("rrt", reuse_tree=True, repair_path=False)
     first = p.plan(cm, (-3.0, 3.0), (3.0, -3.0), 2.0)
     assert isinstance(first, Path) and first.info["tree_reused"] == 0.0
     again = p.plan(cm, (-3.2, 2.5), (3.0, -3.0), 2.0)
@@ -168,7 +168,7 @@ def test_rrt_tree_reuse_after_the_robot_moved() -> None:
 def test_rrt_tree_reuse_survives_a_stale_tree() -> None:
     world = load_world("worlds/dynamic_8x8.yaml")
     cm = Costmap(rasterize(world, Scene.of(world).fixed, 0.05))
-    p = OmplPlanner("rrt", reuse_tree=True, simplify=False, waypoint_spacing=0)
+    p = OmplPlanner("rrt", reuse_tree=True, simplify=False, waypoint_spacing=0, repair_path=False)
     goal = (3.0, -3.0)
 
     def check(res: Path | NoPath, start: tuple[float, float]) -> None:
@@ -191,3 +191,29 @@ def test_rrt_tree_reuse_survives_a_stale_tree() -> None:
         results.append(p.plan(cm, start, goal, 2.0))
         check(results[-1], start)
     assert results[-1].info["tree_reused"] == 1.0  # the tree is kept again after the repair
+
+
+def test_rrt_repairs_only_the_blocked_part_of_its_last_path() -> None:
+    world = load_world("worlds/dynamic_8x8.yaml")
+    cm = Costmap(rasterize(world, Scene.of(world).fixed, 0.05))
+    p = OmplPlanner("rrt", reuse_tree=True)
+    goal = (3.0, -3.0)
+    first = p.plan(cm, (-3.0, 3.0), goal, 2.0)
+    assert isinstance(first, Path)
+    moved = first.points[2]
+    same = p.plan(cm, moved, goal, 2.0)  # nothing changed: the rest of the path is kept
+    assert isinstance(same, Path) and same.info["path_reused"] == 1.0
+    # the same route (resampling from a new start shifts waypoints by less than a spacing)
+    assert all(min(math.dist(q, r) for r in first.points) < 0.25 for q in same.points[1:])
+    # a box seen across the path, two thirds along it
+    k = 2 * len(first.points) // 3
+    bx, by = first.points[k]
+    for dx in np.arange(-0.15, 0.16, 0.05):
+        for dy in np.arange(-0.15, 0.16, 0.05):
+            cm.mark(bx + dx, by + dy)
+    assert not path_is_free(cm, first.points)
+    fixed = p.plan(cm, moved, goal, 2.0)
+    assert isinstance(fixed, Path) and fixed.info["path_reused"] == 1.0
+    assert path_is_free(cm, fixed.points)
+    assert fixed.points[0] == moved and fixed.points[-1] == goal
+    assert min(math.dist(q, (bx, by)) for q in fixed.points) > 0.35
