@@ -234,7 +234,3 @@ class OmplPlanner:
                 detour = shortcut(costmap, detour) if self.simplify else detour
                 return [*pts[:a], *detour, *pts[b + 1 :]]
         return None
-
-    @staticmethod
-    def _key_of(costmap: Costmap) -> tuple[object, ...]:
-        return (costmap.origin, costmap.static.data.shape, costmap.resolution)

@@ -276,7 +276,8 @@ class Trainer:
                 self.tb.add_scalar("episode/return", ret, self.global_step)
                 r = rates(list(self.recent))
                 bar.set_postfix(success=f"{r['success']:.0%}", collision=f"{r['collision']:.0%}")
-                if self.global_step >= next_eval or self.global_step >= cfg.total_steps:
+                due = self.global_step >= next_eval or self.global_step >= cfg.total_steps
+                if due and cfg.eval_episodes > 0:
                     next_eval += cfg.eval_every
                     ev = evaluate(self.agent, self.eval_env, cfg.eval_seed, cfg.eval_episodes)
                     logs["eval"].write({"global_step": self.global_step, **ev})

@@ -46,9 +46,12 @@ def test_agent_solves_the_point_goal_task(cls, tmp_path: Path) -> None:
     torch.set_num_threads(1)
     agent = cls(2, 2, seed=1)
     agent.cfg.batch_size = 64
+    steps = 4000
+    if cls is DDPG:  # measured: DDPG solved 1 of 3 seeds at 4k steps, 3 of 3 with these
+        agent.cfg.exploration_noise, steps = 0.2, 8000
     env = PointGoal()
     cfg = RunConfig(
-        total_steps=4000, learning_starts=300, buffer_size=10_000, eval_every=10**9,
+        total_steps=steps, learning_starts=300, buffer_size=10_000, eval_every=10**9,
         checkpoint_every=10**9, eval_episodes=0, progress=False, seed=1,
     )  # fmt: skip
     Trainer(agent, env, cfg, tmp_path).run()

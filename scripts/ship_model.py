@@ -1,0 +1,125 @@
+#!/usr/bin/env python3
+"""Ship a finished training run: the policy file, its JSON card, and its learning curves.
+
+    python scripts/ship_model.py runs/td3_rrt_default --name td3_rrt_default
+
+Copies RUN/checkpoint.pt to models/NAME.pt, writes models/NAME.json (algorithm,
+steps, seed, world, commit, preset, training wall time, and the evaluation on the
+fixed 100-scenario set from RUN/final_eval.json, also split by whether an episode
+needs a detour: an A* path at least 1.3x the straight line, design section 5), and
+copies the CSV learning curves to results/learning_curves/NAME_*.csv.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import shutil
+import sys
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "src"))
+
+from hybridnav.atomic_write import write_json_atomic  # noqa: E402
+
+DETOUR_RATIO = 1.3
+
+
+def detour_ratio(world_path: str, seed: int) -> float | None:
+    """A* path length over the straight line for the episode of `seed` (None: no A* path)."""
+    from hybridnav.astar_planner import AStarPlanner
+    from hybridnav.costmap import Costmap, CostmapConfig
+    from hybridnav.occupancy import rasterize
+    from hybridnav.planning import Path as PlanPath
+    from hybridnav.planning import plan_with_escape
+    from hybridnav.scenario import sample_scenario
+    from hybridnav.scene import Scene
+    from hybridnav.world import load_world
+
+    world = load_world(world_path)
+    scene = Scene.of(world)
+    cm = Costmap(rasterize(world, scene.fixed, 0.05), CostmapConfig(inflation_radius=0.35))
+    sc = sample_scenario(world, scene, seed)
+    start, goal = (sc.start[0], sc.start[1]), sc.goal
+    out = plan_with_escape(AStarPlanner(), cm, start, goal, 5.0, 0.3)
+    if not isinstance(out, PlanPath):
+        return None
+    return out.length / max(math.dist(start, goal), 1e-9)
+
+
+def rates(rows: list[dict]) -> dict:
+    n = len(rows)
+    return {
+        "episodes": n,
+        **{k: sum(r["outcome"] == k.upper() for r in rows) / max(n, 1)
+           for k in ("success", "collision", "timeout")},  # fmt: skip
+    }
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("run", type=Path)
+    ap.add_argument("--name", required=True)
+    ap.add_argument("--notes", default="")
+    args = ap.parse_args(argv)
+    import torch
+
+    run = args.run
+    ev = json.loads((run / "final_eval.json").read_text())
+    progress = json.loads((run / "progress.json").read_text())
+    ckpt = torch.load(run / "checkpoint.pt", map_location="cpu", weights_only=True)
+    meta = ckpt["extra"]["meta"]
+    world = meta["world"]
+    rows = ev["rows"]
+    for r in rows:
+        r["detour_ratio"] = detour_ratio(world, int(r["seed"]))
+    detour = [r for r in rows if r["detour_ratio"] is not None and r["detour_ratio"] >= DETOUR_RATIO]
+    direct = [r for r in rows if r not in detour]
+    source = run / "source"
+    card = {
+        "name": args.name,
+        "algorithm": meta["algorithm"],
+        "planner": meta["planner"],
+        "preset": meta["preset"]["name"],
+        "world": str(Path(world).relative_to(REPO)) if Path(world).is_absolute() else world,
+        "steps": int(ckpt["extra"]["global_step"]),
+        "transfer_source_steps": (
+            json.loads((source / "progress.json").read_text())["global_step"]
+            if (source / "progress.json").exists()
+            else 0
+        ),
+        "seed": meta["seed"],
+        "commit": meta["commit"],
+        "training_wall_s_last_session": progress.get("wall_s"),
+        "evaluation": {
+            "scenario_seed": 1000,
+            **rates(rows),
+            "needs_detour": rates(detour),
+            "direct": rates(direct),
+            "mean_return": ev["mean_return"],
+        },
+        "observation_size": int(ckpt["obs_size"]),
+        "notes": args.notes,
+    }
+    models = REPO / "models"
+    shutil.copyfile(run / "checkpoint.pt", models / f"{args.name}.pt")
+    write_json_atomic(models / f"{args.name}.json", card)
+    curves = REPO / "results" / "learning_curves"
+    curves.mkdir(parents=True, exist_ok=True)
+    for stage, d in (("", run), ("source_", source)):
+        for f in ("episodes.csv", "eval.csv", "train.csv"):
+            if (d / f).exists():
+                shutil.copyfile(d / f, curves / f"{args.name}_{stage}{f}")
+    e = card["evaluation"]
+    print(
+        f"{args.name}: success {e['success']:.0%}, collision {e['collision']:.0%}, "
+        f"timeout {e['timeout']:.0%} over {e['episodes']}; needs detour: "
+        f"{e['needs_detour']['success']:.0%} of {e['needs_detour']['episodes']}"
+    )
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
