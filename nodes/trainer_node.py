@@ -80,6 +80,7 @@ class TrainerNode(Node):
             eval_seed=t.eval_seed,
             gamma=cfg.gamma,
             progress=bool(self.p["progress"]),
+            random_warmup=not self.p["init_from"],  # a transferred policy acts from the start
         )
 
     def meta(self) -> dict:
@@ -110,6 +111,9 @@ class TrainerNode(Node):
         if summary["interrupted"]:
             return 130
         final = self.preset.training.final_eval_episodes
+        done = self.out / "final_eval.json"
+        if done.exists() and json.loads(done.read_text()).get("global_step") == trainer.global_step:
+            final = 0  # this run was already evaluated at this step
         if final > 0:
             t1 = time.perf_counter()
             ev = evaluate(trainer.agent, self.env, self.run_cfg.eval_seed, final)

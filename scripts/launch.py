@@ -292,7 +292,8 @@ def cmd_train(args: argparse.Namespace) -> int:
     if args.transfer:
         t = load_preset(args.preset).transfer
         source = out / "source"
-        if not (out / "checkpoint.pt").exists():
+        done = (source / "final_eval.json").exists()  # the source stage ran to its end
+        if not (out / "checkpoint.pt").exists() and not done:
             print(f"transfer, stage 1: {t.steps} steps in {t.world} -> {source}", flush=True)
             rc = train_stage(args, str(REPO / t.world), t.steps, source, None)
             if rc != 0:

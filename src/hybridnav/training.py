@@ -77,6 +77,8 @@ class RunConfig:
     eval_seed: int = 1000
     gamma: float = 0.99
     progress: bool = True
+    # before learning_starts: uniform random actions, or (a transferred policy) the policy's
+    random_warmup: bool = True
 
 
 def rates(outcomes: list[str]) -> dict[str, float]:
@@ -219,7 +221,7 @@ class Trainer:
                 q_start = self.agent.value(obs)
                 ret, disc, length = 0.0, 0.0, 0
                 while True:
-                    if self.global_step < cfg.learning_starts:
+                    if self.global_step < cfg.learning_starts and cfg.random_warmup:
                         action = self.action_rng.uniform(-1, 1, self.agent.action_size)
                         action = action.astype(np.float32)
                     else:
