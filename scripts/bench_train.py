@@ -31,7 +31,7 @@ from hybridnav.atomic_write import write_json_atomic  # noqa: E402
 from hybridnav.presets import PRESET_DIR, load_preset  # noqa: E402
 
 
-def bench_updates(obs_size: int, rounds: int = 5, updates: int = 300) -> dict:
+def bench_updates(obs_size: int, rounds: int = 20, updates: int = 50) -> dict:
     import gymnasium as gym
     import torch
     from stable_baselines3 import TD3 as SB3TD3
@@ -70,7 +70,7 @@ def bench_updates(obs_size: int, rounds: int = 5, updates: int = 300) -> dict:
         ours.update(rb.sample(256, ours.rng))
     sb3.train(gradient_steps=50, batch_size=256)
     rows = []
-    for _ in range(rounds):
+    for _ in range(rounds):  # short interleaved rounds: both sides see the same machine
         t = time.perf_counter()
         sb3.train(gradient_steps=updates, batch_size=256)
         sb3_rate = updates / (time.perf_counter() - t)
@@ -80,7 +80,10 @@ def bench_updates(obs_size: int, rounds: int = 5, updates: int = 300) -> dict:
         our_rate = updates / (time.perf_counter() - t)
         rows.append({"sb3_updates_per_s": sb3_rate, "ours_updates_per_s": our_rate})
     ratios = [r["ours_updates_per_s"] / r["sb3_updates_per_s"] for r in rows]
+    best_ours = max(r["ours_updates_per_s"] for r in rows)
+    best_sb3 = max(r["sb3_updates_per_s"] for r in rows)
     return {
+        "best_round_ratio": best_ours / best_sb3,  # least disturbed rounds of each side
         "obs_size": obs_size,
         "batch_size": 256,
         "hidden": [256, 128],
