@@ -20,11 +20,10 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
 
 from hybridnav.astar_planner import AStarPlanner
-from hybridnav.costmap import INFLATED, Costmap, CostmapConfig
-from hybridnav.occupancy import OCCUPIED
+from hybridnav.costmap import Costmap, CostmapConfig
 from hybridnav.ompl_planners import ALGORITHMS, OmplPlanner
 from hybridnav.planning import NoPath, plan_with_escape
-from hybridnav_ros.conversions import grid_from_msg
+from hybridnav_ros.conversions import costmap_from_msg, grid_from_msg
 from hybridnav_ros.node_main import run_node
 
 PARAMS: dict[str, tuple[object, str]] = {
@@ -82,18 +81,16 @@ class PlannerNode(Node):
         self.costmap = Costmap(grid_from_msg(msg), CostmapConfig(inflation_radius=self.inflation))
 
     def on_costmap(self, msg: OccupancyGrid) -> None:
-        grid = grid_from_msg(msg)
-        blocked = grid.data >= INFLATED
-        self.hard = grid.data == OCCUPIED
-        grid.data[:] = 0
-        grid.data[blocked] = OCCUPIED
+        self.costmap, self.hard = costmap_from_msg(msg)
         self.frame = msg.header.frame_id or "map"
-        self.costmap = Costmap(grid, CostmapConfig(inflation_radius=0.0))  # already inflated
         self.from_costmap = True
 
     def on_plan(self, req: GetPlan.Request, res: GetPlan.Response) -> GetPlan.Response:
         res.plan.header.frame_id = self.frame
-        res.plan.header.stamp = self.get_clock().now().to_msg()
+        # stamped like the request's start (the /odom it was planned from), else now
+        start_stamp = req.start.header.stamp
+        use_start = start_stamp.sec or start_stamp.nanosec
+        res.plan.header.stamp = start_stamp if use_start else self.get_clock().now().to_msg()
         reason = None
         for what, pose in (("start", req.start), ("goal", req.goal)):
             fid = pose.header.frame_id

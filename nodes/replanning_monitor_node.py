@@ -11,6 +11,11 @@ calls /plan_path from the robot's current pose. When no plan can be found it
 publishes a plan that is only the goal (the controller heads for it) and tries
 again after `replan_interval`. Re-plans per episode go to /navigation/replans and
 the planner's wall time per call to /navigation/planning_time.
+
+After each scan it publishes /navigation/monitor_tick (std_msgs/Header, the scan's
+stamp; frame_id "replanned" when a new plan was made for it), only once any re-plan
+it asked for is answered. A sub-goal manager with `wait_for_monitor` answers an /odom
+only after its tick, so in lockstep a box seen at step t is in the plan at step t.
 """
 
 from __future__ import annotations
@@ -28,7 +33,7 @@ from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
 from sensor_msgs.msg import LaserScan
-from std_msgs.msg import Float64, UInt32
+from std_msgs.msg import Float64, Header, UInt32
 
 from hybridnav.costmap import Costmap, CostmapConfig
 from hybridnav.robot import LIDAR_OFFSET_X
@@ -70,6 +75,7 @@ class ReplanningMonitorNode(Node):
         self.last_request = -math.inf  # sim time [s]
         self.last_costmap = -math.inf
         self.replans = 0  # this episode, after its first plan
+        self.untold: list[int] = []  # scan stamps whose tick waits for the plan in flight
 
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.create_subscription(OccupancyGrid, "/map", self.on_map, latched)
@@ -82,6 +88,7 @@ class ReplanningMonitorNode(Node):
         self.pub_plan = self.create_publisher(Path, "/global_plan", latched)
         self.pub_replans = self.create_publisher(UInt32, "/navigation/replans", 10)
         self.pub_time = self.create_publisher(Float64, "/navigation/planning_time", 10)
+        self.pub_tick = self.create_publisher(Header, "/navigation/monitor_tick", 10)
         self.client = self.create_client(GetPlan, "/plan_path")
 
     # -- inputs ----------------------------------------------------------------------------
@@ -126,7 +133,21 @@ class ReplanningMonitorNode(Node):
     def publish_costmap(self, stamp) -> None:
         self.pub_costmap.publish(grid_message(self.costmap.as_grid(), self.frame, stamp))
 
+    def tick(self, stamp: int, replanned: bool) -> None:
+        h = Header(frame_id="replanned" if replanned else "")
+        h.stamp.sec, h.stamp.nanosec = divmod(stamp, 1_000_000_000)
+        self.pub_tick.publish(h)
+
     def on_scan(self, msg: LaserScan) -> None:
+        stamp = stamp_ns(msg.header.stamp)
+        self.untold.append(stamp)
+        self.process_scan(msg)
+        if self.pending is None:  # else the plan in flight tells them
+            for s in self.untold:
+                self.tick(s, False)
+            self.untold = []
+
+    def process_scan(self, msg: LaserScan) -> None:
         odom = self.odom
         if self.costmap is None or odom is None or self.goal is None:
             return
@@ -186,6 +207,15 @@ class ReplanningMonitorNode(Node):
 
     def on_planned(self, future, reason: str, first: bool, t0: float, req) -> None:
         self.pending = None
+        try:
+            self.handle_plan(future, reason, first, t0, req)
+        finally:
+            if self.pending is None:
+                for s in self.untold:
+                    self.tick(s, True)
+                self.untold = []
+
+    def handle_plan(self, future, reason: str, first: bool, t0: float, req) -> None:
         goal = (req.goal.pose.position.x, req.goal.pose.position.y)
         if goal != self.goal:
             # a goal came while this plan was in flight: plan for it now, from the newest /odom

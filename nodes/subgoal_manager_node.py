@@ -15,20 +15,27 @@ import sys
 
 from geometry_msgs.msg import PoseStamped
 from hybridnav_msgs.msg import EpisodeResult, SubGoal
-from nav_msgs.msg import Odometry, Path
+from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
+from std_msgs.msg import Header
 
+from hybridnav.costmap import Costmap, CostmapConfig
 from hybridnav.observation import relative_target
 from hybridnav.subgoals import SubGoalSelector
-from hybridnav_ros.conversions import quaternion_yaw, stamp_ns
+from hybridnav_ros.conversions import costmap_from_msg, grid_from_msg, quaternion_yaw, stamp_ns
 from hybridnav_ros.node_main import run_node
 
 PARAMS: dict[str, tuple[object, str]] = {
     "lookahead": (1.5, "farthest distance [m] of a sub-goal along the plan"),
     "reached_distance": (0.3, "a waypoint this close [m] counts as passed"),
     "goal_tolerance": (0.05, "a plan ending this close [m] to /goal_pose is a plan for it"),
+    "inflation_radius": (0.35, "inflation [m] of /map for line of sight (until /global_costmap)"),
+    "wait_for_monitor": (
+        False,
+        "answer an /odom only after the re-planning monitor's tick for it (and the plan it made)",
+    ),
 }
 
 
@@ -46,16 +53,43 @@ class SubGoalManagerNode(Node):
         self.goal: tuple[float, float] | None = None
         self.plan_end: tuple[float, float] | None = None
         self.held: Odometry | None = None  # the newest /odom not answered yet
+        self.costmap: Costmap | None = None  # line of sight for sub-goals
+        self.from_costmap = False
         self.ended_at: int | None = None  # stamp [ns] of the last episode result
+        self.goal_stamp = -1  # an /odom older than the goal belongs to an earlier episode
+        self.wait_for_monitor = bool(self.get_parameter("wait_for_monitor").value)
+        self.ticked = -1  # newest stamp the monitor has processed
+        self.plan_stamp = -1  # stamp of the plan in use
+        self.plan_needed = -1  # the monitor re-planned at this stamp: need a plan this new
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.create_subscription(Path, "/global_plan", self.on_plan, latched)
         self.create_subscription(PoseStamped, "/goal_pose", self.on_goal, latched)
+        self.create_subscription(OccupancyGrid, "/map", self.on_map, latched)
+        self.create_subscription(OccupancyGrid, "/global_costmap", self.on_costmap, latched)
         self.create_subscription(Odometry, "/odom", self.on_odom, 10)
         self.create_subscription(EpisodeResult, "/navigation/result", self.on_result, 10)
+        self.create_subscription(Header, "/navigation/monitor_tick", self.on_tick, 10)
         self.pub = self.create_publisher(SubGoal, "/subgoal", 10)
 
+    def on_map(self, msg: OccupancyGrid) -> None:
+        if not self.from_costmap:
+            inflation = float(self.get_parameter("inflation_radius").value)
+            self.costmap = Costmap(grid_from_msg(msg), CostmapConfig(inflation_radius=inflation))
+
+    def on_costmap(self, msg: OccupancyGrid) -> None:
+        self.costmap, _ = costmap_from_msg(msg)
+        self.from_costmap = True
+
+    def on_tick(self, msg: Header) -> None:
+        stamp = stamp_ns(msg.stamp)
+        self.ticked = max(self.ticked, stamp)
+        if msg.frame_id == "replanned":
+            self.plan_needed = max(self.plan_needed, stamp)
+        if self.held is not None:
+            self.on_odom(self.held)
+
     def plan_is_current(self) -> bool:
-        if self.plan_end is None:
+        if self.plan_end is None or self.plan_stamp < self.plan_needed:
             return False
         if self.goal is None:  # no goal known: any plan, unless an episode ended since
             return self.ended_at is None
@@ -69,6 +103,7 @@ class SubGoalManagerNode(Node):
         if self.ended_at is not None and stamp_ns(msg.header.stamp) <= self.ended_at:
             return  # the goal of an episode that has ended
         self.goal = (msg.pose.position.x, msg.pose.position.y)
+        self.goal_stamp = stamp_ns(msg.header.stamp)
         if self.held is not None and self.plan_is_current():
             self.on_odom(self.held)
 
@@ -79,16 +114,21 @@ class SubGoalManagerNode(Node):
         points = [(p.pose.position.x, p.pose.position.y) for p in msg.poses]
         self.selector.set_path(points)
         self.plan_end = points[-1]
+        self.plan_stamp = stamp_ns(msg.header.stamp)
         if self.held is not None and self.plan_is_current():
             self.on_odom(self.held)
 
     def on_odom(self, msg: Odometry) -> None:
-        if not self.plan_is_current():
+        if stamp_ns(msg.header.stamp) < self.goal_stamp:
+            return
+        if not self.plan_is_current() or (
+            self.wait_for_monitor and self.ticked < stamp_ns(msg.header.stamp)
+        ):
             self.held = msg
             return
         self.held = None
         x, y = msg.pose.pose.position.x, msg.pose.pose.position.y
-        sg = self.selector.select((x, y))
+        sg = self.selector.select((x, y), self.costmap)
         if sg is None:
             return
         yaw = quaternion_yaw(msg.pose.pose.orientation)

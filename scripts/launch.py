@@ -109,7 +109,7 @@ def cmd_navigate(args: argparse.Namespace) -> int:
             group.start(
                 "subgoal_manager",
                 REPO / "nodes/subgoal_manager_node.py",
-                ros_args({"lookahead": lookahead, **sim_time}),
+                ros_args({"lookahead": lookahead, "wait_for_monitor": True, **sim_time}),
             )
             group.start(
                 "replanning_monitor", REPO / "nodes/replanning_monitor_node.py", ros_args(sim_time)
@@ -264,7 +264,7 @@ def train_stage(
             group.start(
                 "subgoal_manager",
                 REPO / "nodes/subgoal_manager_node.py",
-                ros_args({"lookahead": preset.lookahead}),
+                ros_args({"lookahead": preset.lookahead, "wait_for_monitor": True}),
             )
             group.start("replanning_monitor", REPO / "nodes/replanning_monitor_node.py", ros_args())
         params = {

@@ -10,7 +10,8 @@ from builtin_interfaces.msg import Time
 from geometry_msgs.msg import Quaternion, TransformStamped
 from nav_msgs.msg import OccupancyGrid
 
-from hybridnav.occupancy import Grid
+from hybridnav.costmap import INFLATED, Costmap, CostmapConfig
+from hybridnav.occupancy import OCCUPIED, Grid
 
 
 def to_time(seconds: float) -> Time:
@@ -61,3 +62,14 @@ def grid_from_msg(msg: OccupancyGrid) -> Grid:
     data = np.frombuffer(bytes(msg.data), np.int8).reshape(msg.info.height, msg.info.width)
     origin = (msg.info.origin.position.x, msg.info.origin.position.y)
     return Grid(data.copy(), msg.info.resolution, origin)
+
+
+def costmap_from_msg(msg: OccupancyGrid) -> tuple[Costmap, np.ndarray]:
+    """A /global_costmap (100 obstacle, 99 inflated) as a Costmap that needs no more
+    inflation, and the mask of its obstacle cells."""
+    grid = grid_from_msg(msg)
+    blocked = grid.data >= INFLATED
+    hard = grid.data == OCCUPIED
+    grid.data[:] = 0
+    grid.data[blocked] = OCCUPIED
+    return Costmap(grid, CostmapConfig(inflation_radius=0.0)), hard

@@ -57,13 +57,15 @@ def test_subgoal_advances_as_a_scripted_robot_drives_the_plan(
     indices = []
     for _ in range(200):
         stamp = stamp_ns(client.odom.header.stamp)
-        spin_until(
+        spin_until(  # no sub-goal comes for the observation that ended the episode
             ros_node,
-            lambda s=stamp: stamp_ns(subgoals[-1].header.stamp) >= s,
+            lambda s=stamp: stamp_ns(subgoals[-1].header.stamp) >= s or client.ended_at(s),
             5,
             executor=client.executor,
             what="the /subgoal of this step",
         )
+        if client.ended_at(stamp):
+            break
         sg = subgoals[-1]
         indices.append(sg.index)
         o = client.odom.pose.pose
