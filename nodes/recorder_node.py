@@ -47,6 +47,9 @@ class RecorderNode(Node):
 
 
 def close(node: RecorderNode) -> None:
+    # a second Ctrl-C or SIGTERM must not cut the closing short (metadata.yaml, the rename)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)
     path = node.bag.close()
     node.get_logger().info(f"bag closed: {path} ({node.bag.count} messages)")
 

@@ -68,7 +68,9 @@ class ReplanningMonitorNode(Node):
         self.goal: tuple[float, float] | None = None
         self.goal_stamp = -1  # ns
         self.ended_at = -1  # stamp [ns] of the last episode result: older goals are stale
-        self.planned_goal: tuple[float, float] | None = None  # goal of the last request
+        # the /goal_pose (position, stamp) of the last request: a new message is a new goal,
+        # even at the same place
+        self.planned_goal: tuple[tuple[float, float], int] | None = None
         self.path: list[tuple[float, float]] = []
         self.progress = 0
         self.pending = None  # the /plan_path future in flight
@@ -175,7 +177,7 @@ class ReplanningMonitorNode(Node):
             self.request_plan(odom, reason, now)
 
     def reason_to_plan(self, robot: tuple[float, float], now: float) -> str | None:
-        if self.planned_goal != self.goal:
+        if self.planned_goal != (self.goal, self.goal_stamp):
             return "new goal"
         if now - self.last_request < self.replan_interval:
             return None
@@ -200,7 +202,7 @@ class ReplanningMonitorNode(Node):
         first = reason == "new goal"
         if first:
             self.replans = 0
-        self.planned_goal, self.last_request = self.goal, now
+        self.planned_goal, self.last_request = (self.goal, self.goal_stamp), now
         t0 = time.perf_counter()
         self.pending = self.client.call_async(req)
         self.pending.add_done_callback(lambda f: self.on_planned(f, reason, first, t0, req))

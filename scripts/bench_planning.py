@@ -135,7 +135,18 @@ def main() -> int:
     ap.add_argument("--queries", type=int, default=200)
     ap.add_argument("--timeout", type=float, default=1.0)
     ap.add_argument("--out", default=str(REPO / "results" / "bench_planning.json"))
+    ap.add_argument(
+        "--reuse-only",
+        action="store_true",
+        help="measure only re-planning with reuse vs scratch, updating that entry of --out",
+    )
     args = ap.parse_args()
+    if args.reuse_only:
+        result = json.loads(Path(args.out).read_text()) if Path(args.out).exists() else {}
+        result["rrt_reuse_dynamic_8x8"] = reuse_events("dynamic_8x8", args.queries, args.timeout)
+        print("reuse:", json.dumps(result["rrt_reuse_dynamic_8x8"]))
+        print(f"wrote {write_json_atomic(args.out, result)}")
+        return 0
     result: dict[str, object] = {
         "queries": args.queries,
         "timeout_s": args.timeout,

@@ -188,7 +188,10 @@ def cmd_navigate(args: argparse.Namespace) -> int:
         finally:
             node.destroy_node()
             ctx.try_shutdown()
-            codes = group.stop_all()
+            codes = {}
+            if recorder is not None:  # first, and with time to close the bag
+                codes["recorder"] = recorder.stop(30.0)
+            codes.update(group.stop_all())
         if recorder is not None:
             print(f"bag: {args.record} (recorder exit code {codes.get('recorder')})")
     if records:

@@ -53,8 +53,10 @@ def rates(rows: list[dict]) -> dict:
     n = len(rows)
     return {
         "episodes": n,
-        **{k: sum(r["outcome"] == k.upper() for r in rows) / max(n, 1)
-           for k in ("success", "collision", "timeout")},  # fmt: skip
+        **{
+            k: sum(r["outcome"] == k.upper() for r in rows) / max(n, 1)
+            for k in ("success", "collision", "timeout")
+        },  # fmt: skip
     }
 
 
@@ -75,7 +77,9 @@ def main(argv: list[str] | None = None) -> int:
     rows = ev["rows"]
     for r in rows:
         r["detour_ratio"] = detour_ratio(world, int(r["seed"]))
-    detour = [r for r in rows if r["detour_ratio"] is not None and r["detour_ratio"] >= DETOUR_RATIO]
+    detour = [
+        r for r in rows if r["detour_ratio"] is not None and r["detour_ratio"] >= DETOUR_RATIO
+    ]
     direct = [r for r in rows if r not in detour]
     source = run / "source"
     card = {

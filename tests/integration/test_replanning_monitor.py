@@ -74,6 +74,7 @@ def test_a_box_that_appears_on_the_path_triggers_a_replan_around_it(
         client.executor,
         what="the first /subgoal of the episode",
     )
+
     def ends(plan: PathMsg) -> tuple[tuple[float, float], tuple[float, float]]:
         a, b = plan.poses[0].pose.position, plan.poses[-1].pose.position
         return (round(a.x, 2), round(a.y, 2)), (round(b.x, 2), round(b.y, 2))
