@@ -23,6 +23,7 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "src"))
 
 from hybridnav.atomic_write import write_json_atomic  # noqa: E402
+from hybridnav.training import rates  # noqa: E402
 
 DETOUR_RATIO = 1.3
 
@@ -49,15 +50,8 @@ def detour_ratio(world_path: str, seed: int) -> float | None:
     return out.length / max(math.dist(start, goal), 1e-9)
 
 
-def rates(rows: list[dict]) -> dict:
-    n = len(rows)
-    return {
-        "episodes": n,
-        **{
-            k: sum(r["outcome"] == k.upper() for r in rows) / max(n, 1)
-            for k in ("success", "collision", "timeout")
-        },  # fmt: skip
-    }
+def outcome_rates(rows: list[dict]) -> dict:
+    return {"episodes": len(rows), **rates([r["outcome"] for r in rows])}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -99,9 +93,9 @@ def main(argv: list[str] | None = None) -> int:
         "training_wall_s_last_session": progress.get("wall_s"),
         "evaluation": {
             "scenario_seed": 1000,
-            **rates(rows),
-            "needs_detour": rates(detour),
-            "direct": rates(direct),
+            **outcome_rates(rows),
+            "needs_detour": outcome_rates(detour),
+            "direct": outcome_rates(direct),
             "mean_return": ev["mean_return"],
         },
         "observation_size": int(ckpt["obs_size"]),
