@@ -59,7 +59,11 @@ class ReplanningMonitorNode(Node):
         self.cm_cfg = CostmapConfig(
             inflation_radius=float(p["inflation_radius"]), mark_max_range=float(p["mark_max_range"])
         )
-        self.triggers = ReplanTriggers(max_deviation=float(p["max_deviation"]))
+        # scan marks lie within mark_max_range of the LiDAR: farther path cannot become blocked
+        self.triggers = ReplanTriggers(
+            max_deviation=float(p["max_deviation"]),
+            check_radius=float(p["mark_max_range"]) + float(p["inflation_radius"]) + 0.5,
+        )
         self.replan_interval = float(p["replan_interval"])
         self.costmap_period = float(p["costmap_period"])
         self.costmap: Costmap | None = None

@@ -73,6 +73,10 @@ class SubGoalSelector:
 @dataclass
 class ReplanTriggers:
     max_deviation: float = 0.5
+    # only segments starting this close to the robot are checked for blocking: what the scan
+    # marks is within its range, so farther segments were checked when they were in reach
+    # (None: the whole remaining path)
+    check_radius: float | None = None
 
     def check(
         self, robot: Point, path: list[Point], progress: int, costmap: Costmap | None
@@ -86,6 +90,8 @@ class ReplanTriggers:
         if costmap is not None:
             mask = costmap.obstructed()
             for a, b in itertools.pairwise(remaining):
+                if self.check_radius is not None and math.dist(robot, a) > self.check_radius:
+                    break
                 if not costmap.segment_free(*a, *b, mask=mask):
                     return "remaining path blocked"
         return None

@@ -58,3 +58,11 @@ def test_replan_triggers() -> None:
     cm.clear_marks()
     assert trig.check((1.0, 0.0), PATH, 4, cm) == "remaining path blocked"
     assert trig.check((1.0, 0.0), [], 0, cm) == "no plan"
+
+
+def test_blocking_is_checked_only_within_the_check_radius() -> None:
+    cm = empty_costmap()
+    cm.mark(2.75, 0.0)  # on the path, 2.75 m ahead of the robot
+    assert ReplanTriggers(check_radius=None).check((0.0, 0.0), PATH, 0, cm) is not None
+    assert ReplanTriggers(check_radius=1.0).check((0.0, 0.0), PATH, 0, cm) is None
+    assert ReplanTriggers(check_radius=1.0).check((2.0, 0.0), PATH, 8, cm) is not None
