@@ -5,8 +5,11 @@ Acts once per observation: when the /scan, /odom and (with `use_subgoals`) the
 /subgoal of one stamp are all in, it builds the observation with the same
 `ObservationBuilder` training used (the spec is read from the policy file) and
 publishes /cmd_vel. A sim-time watchdog publishes a zero twist and warns when the
-scan or sub-goal is older than `input_timeout`. Each step's latency, from the
-scan's arrival to /cmd_vel, goes to /navigation/control_latency (seconds).
+scan or sub-goal is older than `input_timeout`. Each step's latency from the scan's
+arrival to /cmd_vel goes to /navigation/control_latency, and the part from the last
+input's arrival (scan, odometry or sub-goal) to /cmd_vel, the controller's own
+compute, to /navigation/inference_time (seconds). In the hybrid the difference is
+the wait for the planning chain's sub-goal.
 """
 
 from __future__ import annotations
@@ -60,9 +63,11 @@ class ControllerNode(Node):
         self.acted = -1  # stamp of the last observation acted on
         self.action = np.zeros(2, np.float32)
         self.latencies: list[float] = []
+        self.compute: list[float] = []
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.pub = self.create_publisher(Twist, "/cmd_vel", 10)
         self.pub_latency = self.create_publisher(Float64, "/navigation/control_latency", 10)
+        self.pub_compute = self.create_publisher(Float64, "/navigation/inference_time", 10)
         self.create_subscription(LaserScan, "/scan", self.on_scan, 10)
         self.create_subscription(Odometry, "/odom", self.on_odom, 10)
         self.create_subscription(SubGoal, "/subgoal", self.on_subgoal, 10)
@@ -107,6 +112,7 @@ class ControllerNode(Node):
 
     # -- acting ----------------------------------------------------------------------------
     def try_act(self) -> None:
+        t_ready = time.perf_counter()  # called as each input arrives: the last one is now
         scan, goal = self.scan, self.goal
         if scan is None or goal is None:
             return
@@ -140,9 +146,12 @@ class ControllerNode(Node):
         cmd.linear.x, cmd.angular.z = v, w
         self.acted = stamp
         self.pub.publish(cmd)
-        latency = time.perf_counter() - self.scan_wall
+        now = time.perf_counter()
+        latency, compute = now - self.scan_wall, now - t_ready
         self.latencies.append(latency)
+        self.compute.append(compute)
         self.pub_latency.publish(Float64(data=latency))
+        self.pub_compute.publish(Float64(data=compute))
 
     def watchdog(self) -> None:
         """Zero twist when the inputs are stale (a realtime simulator keeps running)."""
@@ -163,10 +172,10 @@ class ControllerNode(Node):
 
 def report(node: ControllerNode) -> None:
     if node.latencies:
-        lat = np.array(node.latencies) * 1e3
+        lat, comp = np.array(node.latencies) * 1e3, np.array(node.compute) * 1e3
         node.get_logger().info(
-            f"{len(lat)} steps, latency scan->cmd_vel median {np.median(lat):.2f} ms, "
-            f"p95 {np.percentile(lat, 95):.2f} ms"
+            f"{len(lat)} steps, latency scan->cmd_vel median {np.median(lat):.2f} ms "
+            f"(p95 {np.percentile(lat, 95):.2f}); own compute median {np.median(comp):.2f} ms"
         )
 
 

@@ -151,7 +151,7 @@ def cmd_navigate(args: argparse.Namespace) -> int:
             mon = EpisodeMonitor(node)
             mon.client.wait_connected(60)
             names = {c.name for c in group.children}
-            metric_topics = ["/navigation/control_latency"]
+            metric_topics = ["/navigation/control_latency", "/navigation/inference_time"]
             if hybrid:
                 metric_topics += ["/subgoal", "/navigation/planning_time"]
             spin_until(
@@ -198,10 +198,16 @@ def cmd_navigate(args: argparse.Namespace) -> int:
         summary = print_summary(records)
         steps = sum(r["steps"] for r in records)
         wall = sum(r["wall_time"] for r in records)
-        lat = [r["inference_latency_median"] for r in records if r["inference_latency_median"]]
-        print(f"{steps} control steps in {wall:.1f} s: {steps / max(wall, 1e-9):.0f} steps/s; "
-              f"controller latency median {1e3 * float(sorted(lat)[len(lat) // 2]):.2f} ms"
-              if lat else "")  # fmt: skip
+
+        def median_ms(key: str) -> str:
+            vals = sorted(r[key] for r in records if r[key] is not None)
+            return f"{1e3 * vals[len(vals) // 2]:.2f} ms" if vals else "n/a"
+
+        print(
+            f"{steps} control steps in {wall:.1f} s: {steps / max(wall, 1e-9):.0f} steps/s; "
+            f"controller: /scan -> /cmd_vel median {median_ms('control_latency_median')}, "
+            f"own compute median {median_ms('inference_time_median')}"
+        )
         if args.summary:
             write_json_atomic(
                 args.summary,

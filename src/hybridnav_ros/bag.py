@@ -32,6 +32,8 @@ TOPICS: list[tuple[str, str, bool]] = [
     ("/navigation/replans", "std_msgs/msg/UInt32", False),
     ("/navigation/planning_time", "std_msgs/msg/Float64", False),
     ("/navigation/control_latency", "std_msgs/msg/Float64", False),
+    ("/navigation/inference_time", "std_msgs/msg/Float64", False),
+    ("/navigation/monitor_tick", "std_msgs/msg/Header", False),
 ]
 
 

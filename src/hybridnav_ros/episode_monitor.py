@@ -40,8 +40,9 @@ class EpisodeRecord:
     planning_calls: int = 0
     planning_time_total: float = 0.0
     planning_time_per_call: list[float] = field(default_factory=list)
-    inference_time_total: float = 0.0
-    inference_latency_median: float = math.nan
+    inference_time_total: float = 0.0  # the controller's own compute, summed
+    inference_time_median: float = math.nan
+    control_latency_median: float = math.nan  # /scan received -> /cmd_vel sent
     computation_time: float = 0.0
     replans: int = 0
     smoothness: float = math.nan
@@ -68,6 +69,7 @@ class EpisodeMonitor:
         node.create_subscription(Float64, "/navigation/planning_time", self._on_plan_time, 10)
         node.create_subscription(UInt32, "/navigation/replans", self._on_replans, 10)
         node.create_subscription(Float64, "/navigation/control_latency", self._on_latency, 10)
+        node.create_subscription(Float64, "/navigation/inference_time", self._on_compute, 10)
 
     def _reset_episode(self) -> None:
         self.ws: list[float] = []
@@ -75,6 +77,7 @@ class EpisodeMonitor:
         self.plan_times: list[float] = []
         self.replans = 0
         self.latencies: list[float] = []
+        self.compute: list[float] = []
         self.active = False
 
     def _on_cmd(self, msg: Twist) -> None:
@@ -99,6 +102,10 @@ class EpisodeMonitor:
     def _on_latency(self, msg: Float64) -> None:
         if self.active:
             self.latencies.append(msg.data)
+
+    def _on_compute(self, msg: Float64) -> None:
+        if self.active:
+            self.compute.append(msg.data)
 
     def run_episode(
         self,
@@ -158,9 +165,11 @@ class EpisodeMonitor:
         rec.planning_calls = len(self.plan_times)
         rec.planning_time_per_call = [round(t, 6) for t in self.plan_times]
         rec.planning_time_total = float(sum(self.plan_times))
-        rec.inference_time_total = float(sum(self.latencies))
+        rec.inference_time_total = float(sum(self.compute))
+        if self.compute:
+            rec.inference_time_median = float(np.median(self.compute))
         if self.latencies:
-            rec.inference_latency_median = float(np.median(self.latencies))
+            rec.control_latency_median = float(np.median(self.latencies))
         rec.computation_time = rec.planning_time_total + rec.inference_time_total
         rec.replans = self.replans
         if len(self.ws) > 1:
