@@ -95,3 +95,21 @@ def test_a_missing_policy_says_how_to_train_one(tmp_path: Path) -> None:
     run = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
     assert run.returncode == 2
     assert "none.pt: no such policy file" in run.stderr and "launch.py train" in run.stderr
+
+
+def test_two_runs_at_once_do_not_interfere(tmp_path: Path) -> None:
+    """TD3 alone in lockstep is deterministic: two simultaneous runs of the same episode, each
+    on its own domain, must agree step for step (a shared domain would cross their topics)."""
+    runs = []
+    for k in range(2):
+        d = tmp_path / f"run{k}"
+        cmd = navigate(d, 1)
+        cmd[cmd.index("rrt")] = "none"
+        cmd = cmd[: cmd.index("--record")] + ["--summary", str(d / "summary.json")]
+        runs.append(subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE))
+    for p in runs:
+        _, err = p.communicate(timeout=300)
+        assert p.returncode == 0, err.decode()[-2000:]
+    a, b = (json.loads((tmp_path / f"run{k}" / "summary.json").read_text()) for k in range(2))
+    keys = ("outcome", "steps", "path_length", "cumulative_reward")
+    assert [a["episodes"][0][k] for k in keys] == [b["episodes"][0][k] for k in keys]
