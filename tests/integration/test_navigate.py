@@ -105,7 +105,7 @@ def test_two_runs_at_once_do_not_interfere(tmp_path: Path) -> None:
         d = tmp_path / f"run{k}"
         cmd = navigate(d, 1)
         cmd[cmd.index("rrt")] = "none"
-        cmd = cmd[: cmd.index("--record")] + ["--summary", str(d / "summary.json")]
+        cmd = [*cmd[: cmd.index("--record")], "--summary", str(d / "summary.json")]
         runs.append(subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE))
     for p in runs:
         _, err = p.communicate(timeout=300)
