@@ -50,6 +50,23 @@ def detour_ratio(world_path: str, seed: int) -> float | None:
     return out.length / max(math.dist(start, goal), 1e-9)
 
 
+def train_wall_s(run: Path) -> float | None:
+    """Training wall time from train.csv (steps between rows over their steps/s), so runs that
+    were stopped and resumed count only the time they trained (evaluations excluded)."""
+    import csv
+
+    path = run / "train.csv"
+    if not path.exists():
+        return None
+    total, prev = 0.0, 0
+    with open(path) as f:
+        for row in csv.DictReader(f):
+            step, sps = int(row["global_step"]), float(row["steps_per_s"])
+            total += (step - prev) / max(sps, 1e-9)
+            prev = step
+    return round(total, 1)
+
+
 def outcome_rates(rows: list[dict]) -> dict:
     return {"episodes": len(rows), **rates([r["outcome"] for r in rows])}
 
@@ -64,7 +81,6 @@ def main(argv: list[str] | None = None) -> int:
 
     run = args.run
     ev = json.loads((run / "final_eval.json").read_text())
-    progress = json.loads((run / "progress.json").read_text())
     ckpt = torch.load(run / "checkpoint.pt", map_location="cpu", weights_only=True)
     meta = ckpt["extra"]["meta"]
     world = meta["world"]
@@ -90,7 +106,8 @@ def main(argv: list[str] | None = None) -> int:
         ),
         "seed": meta["seed"],
         "commit": meta["commit"],
-        "training_wall_s_last_session": progress.get("wall_s"),
+        "training_wall_s": train_wall_s(run),
+        "transfer_source_wall_s": train_wall_s(source),
         "evaluation": {
             "scenario_seed": 1000,
             **outcome_rates(rows),
