@@ -52,6 +52,7 @@ ALGORITHMS = {"rrt": og.RRT, "rrtconnect": og.RRTConnect, "rrtstar": og.RRTstar,
 class OmplPlanner:
     DETOUR_MARGIN = 1.0  # [m] around a detour's ends: where its first search samples
     DETOUR_LOCAL_TIMEOUT = 0.05  # [s] for that search before the whole map is searched
+    ANYTIME_SHARE = 0.8  # of the timeout for an anytime planner's first solve
 
     def __init__(
         self,
@@ -164,7 +165,10 @@ class OmplPlanner:
         root, target = (goal, start) if self.reuse_tree else (start, goal)
         keep = self.reuse_tree and self._tree_goal == goal
         self._tree_goal = goal if self.reuse_tree else None
-        pts = self._solve(self._ss, root, target, timeout, keep_tree=keep)
+        # an anytime planner (RRT*) spends its whole budget improving: keep a fifth of it for
+        # the exact check's rare re-plan, so a solvable query never ends without a path
+        budget = timeout * (self.ANYTIME_SHARE if self.name == "rrtstar" else 1.0)
+        pts = self._solve(self._ss, root, target, budget, keep_tree=keep)
         reused = keep and pts is not None
         # a stale tree (an obstacle appeared on it) or a corner clipped near the ends: the
         # exact costmap check rejects the path and the planner starts afresh while time is left
