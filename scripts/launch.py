@@ -333,7 +333,9 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument("--world", default=str(REPO / "worlds/dynamic_8x8.yaml"))
     train.add_argument("--steps", type=int, default=300_000)
     train.add_argument("--seed", type=int, default=0)
-    train.add_argument("--preset", choices=["paper", "default", "quick"], default="default")
+    train.add_argument(
+        "--preset", default="default", help="paper | default | quick, or a preset YAML file"
+    )
     train.add_argument("--init-from", metavar="CKPT")
     train.add_argument(
         "--transfer",
