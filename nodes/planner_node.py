@@ -15,7 +15,6 @@ import numpy as np
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import OccupancyGrid, Path
 from nav_msgs.srv import GetPlan
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
 
@@ -25,6 +24,7 @@ from hybridnav.ompl_planners import ALGORITHMS, OmplPlanner
 from hybridnav.planning import NoPath, plan_with_escape
 from hybridnav_ros.conversions import costmap_from_msg, grid_from_msg
 from hybridnav_ros.node_main import run_node
+from hybridnav_ros.parameters import declare_parameters
 
 PARAMS: dict[str, tuple[object, str]] = {
     "algorithm": ("rrt", "rrt | rrtconnect | rrtstar | prm | astar"),
@@ -43,9 +43,7 @@ PARAMS: dict[str, tuple[object, str]] = {
 class PlannerNode(Node):
     def __init__(self) -> None:
         super().__init__("planner")
-        for name, (default, doc) in PARAMS.items():
-            self.declare_parameter(name, default, ParameterDescriptor(description=doc))
-        p = {name: self.get_parameter(name).value for name in PARAMS}
+        p = declare_parameters(self, PARAMS)
         algo = str(p["algorithm"])
         if algo == "astar":
             self.planner = AStarPlanner()

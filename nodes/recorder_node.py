@@ -12,21 +12,21 @@ from __future__ import annotations
 import signal
 import sys
 
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
 from hybridnav_ros.bag import TOPICS, BagWriter, message_class
 from hybridnav_ros.node_main import run_node
+from hybridnav_ros.parameters import declare_parameters
+
+PARAMS: dict[str, tuple[object, str]] = {"output": ("runs/bag", "bag directory to create")}
 
 
 class RecorderNode(Node):
     def __init__(self) -> None:
         super().__init__("recorder")
-        self.declare_parameter(
-            "output", "runs/bag", ParameterDescriptor(description="bag directory to create")
-        )
-        self.bag = BagWriter(str(self.get_parameter("output").value))
+        p = declare_parameters(self, PARAMS)
+        self.bag = BagWriter(str(p["output"]))
         latched = QoSProfile(
             depth=10,
             durability=DurabilityPolicy.TRANSIENT_LOCAL,

@@ -29,7 +29,6 @@ from geometry_msgs.msg import PoseStamped
 from hybridnav_msgs.msg import EpisodeResult
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from nav_msgs.srv import GetPlan
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
 from sensor_msgs.msg import LaserScan
@@ -40,6 +39,7 @@ from hybridnav.robot import LIDAR_OFFSET_X
 from hybridnav.subgoals import ReplanTriggers
 from hybridnav_ros.conversions import grid_from_msg, grid_message, quaternion_yaw, stamp_ns
 from hybridnav_ros.node_main import run_node
+from hybridnav_ros.parameters import declare_parameters
 
 PARAMS: dict[str, tuple[object, str]] = {
     "max_deviation": (0.5, "re-plan when the robot is farther than this [m] from the plan"),
@@ -53,9 +53,7 @@ PARAMS: dict[str, tuple[object, str]] = {
 class ReplanningMonitorNode(Node):
     def __init__(self) -> None:
         super().__init__("replanning_monitor")
-        for name, (default, doc) in PARAMS.items():
-            self.declare_parameter(name, default, ParameterDescriptor(description=doc))
-        p = {name: self.get_parameter(name).value for name in PARAMS}
+        p = declare_parameters(self, PARAMS)
         self.cm_cfg = CostmapConfig(
             inflation_radius=float(p["inflation_radius"]), mark_max_range=float(p["mark_max_range"])
         )

@@ -19,7 +19,6 @@ from geometry_msgs.msg import Pose2D, PoseStamped, Twist
 from hybridnav_msgs.msg import EpisodeResult, SubGoal
 from hybridnav_msgs.srv import ResetEpisode
 from nav_msgs.msg import OccupancyGrid, Odometry
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rosgraph_msgs.msg import Clock
@@ -35,6 +34,7 @@ from hybridnav.scenario import SpawnError, episode_seed
 from hybridnav.world import WorldError, load_world
 from hybridnav_ros.conversions import grid_message, to_time, transform, yaw_quaternion
 from hybridnav_ros.node_main import run_node
+from hybridnav_ros.parameters import declare_parameters
 
 PARAMS: dict[str, tuple[object, str]] = {
     "world": ("worlds/static_4x4.yaml", "world file (hybridnav-world/1)"),
@@ -67,9 +67,7 @@ OUTCOME_CODES = {
 class SimulatorNode(Node):
     def __init__(self) -> None:
         super().__init__("simulator")
-        for name, (default, doc) in PARAMS.items():
-            self.declare_parameter(name, default, ParameterDescriptor(description=doc))
-        p = {name: self.get_parameter(name).value for name in PARAMS}
+        p = declare_parameters(self, PARAMS)
         self.world = load_world(p["world"])  # WorldError is handled in main()
         if p["mode"] not in ("lockstep", "realtime"):
             raise ValueError(f"parameter mode: expected lockstep or realtime, got {p['mode']!r}")

@@ -16,7 +16,6 @@ import sys
 from geometry_msgs.msg import PoseStamped
 from hybridnav_msgs.msg import EpisodeResult, SubGoal
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
 from std_msgs.msg import Header
@@ -26,6 +25,7 @@ from hybridnav.observation import relative_target
 from hybridnav.subgoals import SubGoalSelector
 from hybridnav_ros.conversions import costmap_from_msg, grid_from_msg, quaternion_yaw, stamp_ns
 from hybridnav_ros.node_main import run_node
+from hybridnav_ros.parameters import declare_parameters
 
 PARAMS: dict[str, tuple[object, str]] = {
     "lookahead": (1.5, "farthest distance [m] of a sub-goal along the plan"),
@@ -42,13 +42,13 @@ PARAMS: dict[str, tuple[object, str]] = {
 class SubGoalManagerNode(Node):
     def __init__(self) -> None:
         super().__init__("subgoal_manager")
-        for name, (default, doc) in PARAMS.items():
-            self.declare_parameter(name, default, ParameterDescriptor(description=doc))
+        p = declare_parameters(self, PARAMS)
         self.selector = SubGoalSelector(
-            lookahead=float(self.get_parameter("lookahead").value),
-            reached=float(self.get_parameter("reached_distance").value),
+            lookahead=float(p["lookahead"]),
+            reached=float(p["reached_distance"]),
         )
-        self.tolerance = float(self.get_parameter("goal_tolerance").value)
+        self.tolerance = float(p["goal_tolerance"])
+        self.inflation = float(p["inflation_radius"])
         self.frame = "map"
         self.goal: tuple[float, float] | None = None
         self.plan_end: tuple[float, float] | None = None
@@ -57,7 +57,7 @@ class SubGoalManagerNode(Node):
         self.from_costmap = False
         self.ended_at: int | None = None  # stamp [ns] of the last episode result
         self.goal_stamp = -1  # an /odom older than the goal belongs to an earlier episode
-        self.wait_for_monitor = bool(self.get_parameter("wait_for_monitor").value)
+        self.wait_for_monitor = bool(p["wait_for_monitor"])
         self.ticked = -1  # newest stamp the monitor has processed
         self.plan_stamp = -1  # stamp of the plan in use
         self.plan_needed = -1  # the monitor re-planned at this stamp: need a plan this new
@@ -73,8 +73,8 @@ class SubGoalManagerNode(Node):
 
     def on_map(self, msg: OccupancyGrid) -> None:
         if not self.from_costmap:
-            inflation = float(self.get_parameter("inflation_radius").value)
-            self.costmap = Costmap(grid_from_msg(msg), CostmapConfig(inflation_radius=inflation))
+            cfg = CostmapConfig(inflation_radius=self.inflation)
+            self.costmap = Costmap(grid_from_msg(msg), cfg)
 
     def on_costmap(self, msg: OccupancyGrid) -> None:
         self.costmap, _ = costmap_from_msg(msg)

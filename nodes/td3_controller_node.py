@@ -21,7 +21,6 @@ import numpy as np
 from geometry_msgs.msg import PoseStamped, Twist
 from hybridnav_msgs.msg import EpisodeResult, SubGoal
 from nav_msgs.msg import Odometry
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
 from sensor_msgs.msg import LaserScan
@@ -34,6 +33,7 @@ from hybridnav.policy import load_policy
 from hybridnav.training import set_threads
 from hybridnav_ros.conversions import quaternion_yaw, stamp_ns
 from hybridnav_ros.node_main import run_node
+from hybridnav_ros.parameters import declare_parameters
 
 PARAMS: dict[str, tuple[object, str]] = {
     "policy": ("models/td3_rrt_default.pt", "trained policy file (scripts/launch.py train)"),
@@ -45,9 +45,7 @@ PARAMS: dict[str, tuple[object, str]] = {
 class ControllerNode(Node):
     def __init__(self) -> None:
         super().__init__("td3_controller")
-        for name, (default, doc) in PARAMS.items():
-            self.declare_parameter(name, default, ParameterDescriptor(description=doc))
-        p = {name: self.get_parameter(name).value for name in PARAMS}
+        p = declare_parameters(self, PARAMS)
         set_threads(1)
         self.policy = load_policy(str(p["policy"]))
         self.builder = ObservationBuilder(self.policy.spec)

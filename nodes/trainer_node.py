@@ -13,22 +13,20 @@ from __future__ import annotations
 
 import json
 import signal
-import subprocess
 import sys
 import time
 from pathlib import Path
 
 import rclpy
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 
 from hybridnav.agents import ALGORITHMS, CheckpointError
 from hybridnav.atomic_write import write_json_atomic
 from hybridnav.presets import load_preset
+from hybridnav.provenance import git_commit
 from hybridnav.training import RunConfig, Trainer, evaluate, set_threads
+from hybridnav_ros.parameters import declare_parameters
 from hybridnav_ros.ros_env import RosNavigationEnv
-
-REPO = Path(__file__).resolve().parents[1]
 
 PARAMS: dict[str, tuple[object, str]] = {
     "algorithm": ("td3", "td3 | ddpg | sac"),
@@ -46,9 +44,7 @@ PARAMS: dict[str, tuple[object, str]] = {
 class TrainerNode(Node):
     def __init__(self) -> None:
         super().__init__("trainer")
-        for name, (default, doc) in PARAMS.items():
-            self.declare_parameter(name, default, ParameterDescriptor(description=doc))
-        self.p = {name: self.get_parameter(name).value for name in PARAMS}
+        self.p = declare_parameters(self, PARAMS)
         algo = str(self.p["algorithm"])
         if algo not in ALGORITHMS:
             raise ValueError(f"parameter algorithm: {algo!r} is not one of {sorted(ALGORITHMS)}")
@@ -84,12 +80,6 @@ class TrainerNode(Node):
         )
 
     def meta(self) -> dict:
-        try:
-            commit = subprocess.run(
-                ["git", "rev-parse", "HEAD"], cwd=REPO, capture_output=True, text=True, timeout=5
-            ).stdout.strip()
-        except OSError:
-            commit = ""
         return {
             "algorithm": self.p["algorithm"],
             "preset": self.preset.to_dict(),
@@ -97,7 +87,7 @@ class TrainerNode(Node):
             "world": self.p["world"],
             "seed": int(self.p["seed"]),
             "init_from": self.p["init_from"],
-            "commit": commit,
+            "commit": git_commit(),
         }
 
     def train(self) -> int:

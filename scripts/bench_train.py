@@ -14,6 +14,7 @@ Writes results/bench_train.json.
 from __future__ import annotations
 
 import csv
+import os
 import statistics
 import subprocess
 import sys
@@ -148,7 +149,7 @@ def main() -> int:
         print(f"ROS training ({planner}): {r['steps_per_s_with_updates_median']:.0f} steps/s")
     write_json_atomic(
         REPO / "results" / "bench_train.json",
-        {"machine": "2 cores, no GPU", "updates": updates, "ros_training": ros},
+        {"cpu_count": os.cpu_count(), "updates": updates, "ros_training": ros},
     )
     return 0
 

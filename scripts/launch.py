@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import argparse
 import signal
-import subprocess
 import sys
 import time
 from pathlib import Path
@@ -43,21 +42,18 @@ def versions() -> dict[str, str]:
             out[pkg] = version(pkg)
         except PackageNotFoundError:
             out[pkg] = "missing"
-    try:
-        out["hybridnav_commit"] = subprocess.run(
-            ["git", "rev-parse", "HEAD"], cwd=REPO, capture_output=True, text=True, timeout=5
-        ).stdout.strip()
-    except OSError:
-        out["hybridnav_commit"] = ""
+    from hybridnav.provenance import git_commit
+
+    out["hybridnav_commit"] = git_commit()
     return out
 
 
 def print_summary(records: list[dict]) -> dict:
     import numpy as np
 
-    n = len(records)
-    out = {k: sum(r["outcome"] == k.upper() for r in records) / max(n, 1)
-           for k in ("success", "collision", "timeout")}  # fmt: skip
+    from hybridnav.training import rates
+
+    out: dict = rates([r["outcome"] for r in records])
     keys = ("steps", "path_length", "planning_time_total", "computation_time", "replans",
             "smoothness", "min_clearance", "cumulative_reward")  # fmt: skip
     print(f"\n{'metric':<22}{'mean':>12}{'std':>12}")
@@ -232,7 +228,7 @@ def watch(group, main, others_grace: float = 60.0) -> int:
     Ctrl-C is passed to `main` (which saves), then the rest are stopped."""
     try:
         while main.poll() is None:
-            dead = next((c for c in group.children if c is not main and c.poll() is not None), None)
+            dead = group.first_dead(ignore=main)
             if dead is not None:
                 sys.stderr.write(
                     f"launch.py: node '{dead.name}' died with exit code {dead.poll()}; "

@@ -28,8 +28,9 @@ from hybridnav.training import rates  # noqa: E402
 DETOUR_RATIO = 1.3
 
 
-def detour_ratio(world_path: str, seed: int) -> float | None:
-    """A* path length over the straight line for the episode of `seed` (None: no A* path)."""
+def detour_ratios(world_path: str, seeds: list[int]) -> list[float | None]:
+    """A* path length over the straight line for the episode of each seed (None: no A* path);
+    the world and its costmap are built once."""
     from hybridnav.astar_planner import AStarPlanner
     from hybridnav.costmap import Costmap, CostmapConfig
     from hybridnav.occupancy import rasterize
@@ -42,12 +43,15 @@ def detour_ratio(world_path: str, seed: int) -> float | None:
     world = load_world(world_path)
     scene = Scene.of(world)
     cm = Costmap(rasterize(world, scene.fixed, 0.05), CostmapConfig(inflation_radius=0.35))
-    sc = sample_scenario(world, scene, seed)
-    start, goal = (sc.start[0], sc.start[1]), sc.goal
-    out = plan_with_escape(AStarPlanner(), cm, start, goal, 5.0, 0.3)
-    if not isinstance(out, PlanPath):
-        return None
-    return out.length / max(math.dist(start, goal), 1e-9)
+    planner = AStarPlanner()
+    out: list[float | None] = []
+    for seed in seeds:
+        sc = sample_scenario(world, scene, seed)
+        start, goal = (sc.start[0], sc.start[1]), sc.goal
+        path = plan_with_escape(planner, cm, start, goal, 5.0, 0.3)
+        ok = isinstance(path, PlanPath)
+        out.append(path.length / max(math.dist(start, goal), 1e-9) if ok else None)
+    return out
 
 
 def train_wall_s(run: Path) -> float | None:
@@ -85,8 +89,8 @@ def main(argv: list[str] | None = None) -> int:
     meta = ckpt["extra"]["meta"]
     world = meta["world"]
     rows = ev["rows"]
-    for r in rows:
-        r["detour_ratio"] = detour_ratio(world, int(r["seed"]))
+    for r, ratio in zip(rows, detour_ratios(world, [int(r["seed"]) for r in rows]), strict=True):
+        r["detour_ratio"] = ratio
     detour = [
         r for r in rows if r["detour_ratio"] is not None and r["detour_ratio"] >= DETOUR_RATIO
     ]
@@ -109,7 +113,7 @@ def main(argv: list[str] | None = None) -> int:
         "training_wall_s": train_wall_s(run),
         "transfer_source_wall_s": train_wall_s(source),
         "evaluation": {
-            "scenario_seed": 1000,
+            "scenario_seed": meta["preset"]["training"]["eval_seed"],
             **outcome_rates(rows),
             "needs_detour": outcome_rates(detour),
             "direct": outcome_rates(direct),

@@ -52,41 +52,44 @@ class Costmap:
 
     def clear_marks(self) -> None:
         self.marks[:] = False
-        self._inflated = None
+        self._invalidate()
 
     def mark(self, x: float, y: float) -> None:
         """Mark the cell under (x, y) as an obstacle seen by a sensor."""
         row, col = self.static.cell_of(x, y)
         if self.static.contains(row, col):
             self.marks[row, col] = True
-            self._inflated = None
+            self._invalidate()
 
-    def _refresh(self) -> None:
-        if self._inflated is not None:
-            return
-        self._lethal = (self.static.data == OCCUPIED) | self.marks
-        r = self.cfg.inflation_radius / self.resolution
-        if r <= 0:
-            self._inflated = self._lethal.copy()
-            self._obstructed = self._lethal.copy()
-        else:
-            self._inflated = ndimage.distance_transform_edt(~self._lethal) <= r
-            near_marks = ndimage.distance_transform_edt(~self.marks) <= r if self.marks.any() else 0
-            self._obstructed = self._lethal | near_marks
+    def _invalidate(self) -> None:
+        self._lethal = self._inflated = self._obstructed = None
 
     def lethal(self) -> NDArray[np.bool_]:
-        self._refresh()
+        if self._lethal is None:
+            self._lethal = (self.static.data == OCCUPIED) | self.marks
         return self._lethal
+
+    def _grow(self, cells: NDArray[np.bool_]) -> NDArray[np.bool_]:
+        """`cells` and every cell within inflation_radius of them."""
+        r = self.cfg.inflation_radius / self.resolution
+        if r <= 0 or not cells.any():
+            return cells.copy()
+        return ndimage.distance_transform_edt(~cells) <= r
 
     def blocked(self) -> NDArray[np.bool_]:
         """Cells within inflation_radius of an obstacle (static or marked)."""
-        self._refresh()
+        if self._inflated is None:
+            self._inflated = self._grow(self.lethal())
         return self._inflated
 
     def obstructed(self) -> NDArray[np.bool_]:
         """Obstacle cells, plus the inflation of the obstacles seen by the scan only: what makes
-        a plan stale (a plan may start or end inside a static obstacle's inflation)."""
-        self._refresh()
+        a plan stale (a plan may start or end inside a static obstacle's inflation).
+
+        Computed apart from `blocked`: the monitor asks for this one every scan and for
+        `blocked` only when it publishes or plans."""
+        if self._obstructed is None:
+            self._obstructed = self.lethal() | self._grow(self.marks)
         return self._obstructed
 
     def is_free(self, x: float, y: float) -> bool:
@@ -168,7 +171,7 @@ class Costmap:
         rows = np.floor((hy - self.origin[1]) / res).astype(int)
         ok = (rows >= 0) & (rows < h) & (cols >= 0) & (cols < w)
         self.marks[rows[ok], cols[ok]] = True
-        self._inflated = None
+        self._invalidate()
 
     def as_grid(self) -> Grid:
         """For /global_costmap: 100 obstacle, 99 inflated, 0 free."""

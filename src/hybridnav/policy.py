@@ -41,7 +41,7 @@ def load_policy(path: str | Path) -> Policy:
     algo = data.get("algorithm")
     if algo not in ALGORITHMS:
         raise CheckpointError(f"{path}: unknown algorithm {algo!r}")
-    agent, extra = ALGORITHMS[algo][0].load(path)
+    agent, extra = ALGORITHMS[algo][0].from_checkpoint(data, path)
     try:
         spec = ObservationSpec(**extra["meta"]["preset"]["observation"])
     except (KeyError, TypeError, ValueError) as e:

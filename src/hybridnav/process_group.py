@@ -158,9 +158,10 @@ class ProcessGroup:
         self.children.append(child)
         return child
 
-    def first_dead(self) -> NodeProcess | None:
+    def first_dead(self, ignore: NodeProcess | None = None) -> NodeProcess | None:
+        """The first child (other than `ignore`) that has exited, if any."""
         for child in self.children:
-            if child.poll() is not None:
+            if child is not ignore and child.poll() is not None:
                 return child
         return None
 

@@ -68,15 +68,6 @@ class LockstepClient:
             self.executor.spin_once(timeout_sec=0.01)
         return self.stamp()
 
-    def wait_result(self, count: int, timeout: float) -> bool:
-        """Spin until at least `count` episode results arrived; False after `timeout`."""
-        deadline = time.monotonic() + timeout
-        while len(self.results) < count:
-            if time.monotonic() > deadline:
-                return False
-            self.executor.spin_once(timeout_sec=0.005)
-        return True
-
     def wait_connected(self, timeout: float = 20.0) -> None:
         """Until the simulator subscribes to /cmd_vel, publishes /scan and /odom, and its reset
         service is up: an observation sent before that would be lost."""

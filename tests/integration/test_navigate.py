@@ -82,10 +82,9 @@ def test_a_dead_child_stops_the_run_and_the_bag_is_readable(tmp_path: Path) -> N
     assert time.monotonic() - t0 < 15
     assert proc.returncode != 0
     assert "node 'replanning_monitor' died with exit code -9" in err
-    for name, pid in pids.items():  # every other node was stopped
+    for pid in pids.values():  # every other node was stopped
         with pytest.raises(ProcessLookupError):
             os.kill(pid, 0)
-        del name
     assert read_bag(tmp_path / "bag")["/scan"] > 0
 
 

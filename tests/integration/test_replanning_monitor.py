@@ -8,6 +8,7 @@ from pathlib import Path
 import pytest
 
 from hybridnav.process_group import ProcessGroup, ros_args
+from tests.integration.scripted_robot import follow_subgoals
 
 REPO = Path(__file__).resolve().parents[2]
 pytestmark = pytest.mark.integration
@@ -22,9 +23,8 @@ def test_a_box_that_appears_on_the_path_triggers_a_replan_around_it(
     from rclpy.qos import DurabilityPolicy, QoSProfile
     from std_msgs.msg import UInt32
 
-    from hybridnav.go_to_goal import go_to_goal
-    from hybridnav_ros.conversions import quaternion_yaw, stamp_ns
-    from hybridnav_ros.lockstep import EpisodeEndedError, LockstepClient
+    from hybridnav_ros.conversions import stamp_ns
+    from hybridnav_ros.lockstep import LockstepClient
     from hybridnav_ros.waiting import spin_until
 
     world = REPO / "tests" / "integration" / "worlds" / "box_on_path.yaml"
@@ -88,26 +88,7 @@ def test_a_box_that_appears_on_the_path_triggers_a_replan_around_it(
     )
     first_plan = [(p.pose.position.x, p.pose.position.y) for p in plans[-1].poses]
     assert min(math.hypot(x, y) for x, y in first_plan) < 0.1, first_plan  # straight via (0, 0)
-    for _ in range(300):
-        stamp = client.stamp()
-        spin_until(  # no sub-goal comes for the observation that ended the episode
-            ros_node,
-            lambda s=stamp: stamp_ns(subgoals[-1].header.stamp) >= s or client.ended_at(s),
-            10,
-            client.executor,
-            what="the /subgoal of this step",
-        )
-        if client.ended_at(stamp):
-            break
-        sg = subgoals[-1]
-        o = client.odom.pose.pose
-        cmd = go_to_goal(
-            o.position.x, o.position.y, quaternion_yaw(o.orientation), sg.target.x, sg.target.y
-        )
-        try:
-            client.step(*cmd)
-        except EpisodeEndedError:
-            break
+    follow_subgoals(ros_node, client, subgoals, 300, 10)
     assert client.results, "the scripted robot did not finish"
     assert replans, "no re-plan after the box appeared"
     new_plan = [(p.pose.position.x, p.pose.position.y) for p in plans[-1].poses]
@@ -115,5 +96,14 @@ def test_a_box_that_appears_on_the_path_triggers_a_replan_around_it(
     assert min(max(abs(x), abs(y)) for x, y in new_plan) > 0.2 + 0.3
     assert client.results[-1].outcome == 0, "expected SUCCESS along the re-planned route"
     # the box entered /global_costmap: obstacle cells near (0, 0) that /map does not have
-    assert costmaps, "no /global_costmap"
+    from hybridnav.occupancy import OCCUPIED
+    from hybridnav_ros.conversions import grid_from_msg
+
+    def box_marked(msg: OccupancyGrid) -> bool:
+        g = grid_from_msg(msg)
+        row, col = g.cell_of(0.0, 0.0)
+        k = round(0.25 / g.resolution)
+        return bool((g.data[row - k : row + k + 1, col - k : col + k + 1] == OCCUPIED).any())
+
+    assert any(box_marked(c) for c in costmaps), "the box never entered /global_costmap"
     assert monitor.poll() is None

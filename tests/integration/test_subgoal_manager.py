@@ -9,6 +9,7 @@ import pytest
 
 from hybridnav.process_group import ProcessGroup, ros_args
 from tests.integration.plan_client import plan_when_map_ready
+from tests.integration.scripted_robot import follow_subgoals
 
 REPO = Path(__file__).resolve().parents[2]
 pytestmark = pytest.mark.integration
@@ -20,9 +21,7 @@ def test_subgoal_advances_as_a_scripted_robot_drives_the_plan(
     from hybridnav_msgs.msg import SubGoal
     from nav_msgs.srv import GetPlan
 
-    from hybridnav.go_to_goal import go_to_goal
-    from hybridnav_ros.conversions import quaternion_yaw, stamp_ns
-    from hybridnav_ros.lockstep import EpisodeEndedError, LockstepClient
+    from hybridnav_ros.lockstep import LockstepClient
     from hybridnav_ros.waiting import spin_until
 
     world = REPO / "worlds" / "static_4x4.yaml"
@@ -54,28 +53,7 @@ def test_subgoal_advances_as_a_scripted_robot_drives_the_plan(
         if subgoals:
             break
     assert subgoals, "no /subgoal from the sub-goal manager"
-    indices = []
-    for _ in range(200):
-        stamp = stamp_ns(client.odom.header.stamp)
-        spin_until(  # no sub-goal comes for the observation that ended the episode
-            ros_node,
-            lambda s=stamp: stamp_ns(subgoals[-1].header.stamp) >= s or client.ended_at(s),
-            5,
-            executor=client.executor,
-            what="the /subgoal of this step",
-        )
-        if client.ended_at(stamp):
-            break
-        sg = subgoals[-1]
-        indices.append(sg.index)
-        o = client.odom.pose.pose
-        cmd = go_to_goal(
-            o.position.x, o.position.y, quaternion_yaw(o.orientation), sg.target.x, sg.target.y
-        )
-        try:
-            client.step(*cmd)
-        except EpisodeEndedError:
-            break
+    indices = follow_subgoals(ros_node, client, subgoals, 200, 5)
     assert client.results, "the scripted robot did not finish"
     assert client.results[-1].outcome == 0, "expected SUCCESS following the plan"
     assert indices == sorted(indices) and indices[-1] == len(plan) - 1

@@ -39,6 +39,20 @@ def read_checkpoint(path: str | Path) -> dict[str, Any]:
     return data
 
 
+@dataclasses.dataclass
+class AgentConfig:
+    """Hyperparameters the three agents share (design section 6); each adds its own."""
+
+    learning_rate: float = 3e-4
+    gamma: float = 0.99
+    tau: float = 0.005
+    batch_size: int = 256
+    hidden: tuple[int, ...] = (256, 128)
+
+    def __post_init__(self) -> None:
+        self.hidden = tuple(self.hidden)  # a checkpoint or YAML gives a list
+
+
 class OffPolicyAgent:
     """What TD3, DDPG and SAC have in common: sizes, RNGs, counters, save and load.
 
@@ -88,7 +102,13 @@ class OffPolicyAgent:
     def load(cls, path: str | Path, weights_only_networks: bool = False) -> tuple[Self, dict]:
         """The agent saved at `path` and the trainer's `extra`. With `weights_only_networks`,
         only the networks and targets are restored (transfer: fresh optimisers and counters)."""
-        data = read_checkpoint(path)
+        return cls.from_checkpoint(read_checkpoint(path), path, weights_only_networks)
+
+    @classmethod
+    def from_checkpoint(
+        cls, data: dict[str, Any], path: str | Path, weights_only_networks: bool = False
+    ) -> tuple[Self, dict]:
+        """`load` for a checkpoint already read (`path` only names it in errors)."""
         if data.get("algorithm") != cls.algorithm:
             raise CheckpointError(
                 f"{path}: holds a {data.get('algorithm')!r} agent, not {cls.algorithm!r}"

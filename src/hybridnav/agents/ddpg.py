@@ -10,22 +10,15 @@ from dataclasses import dataclass
 
 import torch
 
+from hybridnav.agents.checkpoint import AgentConfig
 from hybridnav.agents.deterministic import DeterministicAgent
 from hybridnav.agents.networks import soft_update
 from hybridnav.agents.replay_buffer import Batch
 
 
 @dataclass
-class DDPGConfig:
-    learning_rate: float = 3e-4
-    gamma: float = 0.99
-    tau: float = 0.005
-    batch_size: int = 256
+class DDPGConfig(AgentConfig):
     exploration_noise: float = 0.1
-    hidden: tuple[int, ...] = (256, 128)
-
-    def __post_init__(self) -> None:
-        self.hidden = tuple(self.hidden)
 
 
 class DDPG(DeterministicAgent):

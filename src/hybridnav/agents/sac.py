@@ -12,23 +12,15 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-from hybridnav.agents.checkpoint import OffPolicyAgent
+from hybridnav.agents.checkpoint import AgentConfig, OffPolicyAgent
 from hybridnav.agents.networks import CriticEnsemble, GaussianActor, adam, soft_update
 from hybridnav.agents.replay_buffer import Batch
 
 
 @dataclass
-class SACConfig:
-    learning_rate: float = 3e-4
-    gamma: float = 0.99
-    tau: float = 0.005
-    batch_size: int = 256
+class SACConfig(AgentConfig):
     initial_alpha: float = 1.0
     target_entropy: float | None = None  # None: -action_size
-    hidden: tuple[int, ...] = (256, 128)
-
-    def __post_init__(self) -> None:
-        self.hidden = tuple(self.hidden)
 
 
 class SAC(OffPolicyAgent):

@@ -11,25 +11,18 @@ from dataclasses import dataclass
 
 import torch
 
+from hybridnav.agents.checkpoint import AgentConfig
 from hybridnav.agents.deterministic import DeterministicAgent
 from hybridnav.agents.networks import soft_update
 from hybridnav.agents.replay_buffer import Batch
 
 
 @dataclass
-class TD3Config:
-    learning_rate: float = 3e-4
-    gamma: float = 0.99
-    tau: float = 0.005
-    batch_size: int = 256
+class TD3Config(AgentConfig):
     policy_noise: float = 0.2  # target smoothing noise (normalised action units) ...
     noise_clip: float = 0.5  # ... clipped to this
     policy_delay: int = 2  # critic updates per actor update
     exploration_noise: float = 0.1  # Gaussian noise on the acting policy
-    hidden: tuple[int, ...] = (256, 128)
-
-    def __post_init__(self) -> None:
-        self.hidden = tuple(self.hidden)
 
 
 class TD3(DeterministicAgent):
