@@ -18,10 +18,10 @@ from nav_msgs.srv import GetPlan
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
 
-from hybridnav.astar_planner import AStarPlanner
-from hybridnav.costmap import Costmap, CostmapConfig
-from hybridnav.ompl_planners import ALGORITHMS, OmplPlanner
-from hybridnav.planning import NoPath, plan_with_escape
+from hybridnav.planning.astar_planner import AStarPlanner
+from hybridnav.planning.costmap import Costmap, CostmapConfig
+from hybridnav.planning.ompl_planners import ALGORITHMS, OmplPlanner
+from hybridnav.planning.planner import NoPath, plan_with_escape
 from hybridnav_ros.conversions import costmap_from_msg, grid_from_msg
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import declare_parameters

@@ -34,9 +34,9 @@ from rclpy.qos import DurabilityPolicy, QoSProfile
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import Float64, Header, UInt32
 
-from hybridnav.costmap import Costmap, CostmapConfig
-from hybridnav.robot import LIDAR_OFFSET_X
-from hybridnav.subgoals import ReplanTriggers
+from hybridnav.planning.costmap import Costmap, CostmapConfig
+from hybridnav.planning.subgoals import ReplanTriggers
+from hybridnav.world.robot import LIDAR_OFFSET_X
 from hybridnav_ros.conversions import grid_from_msg, grid_message, quaternion_yaw, stamp_ns
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import declare_parameters

@@ -25,13 +25,13 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import LaserScan
 from tf2_msgs.msg import TFMessage
 
-from hybridnav.episode import EpisodeEngine, SimConfig, StepResult, sanitize_command
-from hybridnav.lidar import LidarSpec
-from hybridnav.occupancy import rasterize
-from hybridnav.reward import Outcome
-from hybridnav.robot import LIDAR_HEIGHT, LIDAR_OFFSET_X, WHEEL_RADIUS
-from hybridnav.scenario import SpawnError, episode_seed
-from hybridnav.world import WorldError, load_world
+from hybridnav.sim.episode import EpisodeEngine, SimConfig, StepResult, sanitize_command
+from hybridnav.sim.lidar import LidarSpec
+from hybridnav.task.reward import Outcome
+from hybridnav.world.occupancy import rasterize
+from hybridnav.world.robot import LIDAR_HEIGHT, LIDAR_OFFSET_X, WHEEL_RADIUS
+from hybridnav.world.scenario import SpawnError, episode_seed
+from hybridnav.world.world_file import WorldError, load_world
 from hybridnav_ros.conversions import grid_message, to_time, transform, yaw_quaternion
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import declare_parameters

@@ -20,9 +20,9 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
 from std_msgs.msg import Header
 
-from hybridnav.costmap import Costmap, CostmapConfig
-from hybridnav.observation import relative_target
-from hybridnav.subgoals import SubGoalSelector
+from hybridnav.planning.costmap import Costmap, CostmapConfig
+from hybridnav.planning.subgoals import SubGoalSelector
+from hybridnav.task.observation import relative_target
 from hybridnav_ros.conversions import costmap_from_msg, grid_from_msg, quaternion_yaw, stamp_ns
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import declare_parameters

@@ -26,11 +26,11 @@ from rclpy.qos import DurabilityPolicy, QoSProfile
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import Float64
 
-from hybridnav.actions import to_command
-from hybridnav.agents import CheckpointError
-from hybridnav.observation import ObservationBuilder, relative_target
-from hybridnav.policy import load_policy
-from hybridnav.training import set_threads
+from hybridnav.learning.agents.checkpoint import CheckpointError
+from hybridnav.learning.policy import load_policy
+from hybridnav.learning.training import set_threads
+from hybridnav.task.actions import to_command
+from hybridnav.task.observation import ObservationBuilder, relative_target
 from hybridnav_ros.conversions import quaternion_yaw, stamp_ns
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import declare_parameters

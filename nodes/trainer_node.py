@@ -20,11 +20,12 @@ from pathlib import Path
 import rclpy
 from rclpy.node import Node
 
-from hybridnav.agents import ALGORITHMS, CheckpointError
-from hybridnav.atomic_write import write_json_atomic
-from hybridnav.presets import load_preset
-from hybridnav.provenance import git_commit
-from hybridnav.training import RunConfig, Trainer, evaluate, set_threads
+from hybridnav.learning.agents.algorithms import ALGORITHMS
+from hybridnav.learning.agents.checkpoint import CheckpointError
+from hybridnav.learning.presets import load_preset
+from hybridnav.learning.training import RunConfig, Trainer, evaluate, set_threads
+from hybridnav.records.atomic_write import write_json_atomic
+from hybridnav.records.provenance import git_commit
 from hybridnav_ros.parameters import declare_parameters
 from hybridnav_ros.ros_env import RosNavigationEnv
 

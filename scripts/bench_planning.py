@@ -21,16 +21,16 @@ from pathlib import Path
 
 import numpy as np
 
-from hybridnav.astar_planner import AStarPlanner
-from hybridnav.atomic_write import write_json_atomic
-from hybridnav.costmap import Costmap
-from hybridnav.occupancy import rasterize
-from hybridnav.ompl_planners import OmplPlanner
-from hybridnav.planning import NoPath, path_is_free
-from hybridnav.planning import Path as PlanPath
-from hybridnav.scenario import episode_seed, sample_scenario
-from hybridnav.scene import Scene
-from hybridnav.world import load_world
+from hybridnav.planning.astar_planner import AStarPlanner
+from hybridnav.planning.costmap import Costmap
+from hybridnav.planning.ompl_planners import OmplPlanner
+from hybridnav.planning.planner import NoPath, path_is_free
+from hybridnav.planning.planner import Path as PlanPath
+from hybridnav.records.atomic_write import write_json_atomic
+from hybridnav.world.occupancy import rasterize
+from hybridnav.world.scenario import episode_seed, sample_scenario
+from hybridnav.world.scene import Scene
+from hybridnav.world.world_file import load_world
 
 REPO = Path(__file__).resolve().parents[1]
 

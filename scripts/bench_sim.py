@@ -20,13 +20,13 @@ import tempfile
 import time
 from pathlib import Path
 
-from hybridnav.atomic_write import write_json_atomic
-from hybridnav.episode import EpisodeEngine, SimConfig
-from hybridnav.go_to_goal import go_to_goal
-from hybridnav.lidar import LidarSpec
-from hybridnav.process_group import process_group, ros_args
-from hybridnav.scenario import episode_seed
-from hybridnav.world import load_world
+from hybridnav.records.atomic_write import write_json_atomic
+from hybridnav.sim.episode import EpisodeEngine, SimConfig
+from hybridnav.sim.go_to_goal import go_to_goal
+from hybridnav.sim.lidar import LidarSpec
+from hybridnav.world.scenario import episode_seed
+from hybridnav.world.world_file import load_world
+from hybridnav_ros.process_group import process_group, ros_args
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -66,12 +66,12 @@ def heuristic(world_path: Path, episodes: int) -> dict[str, float]:
 
 def detour_fraction(world_path: Path, episodes: int, factor: float = 1.3) -> dict[str, float]:
     """Share of seeded episodes whose A* path (inflation 0.35 m) is >= factor x straight line."""
-    from hybridnav.astar_planner import AStarPlanner
-    from hybridnav.costmap import Costmap
-    from hybridnav.occupancy import rasterize
-    from hybridnav.planning import NoPath
-    from hybridnav.scenario import sample_scenario
-    from hybridnav.scene import Scene
+    from hybridnav.planning.astar_planner import AStarPlanner
+    from hybridnav.planning.costmap import Costmap
+    from hybridnav.planning.planner import NoPath
+    from hybridnav.world.occupancy import rasterize
+    from hybridnav.world.scenario import sample_scenario
+    from hybridnav.world.scene import Scene
 
     world = load_world(world_path)
     scene = Scene.of(world)

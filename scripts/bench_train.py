@@ -28,8 +28,8 @@ import yaml
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "src"))
 
-from hybridnav.atomic_write import write_json_atomic  # noqa: E402
-from hybridnav.presets import PRESET_DIR, load_preset  # noqa: E402
+from hybridnav.learning.presets import PRESET_DIR, load_preset  # noqa: E402
+from hybridnav.records.atomic_write import write_json_atomic  # noqa: E402
 
 
 def bench_updates(obs_size: int, rounds: int = 20, updates: int = 50) -> dict:
@@ -37,7 +37,8 @@ def bench_updates(obs_size: int, rounds: int = 20, updates: int = 50) -> dict:
     import torch
     from stable_baselines3 import TD3 as SB3TD3
 
-    from hybridnav.agents import TD3, ReplayBuffer
+    from hybridnav.learning.agents.replay_buffer import ReplayBuffer
+    from hybridnav.learning.agents.td3 import TD3
 
     torch.set_num_threads(1)
 

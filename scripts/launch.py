@@ -42,7 +42,7 @@ def versions() -> dict[str, str]:
             out[pkg] = version(pkg)
         except PackageNotFoundError:
             out[pkg] = "missing"
-    from hybridnav.provenance import git_commit
+    from hybridnav.records.provenance import git_commit
 
     out["hybridnav_commit"] = git_commit()
     return out
@@ -51,7 +51,7 @@ def versions() -> dict[str, str]:
 def print_summary(records: list[dict]) -> dict:
     import numpy as np
 
-    from hybridnav.training import rates
+    from hybridnav.learning.training import rates
 
     out: dict = rates([r["outcome"] for r in records])
     keys = ("steps", "path_length", "planning_time_total", "computation_time", "replans",
@@ -70,11 +70,11 @@ def print_summary(records: list[dict]) -> dict:
 def cmd_navigate(args: argparse.Namespace) -> int:
     import os
 
-    from hybridnav.agents import CheckpointError
-    from hybridnav.atomic_write import write_json_atomic
-    from hybridnav.policy import load_policy
-    from hybridnav.process_group import process_group, ros_args
-    from hybridnav.scenario import episode_seed
+    from hybridnav.learning.agents.checkpoint import CheckpointError
+    from hybridnav.learning.policy import load_policy
+    from hybridnav.records.atomic_write import write_json_atomic
+    from hybridnav.world.scenario import episode_seed
+    from hybridnav_ros.process_group import process_group, ros_args
 
     try:
         policy = load_policy(args.policy)
@@ -247,8 +247,8 @@ def watch(group, main, others_grace: float = 60.0) -> int:
 def train_stage(
     args: argparse.Namespace, world: str, steps: int, out: Path, init_from: str | None
 ) -> int:
-    from hybridnav.presets import load_preset
-    from hybridnav.process_group import process_group, ros_args
+    from hybridnav.learning.presets import load_preset
+    from hybridnav_ros.process_group import process_group, ros_args
 
     preset = load_preset(args.preset)
     hybrid = args.planner != "none"
@@ -290,7 +290,7 @@ def train_stage(
 
 
 def cmd_train(args: argparse.Namespace) -> int:
-    from hybridnav.presets import load_preset
+    from hybridnav.learning.presets import load_preset
 
     out = Path(args.out)
     init_from = args.init_from

@@ -22,8 +22,8 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "src"))
 
-from hybridnav.atomic_write import write_json_atomic  # noqa: E402
-from hybridnav.training import rates  # noqa: E402
+from hybridnav.learning.training import rates  # noqa: E402
+from hybridnav.records.atomic_write import write_json_atomic  # noqa: E402
 
 DETOUR_RATIO = 1.3
 
@@ -31,14 +31,14 @@ DETOUR_RATIO = 1.3
 def detour_ratios(world_path: str, seeds: list[int]) -> list[float | None]:
     """A* path length over the straight line for the episode of each seed (None: no A* path);
     the world and its costmap are built once."""
-    from hybridnav.astar_planner import AStarPlanner
-    from hybridnav.costmap import Costmap, CostmapConfig
-    from hybridnav.occupancy import rasterize
-    from hybridnav.planning import Path as PlanPath
-    from hybridnav.planning import plan_with_escape
-    from hybridnav.scenario import sample_scenario
-    from hybridnav.scene import Scene
-    from hybridnav.world import load_world
+    from hybridnav.planning.astar_planner import AStarPlanner
+    from hybridnav.planning.costmap import Costmap, CostmapConfig
+    from hybridnav.planning.planner import Path as PlanPath
+    from hybridnav.planning.planner import plan_with_escape
+    from hybridnav.world.occupancy import rasterize
+    from hybridnav.world.scenario import sample_scenario
+    from hybridnav.world.scene import Scene
+    from hybridnav.world.world_file import load_world
 
     world = load_world(world_path)
     scene = Scene.of(world)

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from hybridnav.process_group import ProcessGroup, lease_domain_id
+from hybridnav_ros.process_group import ProcessGroup, lease_domain_id
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "tests"))

@@ -10,8 +10,8 @@ from builtin_interfaces.msg import Time
 from geometry_msgs.msg import Quaternion, TransformStamped
 from nav_msgs.msg import OccupancyGrid
 
-from hybridnav.costmap import INFLATED, Costmap, CostmapConfig
-from hybridnav.occupancy import OCCUPIED, Grid
+from hybridnav.planning.costmap import INFLATED, Costmap, CostmapConfig
+from hybridnav.world.occupancy import OCCUPIED, Grid
 
 
 def to_time(seconds: float) -> Time:

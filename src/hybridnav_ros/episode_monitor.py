@@ -21,7 +21,7 @@ from rclpy.node import Node
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import Float64, UInt32
 
-from hybridnav.reward import Outcome
+from hybridnav.task.reward import Outcome
 from hybridnav_ros.lockstep import LockstepClient
 
 OUTCOME_NAMES = {o.value: o.name for o in Outcome}

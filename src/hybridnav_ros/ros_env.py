@@ -16,10 +16,10 @@ import numpy as np
 from hybridnav_msgs.msg import SubGoal
 from rclpy.node import Node
 
-from hybridnav.actions import to_command
-from hybridnav.observation import ObservationBuilder, ObservationSpec, relative_target
-from hybridnav.reward import Outcome, RewardConfig, step_reward
-from hybridnav.training import Step
+from hybridnav.learning.training import Step
+from hybridnav.task.actions import to_command
+from hybridnav.task.observation import ObservationBuilder, ObservationSpec, relative_target
+from hybridnav.task.reward import Outcome, RewardConfig, step_reward
 from hybridnav_ros.conversions import quaternion_yaw, stamp_ns
 from hybridnav_ros.lockstep import LockstepClient
 from hybridnav_ros.waiting import spin_until

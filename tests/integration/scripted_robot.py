@@ -7,7 +7,7 @@ from __future__ import annotations
 def follow_subgoals(ros_node, client, subgoals: list, max_steps: int, timeout: float) -> list[int]:
     """Drive `client` (a LockstepClient) along `subgoals` (the received /subgoal messages);
     returns the sub-goal index used at each step."""
-    from hybridnav.go_to_goal import go_to_goal
+    from hybridnav.sim.go_to_goal import go_to_goal
     from hybridnav_ros.conversions import quaternion_yaw, stamp_ns
     from hybridnav_ros.lockstep import EpisodeEndedError
     from hybridnav_ros.waiting import spin_until

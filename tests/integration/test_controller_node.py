@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from hybridnav.process_group import ProcessGroup, ros_args
+from hybridnav_ros.process_group import ProcessGroup, ros_args
 
 REPO = Path(__file__).resolve().parents[2]
 pytestmark = pytest.mark.integration
@@ -15,8 +15,8 @@ pytestmark = pytest.mark.integration
 
 def untrained_policy(path: Path) -> Path:
     """A policy file in the trainer's format (networks untrained: only the plumbing is tested)."""
-    from hybridnav.agents import TD3
-    from hybridnav.presets import load_preset
+    from hybridnav.learning.agents.td3 import TD3
+    from hybridnav.learning.presets import load_preset
 
     preset = load_preset("quick")
     TD3(preset.observation.size, 2).save(path, {"meta": {"preset": preset.to_dict()}})

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from hybridnav.process_group import ProcessGroup
+from hybridnav_ros.process_group import ProcessGroup
 
 PEERS = Path(__file__).parent / "peers"
 pytestmark = pytest.mark.integration

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hybridnav.process_group import ProcessGroup, ros_args
+from hybridnav_ros.process_group import ProcessGroup, ros_args
 from tests.integration.plan_client import plan_when_map_ready
 
 REPO = Path(__file__).resolve().parents[2]
@@ -29,11 +29,11 @@ def request(sx: float, sy: float, gx: float, gy: float, frame: str = "map"):
 def test_plan_path_service(node_procs: ProcessGroup, ros_node, algorithm: str) -> None:
     from nav_msgs.srv import GetPlan
 
-    from hybridnav.costmap import Costmap
-    from hybridnav.occupancy import rasterize
-    from hybridnav.planning import path_is_free
-    from hybridnav.scene import Scene
-    from hybridnav.world import load_world
+    from hybridnav.planning.costmap import Costmap
+    from hybridnav.planning.planner import path_is_free
+    from hybridnav.world.occupancy import rasterize
+    from hybridnav.world.scene import Scene
+    from hybridnav.world.world_file import load_world
     from hybridnav_ros.waiting import call_service
 
     world = REPO / "worlds" / "dynamic_8x8.yaml"

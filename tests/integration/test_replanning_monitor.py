@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from hybridnav.process_group import ProcessGroup, ros_args
+from hybridnav_ros.process_group import ProcessGroup, ros_args
 from tests.integration.scripted_robot import follow_subgoals
 
 REPO = Path(__file__).resolve().parents[2]
@@ -96,7 +96,7 @@ def test_a_box_that_appears_on_the_path_triggers_a_replan_around_it(
     assert min(max(abs(x), abs(y)) for x, y in new_plan) > 0.2 + 0.3
     assert client.results[-1].outcome == 0, "expected SUCCESS along the re-planned route"
     # the box entered /global_costmap: obstacle cells near (0, 0) that /map does not have
-    from hybridnav.occupancy import OCCUPIED
+    from hybridnav.world.occupancy import OCCUPIED
     from hybridnav_ros.conversions import grid_from_msg
 
     def box_marked(msg: OccupancyGrid) -> bool:

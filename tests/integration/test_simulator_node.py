@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hybridnav.process_group import ProcessGroup, ros_args, ros_env
+from hybridnav_ros.process_group import ProcessGroup, ros_args, ros_env
 
 REPO = Path(__file__).resolve().parents[2]
 SIM = REPO / "nodes" / "simulator_node.py"

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from hybridnav.process_group import ProcessGroup, ros_args
+from hybridnav_ros.process_group import ProcessGroup, ros_args
 from tests.integration.plan_client import plan_when_map_ready
 from tests.integration.scripted_robot import follow_subgoals
 

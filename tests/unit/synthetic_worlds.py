@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from hybridnav.world import World, parse_world
+from hybridnav.world.world_file import World, parse_world
 
 
 def box_world(static=(), moving=(), random=(), size=(4.0, 4.0), walls=()) -> World:

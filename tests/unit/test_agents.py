@@ -9,9 +9,13 @@ import numpy as np
 import pytest
 import torch
 
-from hybridnav.agents import DDPG, SAC, TD3, CheckpointError, ReplayBuffer, TD3Config
-from hybridnav.agents.networks import CriticEnsemble, soft_update
-from hybridnav.training import RunConfig, Step, Trainer
+from hybridnav.learning.agents.checkpoint import CheckpointError
+from hybridnav.learning.agents.ddpg import DDPG
+from hybridnav.learning.agents.networks import CriticEnsemble, soft_update
+from hybridnav.learning.agents.replay_buffer import ReplayBuffer
+from hybridnav.learning.agents.sac import SAC
+from hybridnav.learning.agents.td3 import TD3, TD3Config
+from hybridnav.learning.training import RunConfig, Step, Trainer
 
 
 class PointGoal:
@@ -55,7 +59,7 @@ def test_agent_solves_the_point_goal_task(cls, tmp_path: Path) -> None:
         checkpoint_every=10**9, eval_episodes=0, progress=False, seed=1,
     )  # fmt: skip
     Trainer(agent, env, cfg, tmp_path).run()
-    from hybridnav.training import evaluate
+    from hybridnav.learning.training import evaluate
 
     ev = evaluate(agent, env, scenario_seed=99, episodes=20)
     assert ev["success"] >= 0.9, ev

@@ -7,8 +7,8 @@ import math
 import pybullet as pb
 import pytest
 
-from hybridnav.drive import BulletWheelDrive, KinematicDrive, Pose2, integrate_arc
-from hybridnav.robot import URDF
+from hybridnav.sim.drive import BulletWheelDrive, KinematicDrive, Pose2, integrate_arc
+from hybridnav.world.robot import URDF
 
 
 def run(drive, v: float, w: float, seconds: float, dt: float = 0.1) -> Pose2:

@@ -7,12 +7,12 @@ import math
 import numpy as np
 import pytest
 
-from hybridnav.episode import EpisodeEngine, SimConfig, sanitize_command
-from hybridnav.lidar import LidarSpec
-from hybridnav.occupancy import OCCUPIED, rasterize
-from hybridnav.reward import Outcome, RewardConfig, step_reward
-from hybridnav.scenario import SpawnError, episode_seed
-from hybridnav.world import load_world
+from hybridnav.sim.episode import EpisodeEngine, SimConfig, sanitize_command
+from hybridnav.sim.lidar import LidarSpec
+from hybridnav.task.reward import Outcome, RewardConfig, step_reward
+from hybridnav.world.occupancy import OCCUPIED, rasterize
+from hybridnav.world.scenario import SpawnError, episode_seed
+from hybridnav.world.world_file import load_world
 from tests.unit.synthetic_worlds import box_world
 
 CYL = {"id": "c", "type": "cylinder", "center": [1.0, 0.0], "radius": 0.25}

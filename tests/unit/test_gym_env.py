@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from gymnasium.utils.env_checker import check_env
 
-from hybridnav.gym_env import NavigationEnv
+from hybridnav.sim.gym_env import NavigationEnv
 
 
 def test_env_passes_the_gymnasium_checker() -> None:
@@ -33,7 +33,7 @@ def test_env_episode_ends_and_reset_is_seeded() -> None:
 def test_scan_is_min_pooled_over_the_front_field_of_view() -> None:
     import math
 
-    from hybridnav.observation import ObservationSpec, build_observation
+    from hybridnav.task.observation import ObservationSpec, build_observation
 
     spec = ObservationSpec(fov_deg=180.0, sectors=90)
     ranges = np.full(360, np.inf)

@@ -7,12 +7,12 @@ import math
 import numpy as np
 import pytest
 
-from hybridnav.episode import EpisodeEngine, SimConfig
-from hybridnav.lidar import AnalyticLidar, LidarSpec, measured_ranges
-from hybridnav.robot import LIDAR_OFFSET_X
-from hybridnav.scenario import episode_seed
-from hybridnav.scene import Scene
-from hybridnav.world import load_world
+from hybridnav.sim.episode import EpisodeEngine, SimConfig
+from hybridnav.sim.lidar import AnalyticLidar, LidarSpec, measured_ranges
+from hybridnav.world.robot import LIDAR_OFFSET_X
+from hybridnav.world.scenario import episode_seed
+from hybridnav.world.scene import Scene
+from hybridnav.world.world_file import load_world
 from tests.unit.synthetic_worlds import box_world
 
 

@@ -9,14 +9,14 @@ import math
 import numpy as np
 import pytest
 
-from hybridnav.astar_planner import AStarPlanner, grid_astar
-from hybridnav.costmap import Costmap, CostmapConfig
-from hybridnav.occupancy import OCCUPIED, Grid, rasterize
-from hybridnav.ompl_planners import OmplPlanner
-from hybridnav.planning import NoPath, Path, path_is_free, resample, shortcut
-from hybridnav.scenario import episode_seed, sample_scenario
-from hybridnav.scene import Scene
-from hybridnav.world import load_world
+from hybridnav.planning.astar_planner import AStarPlanner, grid_astar
+from hybridnav.planning.costmap import Costmap, CostmapConfig
+from hybridnav.planning.ompl_planners import OmplPlanner
+from hybridnav.planning.planner import NoPath, Path, path_is_free, resample, shortcut
+from hybridnav.world.occupancy import OCCUPIED, Grid, rasterize
+from hybridnav.world.scenario import episode_seed, sample_scenario
+from hybridnav.world.scene import Scene
+from hybridnav.world.world_file import load_world
 
 PLANNERS = ["rrt", "rrtconnect", "rrtstar", "prm", "astar"]
 

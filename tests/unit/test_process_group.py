@@ -7,14 +7,14 @@ import sys
 import time
 from pathlib import Path
 
-from hybridnav.process_group import ProcessGroup, lease_domain_id, process_group, ros_args
+from hybridnav_ros.process_group import ProcessGroup, lease_domain_id, process_group, ros_args
 
 
 def test_domain_lease_is_exclusive_across_processes() -> None:
     lease = lease_domain_id(preferred=50)
     try:
         code = (
-            "from hybridnav.process_group import lease_domain_id;"
+            "from hybridnav_ros.process_group import lease_domain_id;"
             "l = lease_domain_id(preferred=50); print(l.domain_id)"
         )
         other = int(subprocess.check_output([sys.executable, "-c", code], text=True))
@@ -79,7 +79,7 @@ def test_ros_args_formats_parameters() -> None:
 def test_atomic_json_write_replaces_whole_file(tmp_path: Path) -> None:
     import json
 
-    from hybridnav.atomic_write import write_json_atomic
+    from hybridnav.records.atomic_write import write_json_atomic
 
     out = tmp_path / "sub" / "r.json"
     write_json_atomic(out, {"a": 1})

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from hybridnav.costmap import Costmap, CostmapConfig
-from hybridnav.occupancy import OCCUPIED, Grid
-from hybridnav.subgoals import ReplanTriggers, SubGoalSelector
+from hybridnav.planning.costmap import Costmap, CostmapConfig
+from hybridnav.planning.subgoals import ReplanTriggers, SubGoalSelector
+from hybridnav.world.occupancy import OCCUPIED, Grid
 
 PATH = [(float(x), 0.0) for x in np.arange(0.0, 3.01, 0.25)]  # 13 waypoints along +x
 

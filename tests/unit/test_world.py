@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from hybridnav.world import WorldError, load_world
+from hybridnav.world.world_file import WorldError, load_world
 
 REPO = Path(__file__).resolve().parents[2]
 STATIC = REPO / "worlds" / "static_4x4.yaml"

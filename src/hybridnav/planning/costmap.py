@@ -1,0 +1,181 @@
+"""The global costmap: the static map, obstacles marked from scans, inflation.
+
+Scan endpoints mark cells in an obstacle layer and the cells along each beam
+are cleared, so a moving obstacle leaves no permanent mark and a box that
+appears on the route enters the map (design section 10). Inflation grows every
+occupied cell by `inflation_radius`, which must exceed the 0.2 m collision
+distance with a margin: a robot that tracks the plan exactly never collides
+with a static obstacle.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy import ndimage
+
+from hybridnav.world.occupancy import OCCUPIED, Grid
+
+INFLATED = 99  # within inflation_radius of an obstacle: not plannable
+
+
+@dataclass(frozen=True)
+class CostmapConfig:
+    inflation_radius: float = 0.35
+    mark_max_range: float = 3.0  # only scan hits closer than this mark obstacles
+    clear_max_range: float = 3.5
+
+
+class Costmap:
+    """Static grid + scan obstacle layer; `blocked` is the inflated union the planners use."""
+
+    def __init__(self, static: Grid, cfg: CostmapConfig | None = None) -> None:
+        self.cfg = cfg or CostmapConfig()
+        if self.cfg.inflation_radius < 0:
+            raise ValueError(f"inflation_radius must be >= 0, got {self.cfg.inflation_radius}")
+        self.static = static
+        self.marks = np.zeros(static.data.shape, bool)
+        self._inflated: NDArray[np.bool_] | None = None
+        self._lethal: NDArray[np.bool_] | None = None
+        self._obstructed: NDArray[np.bool_] | None = None
+
+    @property
+    def resolution(self) -> float:
+        return self.static.resolution
+
+    @property
+    def origin(self) -> tuple[float, float]:
+        return self.static.origin
+
+    def clear_marks(self) -> None:
+        self.marks[:] = False
+        self._invalidate()
+
+    def mark(self, x: float, y: float) -> None:
+        """Mark the cell under (x, y) as an obstacle seen by a sensor."""
+        row, col = self.static.cell_of(x, y)
+        if self.static.contains(row, col):
+            self.marks[row, col] = True
+            self._invalidate()
+
+    def _invalidate(self) -> None:
+        self._lethal = self._inflated = self._obstructed = None
+
+    def lethal(self) -> NDArray[np.bool_]:
+        if self._lethal is None:
+            self._lethal = (self.static.data == OCCUPIED) | self.marks
+        return self._lethal
+
+    def _grow(self, cells: NDArray[np.bool_]) -> NDArray[np.bool_]:
+        """`cells` and every cell within inflation_radius of them."""
+        r = self.cfg.inflation_radius / self.resolution
+        if r <= 0 or not cells.any():
+            return cells.copy()
+        return ndimage.distance_transform_edt(~cells) <= r
+
+    def blocked(self) -> NDArray[np.bool_]:
+        """Cells within inflation_radius of an obstacle (static or marked)."""
+        if self._inflated is None:
+            self._inflated = self._grow(self.lethal())
+        return self._inflated
+
+    def obstructed(self) -> NDArray[np.bool_]:
+        """Obstacle cells, plus the inflation of the obstacles seen by the scan only: what makes
+        a plan stale (a plan may start or end inside a static obstacle's inflation).
+
+        Computed apart from `blocked`: the monitor asks for this one every scan and for
+        `blocked` only when it publishes or plans."""
+        if self._obstructed is None:
+            self._obstructed = self.lethal() | self._grow(self.marks)
+        return self._obstructed
+
+    def is_free(self, x: float, y: float) -> bool:
+        row, col = self.static.cell_of(x, y)
+        return self.static.contains(row, col) and not self.blocked()[row, col]
+
+    def segment_cells(self, x0: float, y0: float, x1: float, y1: float) -> list[tuple[int, int]]:
+        """Every (row, col) the segment passes through, exactly (Amanatides-Woo traversal),
+        so a piece of a segment never touches a cell the whole segment does not."""
+        res, (ox, oy) = self.resolution, self.origin
+        fx0, fy0 = (x0 - ox) / res, (y0 - oy) / res
+        fx1, fy1 = (x1 - ox) / res, (y1 - oy) / res
+        c, r = math.floor(fx0), math.floor(fy0)
+        c1, r1 = math.floor(fx1), math.floor(fy1)
+        dx, dy = fx1 - fx0, fy1 - fy0
+        sc, sr = (1 if dx > 0 else -1), (1 if dy > 0 else -1)
+        tdx = abs(1 / dx) if dx else math.inf
+        tdy = abs(1 / dy) if dy else math.inf
+        tx = ((c + 1 - fx0) if dx > 0 else (fx0 - c)) * tdx if dx else math.inf
+        ty = ((r + 1 - fy0) if dy > 0 else (fy0 - r)) * tdy if dy else math.inf
+        cells = [(r, c)]
+        for _ in range(abs(c1 - c) + abs(r1 - r) + 2):
+            if (r, c) == (r1, c1):
+                break
+            if tx < ty:
+                c, tx = c + sc, tx + tdx
+            else:
+                r, ty = r + sr, ty + tdy
+            cells.append((r, c))
+        return cells
+
+    def segment_free(
+        self, x0: float, y0: float, x1: float, y1: float, mask: NDArray[np.bool_] | None = None
+    ) -> bool:
+        """No cell the segment passes through is blocked (or in `mask`, or off the map)."""
+        blocked = self.blocked() if mask is None else mask
+        h, w = blocked.shape
+        for r, c in self.segment_cells(x0, y0, x1, y1):
+            if not (0 <= r < h and 0 <= c < w) or blocked[r, c]:
+                return False
+        return True
+
+    def update_from_scan(
+        self,
+        x: float,
+        y: float,
+        yaw: float,
+        ranges: NDArray[np.float64],
+        angle_min: float,
+        angle_increment: float,
+        sensor_offset: tuple[float, float] = (0.0, 0.0),
+    ) -> None:
+        """Clear along each beam, then mark each hit (static cells are never cleared)."""
+        c, s = math.cos(yaw), math.sin(yaw)
+        ox = x + c * sensor_offset[0] - s * sensor_offset[1]
+        oy = y + s * sensor_offset[0] + c * sensor_offset[1]
+        r = np.asarray(ranges, float)
+        angles = yaw + angle_min + angle_increment * np.arange(len(r))
+        hit = np.isfinite(r) & (r > 0)
+        length = np.where(hit, r, self.cfg.clear_max_range)
+        length = np.where(r == -np.inf, 0.0, np.minimum(length, self.cfg.clear_max_range))
+        res = self.resolution
+        h, w = self.marks.shape
+        # clear: sample every beam up to half a cell short of its end
+        steps = np.arange(0.0, self.cfg.clear_max_range, res / 2)
+        d = steps[None, :]
+        keep = d < (length[:, None] - res)
+        px = ox + np.cos(angles)[:, None] * d
+        py = oy + np.sin(angles)[:, None] * d
+        cols = np.floor((px - self.origin[0]) / res).astype(int)
+        rows = np.floor((py - self.origin[1]) / res).astype(int)
+        keep &= (rows >= 0) & (rows < h) & (cols >= 0) & (cols < w)
+        self.marks[rows[keep], cols[keep]] = False
+        # mark
+        m = hit & (r <= self.cfg.mark_max_range)
+        hx = ox + np.cos(angles[m]) * r[m]
+        hy = oy + np.sin(angles[m]) * r[m]
+        cols = np.floor((hx - self.origin[0]) / res).astype(int)
+        rows = np.floor((hy - self.origin[1]) / res).astype(int)
+        ok = (rows >= 0) & (rows < h) & (cols >= 0) & (cols < w)
+        self.marks[rows[ok], cols[ok]] = True
+        self._invalidate()
+
+    def as_grid(self) -> Grid:
+        """For /global_costmap: 100 obstacle, 99 inflated, 0 free."""
+        data = np.zeros(self.static.data.shape, np.int8)
+        data[self.blocked()] = INFLATED
+        data[self.lethal()] = OCCUPIED
+        return Grid(data, self.resolution, self.origin)

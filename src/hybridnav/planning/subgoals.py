@@ -1,0 +1,97 @@
+"""Sub-goal selection along a plan, and the triggers that call for a new plan.
+
+The sub-goal is the farthest waypoint within `lookahead` of the robot that is in
+line of sight on the costmap; waypoints behind the robot's progress are never
+chosen again; the final goal comes last. Re-plan triggers (paper section 3.5):
+the robot strays more than `max_deviation` from the path, the remaining path is
+blocked on the costmap, a new goal, or a new episode.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass, field
+
+from hybridnav.planning.costmap import Costmap
+from hybridnav.planning.planner import Point
+
+
+@dataclass
+class SubGoal:
+    target: Point
+    index: int
+    count: int
+    is_final: bool
+
+
+def distance_to_polyline(p: Point, points: list[Point]) -> float:
+    if len(points) == 1:
+        return math.dist(p, points[0])
+    best = math.inf
+    for a, b in itertools.pairwise(points):
+        dx, dy = b[0] - a[0], b[1] - a[1]
+        len2 = dx * dx + dy * dy
+        t = (
+            0.0
+            if len2 == 0
+            else max(0.0, min(1.0, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2))
+        )
+        best = min(best, math.dist(p, (a[0] + t * dx, a[1] + t * dy)))
+    return best
+
+
+@dataclass
+class SubGoalSelector:
+    lookahead: float = 1.5
+    reached: float = 0.3  # a waypoint this close counts as passed
+    path: list[Point] = field(default_factory=list)
+    progress: int = 0  # index of the first waypoint not yet passed
+
+    def set_path(self, points: list[Point]) -> None:
+        self.path, self.progress = list(points), 0
+
+    def select(self, robot: Point, costmap: Costmap | None = None) -> SubGoal | None:
+        if not self.path:
+            return None
+        n = len(self.path)
+        # advance past waypoints the robot has reached
+        while self.progress < n - 1 and math.dist(robot, self.path[self.progress]) < self.reached:
+            self.progress += 1
+        # the nearest waypoint at or after progress also counts as passed
+        near = min(range(self.progress, n), key=lambda i: math.dist(robot, self.path[i]))
+        self.progress = max(self.progress, near)
+        best = self.progress
+        for i in range(self.progress, n):
+            if math.dist(robot, self.path[i]) > self.lookahead:
+                break
+            if costmap is None or costmap.segment_free(*robot, *self.path[i]):
+                best = i
+        return SubGoal(self.path[best], best, n, best == n - 1)
+
+
+@dataclass
+class ReplanTriggers:
+    max_deviation: float = 0.5
+    # only segments starting this close to the robot are checked for blocking: what the scan
+    # marks is within its range, so farther segments were checked when they were in reach
+    # (None: the whole remaining path)
+    check_radius: float | None = None
+
+    def check(
+        self, robot: Point, path: list[Point], progress: int, costmap: Costmap | None
+    ) -> str | None:
+        """The reason to re-plan now, or None."""
+        if not path:
+            return "no plan"
+        remaining = path[max(progress - 1, 0) :]
+        if distance_to_polyline(robot, remaining) > self.max_deviation:
+            return f"deviation above {self.max_deviation:.2f} m"
+        if costmap is not None:
+            mask = costmap.obstructed()
+            for a, b in itertools.pairwise(remaining):
+                if self.check_radius is not None and math.dist(robot, a) > self.check_radius:
+                    break
+                if not costmap.segment_free(*a, *b, mask=mask):
+                    return "remaining path blocked"
+        return None

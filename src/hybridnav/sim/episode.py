@@ -1,0 +1,230 @@
+"""The episode engine: one reset and one step, shared by the ROS simulator node and the Env.
+
+A step applies one command for one control period: the drive moves the robot,
+sim time advances, moving obstacles take their pose at the new time, random
+obstacles appear when due, the LiDAR scans, and collision, goal and timeout are
+checked in that order of precedence. The reward is measured against the
+sub-goal in force during the step (the final goal when none is given).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Literal
+
+import numpy as np
+
+from hybridnav.sim.drive import BulletWheelDrive, Drive, KinematicDrive, Pose2, integrate_arc
+from hybridnav.sim.lidar import AnalyticLidar, BulletLidar, LidarSpec, measured_ranges
+from hybridnav.task.reward import Outcome, RewardConfig, step_reward
+from hybridnav.world.robot import FOOTPRINT_RADIUS, MAX_ANGULAR, MAX_LINEAR, URDF
+from hybridnav.world.scenario import Scenario, sample_scenario
+from hybridnav.world.scene import Scene
+from hybridnav.world.shapes import F, ShapeSet, signed_distance
+from hybridnav.world.world_file import World
+
+
+@dataclass(frozen=True)
+class SimConfig:
+    control_period: float = 0.1
+    max_steps: int = 600
+    goal_tolerance: float = 0.2
+    # collision: any surface within this distance of the LiDAR (design section 6) ...
+    collision_distance: float = 0.2
+    # ... or within the footprint radius of the robot centre, checked along the motion
+    footprint_radius: float = FOOTPRINT_RADIUS
+    collision_substeps: int = 4
+    lidar: LidarSpec = field(default_factory=LidarSpec)
+    lidar_backend: Literal["analytic", "pybullet"] = "analytic"
+    drive: Literal["kinematic", "bullet"] = "kinematic"
+    wheel_accel_limit: float | None = None
+    reward: RewardConfig = field(default_factory=RewardConfig)
+
+
+def sanitize_command(v: float, w: float) -> tuple[float, float, str | None]:
+    """Clamp (v, w) to the action box; a non-finite value becomes a zero command.
+
+    Returns the command to apply and a description of what was wrong, if anything.
+    """
+    if not (math.isfinite(v) and math.isfinite(w)):
+        return 0.0, 0.0, f"non-finite command v={v}, w={w}: applying zero velocity"
+    cv = min(max(v, 0.0), MAX_LINEAR)
+    cw = min(max(w, -MAX_ANGULAR), MAX_ANGULAR)
+    note = None
+    if (cv, cw) != (v, w):
+        note = f"command v={v:.3f}, w={w:.3f} clamped to v={cv:.3f}, w={cw:.3f}"
+    return cv, cw, note
+
+
+@dataclass
+class StepResult:
+    t: float
+    step: int
+    pose: Pose2
+    v: float
+    w: float
+    ranges: F  # what the LiDAR reports (REP-117 conventions)
+    min_true_range: float
+    clearance: float  # robot centre to the nearest surface, minus the footprint radius
+    reward: float
+    outcome: Outcome
+    goal_distance: float
+    path_length: float
+    cumulative_reward: float
+
+    @property
+    def done(self) -> bool:
+        return self.outcome != Outcome.RUNNING
+
+
+class EpisodeEngine:
+    """Owns the scene, drive and LiDAR of one world; `reset` then `step` until done."""
+
+    def __init__(self, world: World, cfg: SimConfig | None = None) -> None:
+        self.world, self.cfg = world, cfg or SimConfig()
+        self.scene = Scene.of(world)
+        self._bullet = None
+        needs_bullet = self.cfg.lidar_backend == "pybullet" or self.cfg.drive == "bullet"
+        if needs_bullet:
+            from hybridnav.sim.bullet_scene import BulletScene
+
+            self._bullet = BulletScene(self.scene)
+        self.lidar_analytic = AnalyticLidar(self.cfg.lidar)
+        self.lidar_bullet = (
+            BulletLidar(self.cfg.lidar, self._bullet.client)
+            if self.cfg.lidar_backend == "pybullet"
+            else None
+        )
+        if self.cfg.drive == "bullet":
+            self.drive: Drive = BulletWheelDrive(
+                self._bullet.client, str(URDF), self.cfg.wheel_accel_limit
+            )
+        else:
+            self.drive = KinematicDrive(self.cfg.wheel_accel_limit)
+        self.scenario: Scenario | None = None
+        self.last: StepResult | None = None
+        self.appeared: set[int] = set()
+        self.rng = np.random.default_rng(0)
+
+    # -- state at the current time -------------------------------------------------------
+    def shapes_now(self, t: float) -> ShapeSet:
+        return self.scene.at(t, self.appeared)
+
+    def _update_appeared(self, t: float, pose: Pose2) -> None:
+        for i, rb in enumerate(self.scene.random):
+            if i in self.appeared or rb.appear_time > t:
+                continue
+            d = float(signed_distance(rb.shapes(), np.array([pose.x]), np.array([pose.y]))[0])
+            if d > self.cfg.footprint_radius + 0.1:  # never drop a box onto the robot
+                self.appeared.add(i)
+
+    def _observe(
+        self, t: float, step: int, pose: Pose2, substeps: list[Pose2]
+    ) -> tuple[F, float, float, Outcome, float]:
+        """Scan at t and judge the step: (true ranges, min range, clearance, outcome, d_goal)."""
+        self._update_appeared(t, pose)
+        shapes = self.shapes_now(t)
+        if self.lidar_bullet is not None:
+            self._bullet.update(t, self.appeared)
+            true = self.lidar_bullet.true_ranges(pose.x, pose.y, pose.yaw)
+        else:
+            true = self.lidar_analytic.true_ranges(shapes, pose.x, pose.y, pose.yaw)
+        xs = np.array([p.x for p in substeps] + [pose.x])
+        ys = np.array([p.y for p in substeps] + [pose.y])
+        sd = signed_distance(shapes, xs, ys)
+        min_true = float(true.min()) if len(true) else math.inf
+        gx, gy = self.scenario.goal
+        dgoal = math.hypot(gx - pose.x, gy - pose.y)
+        outcome = Outcome.RUNNING
+        if step > 0:
+            hit_lidar = min_true < self.cfg.collision_distance
+            if hit_lidar or float(sd.min()) < self.cfg.footprint_radius:
+                outcome = Outcome.COLLISION
+            elif dgoal < self.cfg.goal_tolerance:
+                outcome = Outcome.SUCCESS
+            elif step >= self.cfg.max_steps:
+                outcome = Outcome.TIMEOUT
+        return true, min_true, float(sd[-1]) - self.cfg.footprint_radius, outcome, dgoal
+
+    def _result(
+        self,
+        t: float,
+        step: int,
+        substeps: list[Pose2],
+        d_prev: float | None,
+        target: tuple[float, float],
+        path: float,
+        cum_before: float,
+    ) -> StepResult:
+        """Observe at t and score the step against `target` (no reward when d_prev is None)."""
+        pose = self.drive.pose
+        true, min_true, clearance, outcome, dgoal = self._observe(t, step, pose, substeps)
+        reward = 0.0
+        if d_prev is not None:
+            d_now = math.hypot(target[0] - pose.x, target[1] - pose.y)
+            reward = step_reward(self.cfg.reward, outcome, d_prev, d_now)
+        return StepResult(
+            t,
+            step,
+            pose,
+            self.drive.v,
+            self.drive.w,
+            measured_ranges(self.cfg.lidar, true, self.rng),
+            min_true,
+            clearance,
+            reward,
+            outcome,
+            dgoal,
+            path,
+            cum_before + reward,
+        )
+
+    # -- the two entry points ------------------------------------------------------------
+    def reset(
+        self,
+        seed: int,
+        start: tuple[float, float, float] | None = None,
+        goal: tuple[float, float] | None = None,
+    ) -> StepResult:
+        """Start the episode of `seed` (raises SpawnError for a bad start or goal)."""
+        scenario = sample_scenario(self.world, self.scene, seed, start, goal)
+        self.scenario = scenario
+        self.scene = Scene(self.world, self.scene.fixed, scenario.random)
+        if self._bullet is not None:
+            self._bullet.set_random(self.scene)
+            self._bullet.update(0.0, set())
+        self.appeared = set()
+        self.rng = np.random.default_rng([seed, 1])  # LiDAR noise, independent of the draws
+        self.drive.reset(Pose2(*scenario.start))
+        self.last = self._result(0.0, 0, [], None, scenario.goal, 0.0, 0.0)
+        return self.last
+
+    def step(self, v: float, w: float, subgoal: tuple[float, float] | None = None) -> StepResult:
+        """Apply (v, w) for one control period. Non-finite commands raise ValueError."""
+        if self.last is None or self.scenario is None:
+            raise RuntimeError("step() before reset()")
+        if self.last.done:
+            raise RuntimeError(f"episode already ended ({self.last.outcome.name}); reset() first")
+        if not (math.isfinite(v) and math.isfinite(w)):
+            raise ValueError(f"non-finite command v={v}, w={w}")
+        v, w, _ = sanitize_command(v, w)
+        prev, dt = self.last, self.cfg.control_period
+        target = subgoal if subgoal is not None else self.scenario.goal
+        d_prev = math.hypot(target[0] - prev.pose.x, target[1] - prev.pose.y)
+        self.drive.step(v, w, dt)
+        pose = self.drive.pose
+        n = self.cfg.collision_substeps
+        substeps = [
+            integrate_arc(prev.pose, self.drive.v, self.drive.w, dt * k / n) for k in range(1, n)
+        ]
+        t = (prev.step + 1) * dt
+        path = prev.path_length + math.hypot(pose.x - prev.pose.x, pose.y - prev.pose.y)
+        self.last = self._result(
+            t, prev.step + 1, substeps, d_prev, target, path, prev.cumulative_reward
+        )
+        return self.last
+
+    def close(self) -> None:
+        if self._bullet is not None:
+            self._bullet.close()
