@@ -9,6 +9,8 @@ the reason; the node never dies of a request.
 
 from __future__ import annotations
 
+import hashlib
+import math
 import sys
 
 import numpy as np
@@ -26,11 +28,26 @@ from hybridnav_ros.conversions import costmap_from_msg, grid_from_msg
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import declare_parameters
 
+FAST_REPLAN_TIMEOUT = 0.04  # [s] RRT's p95 on a solvable dynamic_8x8 query is 16 ms
+
 PARAMS: dict[str, tuple[object, str]] = {
     "algorithm": ("rrt", "rrt | rrtconnect | rrtstar | prm | astar"),
-    "planning_timeout": (1.0, "seconds a query may take"),
+    "planning_timeout": (1.0, "seconds the first query for a goal may take"),
+    "replan_timeout": (
+        -1.0,
+        "seconds a re-plan (a query for the same goal as the one before) may take: a re-plan "
+        "that finds nothing must not hold a lockstep chain for long (the caller keeps its "
+        "plan). Negative: 0.04 s for rrt, rrtconnect and rrtstar; planning_timeout for prm "
+        "and astar, whose solvable queries on dynamic_8x8 take 35-80 ms",
+    ),
     "inflation_radius": (0.35, "inflation applied to /map (a /global_costmap is inflated)"),
     "waypoint_spacing": (0.25, "metres between the plan's waypoints"),
+    "seed": (
+        0,
+        "OMPL's random numbers are seeded from this and the query's start and goal at each "
+        "first query for a goal, so an episode plans the same whatever ran before it "
+        "(negative: never seeded)",
+    ),
     "reuse_tree": (True, "rrt: keep and extend the tree between re-plans to the same goal"),
     "escape_distance": (
         0.3,
@@ -38,6 +55,12 @@ PARAMS: dict[str, tuple[object, str]] = {
         "obstacle, is planned from / to the nearest free cell (0 disables)",
     ),
 }
+
+
+def query_seed(seed: int, start: tuple[float, float], goal: tuple[float, float]) -> int:
+    """A seed that depends only on `seed` and the query's ends (to the millimetre)."""
+    ends = ",".join(f"{v:.3f}" for v in (*start, *goal))
+    return int.from_bytes(hashlib.sha256(f"{seed}:{ends}".encode()).digest()[:4], "little")
 
 
 class PlannerNode(Node):
@@ -58,6 +81,12 @@ class PlannerNode(Node):
                 f"parameter algorithm: unknown {algo!r}; one of {[*sorted(ALGORITHMS), 'astar']}"
             )
         self.timeout = float(p["planning_timeout"])
+        self.replan_timeout = float(p["replan_timeout"])
+        if self.replan_timeout < 0:
+            fast = algo in ("rrt", "rrtconnect", "rrtstar")
+            self.replan_timeout = FAST_REPLAN_TIMEOUT if fast else self.timeout
+        self.last_goal: tuple[float, float] | None = None
+        self.seed = int(p["seed"])
         self.inflation = float(p["inflation_radius"])
         self.escape = float(p["escape_distance"])
         self.hard: np.ndarray | None = None  # obstacle cells (None: the costmap's lethal cells)
@@ -70,7 +99,9 @@ class PlannerNode(Node):
         self.pub_plan = self.create_publisher(Path, "/global_plan", latched)
         self.create_service(GetPlan, "/plan_path", self.on_plan)
         self.calls = 0
-        self.get_logger().info(f"planner '{algo}', timeout {self.timeout:.2f} s")
+        self.get_logger().info(
+            f"planner '{algo}', timeout {self.timeout:.2f} s, re-plans {self.replan_timeout:.2f} s"
+        )
 
     def on_map(self, msg: OccupancyGrid) -> None:
         if self.from_costmap:
@@ -99,9 +130,14 @@ class PlannerNode(Node):
         if reason is None:
             start = (req.start.pose.position.x, req.start.pose.position.y)
             goal = (req.goal.pose.position.x, req.goal.pose.position.y)
+            replan = self.last_goal is not None and math.dist(goal, self.last_goal) < 1e-6
+            self.last_goal = goal
+            timeout = self.replan_timeout if replan else self.timeout
+            if not replan and self.seed >= 0 and hasattr(self.planner, "reseed"):
+                self.planner.reseed(query_seed(self.seed, start, goal))
             try:
                 out = plan_with_escape(
-                    self.planner, self.costmap, start, goal, self.timeout, self.escape, self.hard
+                    self.planner, self.costmap, start, goal, timeout, self.escape, self.hard
                 )
             except Exception as exc:  # a planner bug must not take the service down
                 out = NoPath(f"planner error: {exc!r}")

@@ -7,10 +7,13 @@ so moving obstacles leave no trail) is the costmap; it is published on
 re-plan triggers (design section 4, paper section 3.5): a new goal (/goal_pose, which
 the simulator sends at each episode start), no plan, the robot off the plan by more
 than `max_deviation`, or the rest of the plan blocked by a seen obstacle. It then
-calls /plan_path from the robot's current pose. When no plan can be found it
-publishes a plan that is only the goal (the controller heads for it) and tries
-again after `replan_interval`. Re-plans per episode go to /navigation/replans and
-the planner's wall time per call to /navigation/planning_time.
+calls /plan_path from the robot's current pose. When a re-plan finds nothing, the
+last plan stays in force (the planner answers a re-plan within its short
+`replan_timeout`, so the chain is not held); only when a goal has no plan at all does
+the monitor publish a plan that is only the goal (the controller heads for it). Either
+way it tries again after `replan_interval`. Re-plans per episode go to /navigation/replans and
+the planner's wall time per call to /navigation/planning_time; when an episode ends, its
+account (calls, failed calls, re-plans, time per call) goes to /navigation/planning_stats.
 
 After each scan it publishes /navigation/monitor_tick (std_msgs/Header, the scan's
 stamp; frame_id "replanned" when a new plan was made for it), only once any re-plan
@@ -26,7 +29,7 @@ import time
 
 import numpy as np
 from geometry_msgs.msg import PoseStamped
-from hybridnav_msgs.msg import EpisodeResult
+from hybridnav_msgs.msg import EpisodeResult, PlanningStats
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from nav_msgs.srv import GetPlan
 from rclpy.node import Node
@@ -79,6 +82,9 @@ class ReplanningMonitorNode(Node):
         self.last_request = -math.inf  # sim time [s]
         self.last_costmap = -math.inf
         self.replans = 0  # this episode, after its first plan
+        self.failed = 0  # plan calls of this episode that found no path
+        self.call_times: list[float] = []  # wall time of each plan call of this episode
+        self.failed_time = 0.0
         self.untold: list[int] = []  # scan stamps whose tick waits for the plan in flight
 
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
@@ -93,6 +99,7 @@ class ReplanningMonitorNode(Node):
         self.pub_replans = self.create_publisher(UInt32, "/navigation/replans", 10)
         self.pub_time = self.create_publisher(Float64, "/navigation/planning_time", 10)
         self.pub_tick = self.create_publisher(Header, "/navigation/monitor_tick", 10)
+        self.pub_stats = self.create_publisher(PlanningStats, "/navigation/planning_stats", 10)
         self.client = self.create_client(GetPlan, "/plan_path")
 
     # -- inputs ----------------------------------------------------------------------------
@@ -115,6 +122,7 @@ class ReplanningMonitorNode(Node):
         if stamp <= self.ended_at:
             return  # the goal of an episode that has ended
         self.goal, self.goal_stamp = (x, y), stamp
+        self.call_times, self.failed, self.failed_time = [], 0, 0.0  # the account is per goal
         odom = self.odom
         if odom is not None and stamp_ns(odom.header.stamp) >= stamp and self.pending is None:
             self.request_plan(odom, "new goal", stamp * 1e-9)
@@ -127,10 +135,18 @@ class ReplanningMonitorNode(Node):
         self.odom = msg
 
     def on_result(self, msg: EpisodeResult) -> None:
-        """Episode over: forget its obstacles, plan and count; the next goal starts afresh."""
+        """Episode over: report its planning, forget its obstacles, plan and count; the next goal
+        starts afresh."""
+        self.pub_stats.publish(
+            PlanningStats(
+                header=msg.header, calls=len(self.call_times), failed=self.failed,
+                replans=self.replans, time_per_call=self.call_times, failed_time=self.failed_time,
+            )
+        )  # fmt: skip
+        self.call_times, self.failed_time = [], 0.0
         if self.costmap is not None:
             self.costmap.clear_marks()
-        self.path, self.planned_goal, self.replans = [], None, 0
+        self.path, self.planned_goal, self.replans, self.failed = [], None, 0, 0
         self.goal, self.ended_at = None, stamp_ns(msg.header.stamp)
 
     # -- the work --------------------------------------------------------------------------
@@ -211,15 +227,17 @@ class ReplanningMonitorNode(Node):
 
     def on_planned(self, future, reason: str, first: bool, t0: float, req) -> None:
         self.pending = None
+        replanned = True
         try:
-            self.handle_plan(future, reason, first, t0, req)
+            replanned = self.handle_plan(future, reason, first, t0, req)
         finally:
             if self.pending is None:
                 for s in self.untold:
-                    self.tick(s, True)
+                    self.tick(s, replanned)
                 self.untold = []
 
-    def handle_plan(self, future, reason: str, first: bool, t0: float, req) -> None:
+    def handle_plan(self, future, reason: str, first: bool, t0: float, req) -> bool:
+        """True when a new plan is in force (the planner's, or the goal-only fallback)."""
         goal = (req.goal.pose.position.x, req.goal.pose.position.y)
         if goal != self.goal:
             # a goal came while this plan was in flight: plan for it now, from the newest /odom
@@ -228,20 +246,28 @@ class ReplanningMonitorNode(Node):
             ready = self.goal is not None and odom is not None
             if ready and stamp_ns(odom.header.stamp) >= self.goal_stamp:
                 self.request_plan(odom, "new goal", stamp_ns(odom.header.stamp) * 1e-9)
-            return
-        self.pub_time.publish(Float64(data=time.perf_counter() - t0))
+            return False
+        took = time.perf_counter() - t0
+        self.pub_time.publish(Float64(data=took))
+        self.call_times.append(took)
         if not first:
             self.replans += 1
             self.pub_replans.publish(UInt32(data=self.replans))
         res = future.result()
         if res is not None and res.plan.poses:
             self.get_logger().info(f"planned ({reason}): {len(res.plan.poses)} waypoints")
-            return  # the planner publishes /global_plan itself
+            return True  # the planner publishes /global_plan itself
+        self.failed += 1
+        self.failed_time += took
+        if self.path and not first:
+            self.get_logger().info(f"no plan ({reason}): the last plan stays in force")
+            return False
         self.get_logger().warning(f"no plan ({reason}): heading straight for the goal for now")
         fallback = Path()
         fallback.header = req.goal.header
         fallback.poses = [req.goal]
         self.pub_plan.publish(fallback)
+        return True
 
 
 def main(argv: list[str] | None = None) -> int:

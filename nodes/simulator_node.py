@@ -165,6 +165,7 @@ class SimulatorNode(Node):
     def publish(self, r: StepResult) -> None:
         """/clock first, the episode result if it ended, then /odom, /tf, /scan, one stamp."""
         stamp = to_time(self.clock_offset + r.t)
+        self.min_range = min(self.min_range, float(r.ranges.min()))
         self.pub_clock.publish(Clock(clock=stamp))
         if r.done:
             self.publish_result(r, stamp)
@@ -190,6 +191,7 @@ class SimulatorNode(Node):
     def start_episode(self, r: StepResult) -> None:
         """The episode's goal on /goal_pose (so the planning chain can plan), then its first
         observation; both carry the episode's first stamp."""
+        self.min_range, self.turn_changes, self.last_w = math.inf, [], None
         if self.publish_goal:
             goal = PoseStamped()
             goal.header.stamp, goal.header.frame_id = to_time(self.clock_offset + r.t), "map"
@@ -205,6 +207,9 @@ class SimulatorNode(Node):
         msg.outcome = OUTCOME_CODES[r.outcome]
         msg.steps, msg.sim_time = r.step, r.t
         msg.path_length, msg.cumulative_reward = r.path_length, r.cumulative_reward
+        ch = self.turn_changes
+        msg.smoothness = sum(ch) / len(ch) if ch else math.nan
+        msg.min_clearance = self.min_range
         self.pub_result.publish(msg)
         self.get_logger().info(
             f"episode {self.episode_id} (seed {self.current_seed}): "
@@ -216,6 +221,9 @@ class SimulatorNode(Node):
         if last is None or last.done:
             self.warn_throttled("ended", "episode has ended: call /sim/reset; /cmd_vel ignored")
             return
+        if self.last_w is not None:
+            self.turn_changes.append(abs(w - self.last_w))
+        self.last_w = w
         self.publish(self.engine.step(v, w, self.subgoal))
 
     # -- callbacks -------------------------------------------------------------------------

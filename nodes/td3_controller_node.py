@@ -4,27 +4,28 @@
 Acts once per observation: when the /scan, /odom and (with `use_subgoals`) the
 /subgoal of one stamp are all in, it builds the observation with the same
 `ObservationBuilder` training used (the spec is read from the policy file) and
-publishes /cmd_vel. A sim-time watchdog publishes a zero twist and warns when the
-scan or sub-goal is older than `input_timeout`. Each step's latency from the scan's
-arrival to /cmd_vel goes to /navigation/control_latency, and the part from the last
-input's arrival (scan, odometry or sub-goal) to /cmd_vel, the controller's own
-compute, to /navigation/inference_time (seconds). In the hybrid the difference is
-the wait for the planning chain's sub-goal.
+publishes /cmd_vel. With `watchdog` (for a realtime simulator; a lockstep one waits for
+the command anyway) a sim-time timer publishes a zero twist and warns when the scan or
+sub-goal is older than `input_timeout`. When an episode ends it publishes its account
+on /navigation/control_stats (hybridnav_msgs/ControlStats): commands sent, the median
+latency from the scan's arrival to /cmd_vel, and the controller's own compute (from the
+last input's arrival, scan, odometry or sub-goal, to /cmd_vel). In the hybrid the
+difference is the wait for the planning chain's sub-goal.
 """
 
 from __future__ import annotations
 
+import math
 import sys
 import time
 
 import numpy as np
 from geometry_msgs.msg import PoseStamped, Twist
-from hybridnav_msgs.msg import EpisodeResult, SubGoal
+from hybridnav_msgs.msg import ControlStats, EpisodeResult, SubGoal
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
 from sensor_msgs.msg import LaserScan
-from std_msgs.msg import Float64
 
 from hybridnav.learning.agents.checkpoint import CheckpointError
 from hybridnav.learning.policy import load_policy
@@ -39,6 +40,7 @@ PARAMS: dict[str, tuple[object, str]] = {
     "policy": ("models/td3_rrt_default.pt", "trained policy file (scripts/launch.py train)"),
     "use_subgoals": (True, "act towards /subgoal (false: towards /goal_pose, TD3 alone)"),
     "input_timeout": (0.5, "sim seconds after which a stale scan or sub-goal stops the robot"),
+    "watchdog": (True, "stop the robot on stale inputs (needs /clock); off in lockstep"),
 }
 
 
@@ -64,14 +66,16 @@ class ControllerNode(Node):
         self.compute: list[float] = []
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.pub = self.create_publisher(Twist, "/cmd_vel", 10)
-        self.pub_latency = self.create_publisher(Float64, "/navigation/control_latency", 10)
-        self.pub_compute = self.create_publisher(Float64, "/navigation/inference_time", 10)
+        self.pub_stats = self.create_publisher(ControlStats, "/navigation/control_stats", 10)
+        self.episode_latencies: list[float] = []
+        self.episode_compute: list[float] = []
         self.create_subscription(LaserScan, "/scan", self.on_scan, 10)
         self.create_subscription(Odometry, "/odom", self.on_odom, 10)
         self.create_subscription(SubGoal, "/subgoal", self.on_subgoal, 10)
         self.create_subscription(PoseStamped, "/goal_pose", self.on_goal, latched)
         self.create_subscription(EpisodeResult, "/navigation/result", self.on_result, 10)
-        self.create_timer(0.1, self.watchdog)  # sim time: ticks with /clock
+        if bool(p["watchdog"]):
+            self.create_timer(0.1, self.watchdog)  # sim time: ticks with /clock
         self.get_logger().info(
             f"policy {p['policy']} ({self.policy.meta.get('algorithm')}, "
             f"{self.policy.spec.size} inputs), sub-goals {'on' if self.use_subgoals else 'off'}"
@@ -88,6 +92,12 @@ class ControllerNode(Node):
 
     def on_result(self, msg: EpisodeResult) -> None:
         self.ended_at, self.goal = stamp_ns(msg.header.stamp), None
+        lat, comp = self.episode_latencies, self.episode_compute
+        stats = ControlStats(header=msg.header, steps=len(lat), compute_total=float(sum(comp)))
+        stats.latency_median = float(np.median(lat)) if lat else math.nan
+        stats.compute_median = float(np.median(comp)) if comp else math.nan
+        self.pub_stats.publish(stats)
+        self.episode_latencies, self.episode_compute = [], []
 
     def on_odom(self, msg: Odometry) -> None:
         self.odom[stamp_ns(msg.header.stamp)] = msg
@@ -148,8 +158,8 @@ class ControllerNode(Node):
         latency, compute = now - self.scan_wall, now - t_ready
         self.latencies.append(latency)
         self.compute.append(compute)
-        self.pub_latency.publish(Float64(data=latency))
-        self.pub_compute.publish(Float64(data=compute))
+        self.episode_latencies.append(latency)
+        self.episode_compute.append(compute)
 
     def watchdog(self) -> None:
         """Zero twist when the inputs are stale (a realtime simulator keeps running)."""

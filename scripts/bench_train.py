@@ -28,7 +28,7 @@ import yaml
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "src"))
 
-from hybridnav.learning.presets import PRESET_DIR, load_preset  # noqa: E402
+from hybridnav.learning.presets import load_preset  # noqa: E402
 from hybridnav.records.atomic_write import write_json_atomic  # noqa: E402
 
 
@@ -98,8 +98,9 @@ def bench_updates(obs_size: int, rounds: int = 20, updates: int = 50) -> dict:
     }
 
 
-def bench_ros(planner: str, steps: int, learning_starts: int) -> dict:
-    data = yaml.safe_load((PRESET_DIR / "default.yaml").read_text())
+def bench_ros(planner: str, steps: int, learning_starts: int, tree: Path = REPO) -> dict:
+    """Steps per second of `launch.py train` in the checkout `tree` (this one by default)."""
+    data = yaml.safe_load((tree / "config" / "presets" / "default.yaml").read_text())
     data["training"].update(
         learning_starts=learning_starts,
         log_every=500,
@@ -113,12 +114,13 @@ def bench_ros(planner: str, steps: int, learning_starts: int) -> dict:
         preset.write_text(yaml.safe_dump(data))
         out = Path(tmp) / "run"
         cmd = [
-            sys.executable, str(REPO / "scripts/launch.py"), "train", "--algorithm", "td3",
-            "--planner", planner, "--world", str(REPO / "worlds/dynamic_8x8.yaml"),
+            sys.executable, str(tree / "scripts/launch.py"), "train", "--algorithm", "td3",
+            "--planner", planner, "--world", str(tree / "worlds/dynamic_8x8.yaml"),
             "--steps", str(steps), "--preset", str(preset), "--out", str(out),
         ]  # fmt: skip
+        env = dict(os.environ, PYTHONPATH=str(tree / "src"))
         t0 = time.perf_counter()
-        run = subprocess.run(cmd, capture_output=True, text=True, timeout=1800)
+        run = subprocess.run(cmd, capture_output=True, text=True, timeout=3600, cwd=tree, env=env)
         wall = time.perf_counter() - t0
         if run.returncode != 0:
             raise RuntimeError(f"training run failed: {run.stderr[-2000:]}")

@@ -67,6 +67,27 @@ def print_summary(records: list[dict]) -> dict:
     return out
 
 
+def report_bag(path: Path, code: int | None) -> None:
+    """Say where the bag is; if the recorder died before closing it, recover its chunks."""
+    from hybridnav_ros.bag import recover
+
+    if path.is_dir():
+        print(f"bag: {path} (recorder exit code {code})")
+        return
+    partial = path.with_name(path.name + ".partial")
+    if not partial.is_dir():
+        sys.stderr.write(
+            f"launch.py: no bag at {path}: the recorder (exit code {code}) wrote none\n"
+        )
+        return
+    try:
+        _, count = recover(partial)
+    except (FileNotFoundError, FileExistsError, KeyError) as exc:
+        sys.stderr.write(f"launch.py: the recorder (exit code {code}) left {partial}: {exc}\n")
+        return
+    print(f"bag: {path} recovered from {partial} ({count} messages; recorder exit code {code})")
+
+
 def cmd_navigate(args: argparse.Namespace) -> int:
     import os
 
@@ -87,7 +108,9 @@ def cmd_navigate(args: argparse.Namespace) -> int:
     hybrid = args.planner != "none"
     lookahead = float(policy.meta.get("preset", {}).get("lookahead", 1.5))
     run_dir = Path(args.summary).parent if args.summary else Path("runs/navigate")
-    sim_time = {"use_sim_time": True}
+    # in lockstep every message carries its stamp and the simulator waits for each command:
+    # only realtime needs /clock in the nodes (and the controller's stale-input watchdog)
+    sim_time = {"use_sim_time": bool(args.realtime)}
     with process_group(run_dir / "logs") as group:
         mode = "realtime" if args.realtime else "lockstep"
         group.start(
@@ -114,14 +137,14 @@ def cmd_navigate(args: argparse.Namespace) -> int:
             "td3_controller",
             REPO / "nodes/td3_controller_node.py",
             ros_args({"policy": str(Path(args.policy).resolve()), "use_subgoals": hybrid,
-                      **sim_time}),
+                      "watchdog": bool(args.realtime), **sim_time}),
         )  # fmt: skip
         recorder = None
         if args.record:
             recorder = group.start(
                 "recorder",
                 REPO / "nodes/recorder_node.py",
-                ros_args({"output": str(Path(args.record).resolve()), **sim_time}),
+                ros_args({"output": str(Path(args.record).resolve()), "use_sim_time": True}),
             )
 
         print("nodes: " + ", ".join(f"{c.name} (pid {c.pid})" for c in group.children), flush=True)
@@ -144,19 +167,16 @@ def cmd_navigate(args: argparse.Namespace) -> int:
         records: list[dict] = []
         rc = 0
         try:
-            mon = EpisodeMonitor(node)
+            mon = EpisodeMonitor(node, planning=hybrid)
             mon.client.wait_connected(60)
             names = {c.name for c in group.children}
-            metric_topics = ["/navigation/control_latency", "/navigation/inference_time"]
-            if hybrid:
-                metric_topics += ["/subgoal", "/navigation/planning_time"]
             spin_until(
                 node,
                 lambda: (
                     (alive() or True)
                     and names <= set(node.get_node_names())
                     and node.count_publishers("/cmd_vel") >= 2  # the controller's and ours
-                    and all(node.count_publishers(t) > 0 for t in metric_topics)
+                    and mon.publishers_ready()
                 ),
                 60,
                 mon.client.executor,
@@ -189,7 +209,7 @@ def cmd_navigate(args: argparse.Namespace) -> int:
                 codes["recorder"] = recorder.stop(30.0)
             codes.update(group.stop_all())
         if recorder is not None:
-            print(f"bag: {args.record} (recorder exit code {codes.get('recorder')})")
+            report_bag(Path(args.record), codes.get("recorder"))
     if records:
         summary = print_summary(records)
         steps = sum(r["steps"] for r in records)

@@ -9,6 +9,7 @@ task        what the learner sees, gets and does (paper section 3.3)
 planning    costmap, the planners behind one call, sub-goals, re-plan triggers
 sim         stepping the world: drive, LiDAR, the episode engine, the Gymnasium face
 learning    the agents, the training loop, presets, loading a trained policy
+evaluation  rates with their intervals, merged summaries (and the failure analysis)
 
 The ROS nodes (`nodes/`) and the rclpy glue (`hybridnav_ros`) sit on top of all of it.
 """

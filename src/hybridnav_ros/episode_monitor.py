@@ -1,10 +1,13 @@
 """What the launcher watches during `navigate`: episodes started by /sim/reset, and every
-metric of design section 7 collected from the topics the nodes publish.
+metric of design section 7, from one message per node per episode.
 
-Per episode: outcome, steps, sim time, path length (odometry), planning time (sum and
-per call, the planner service's wall clock as the monitor measured it), computation
-time (planning plus policy inference), re-plans, smoothness (mean |w_t - w_(t-1)| of
-/cmd_vel), minimum clearance (the smallest LiDAR range), cumulative reward.
+Per episode: outcome, steps, sim time, path length (odometry), smoothness (mean
+|w_t - w_(t-1)| of the commands) and minimum clearance (the smallest LiDAR range), all
+from the simulator's /navigation/result; planning time (sum and per call, the planner
+service's wall clock as the monitor measured it), failed plan calls and re-plans from the
+monitor's /navigation/planning_stats; the controller's latency and own compute from its
+/navigation/control_stats; computation time = planning plus policy inference. Nothing
+reaches the launcher per control step but /odom, which tells it the episode moves on.
 """
 
 from __future__ import annotations
@@ -14,17 +17,15 @@ import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 
-import numpy as np
-from geometry_msgs.msg import Twist
-from hybridnav_msgs.msg import EpisodeResult
+from hybridnav_msgs.msg import ControlStats, EpisodeResult, PlanningStats
 from rclpy.node import Node
-from sensor_msgs.msg import LaserScan
-from std_msgs.msg import Float64, UInt32
 
 from hybridnav.task.reward import Outcome
+from hybridnav_ros.conversions import stamp_ns
 from hybridnav_ros.lockstep import LockstepClient
 
 OUTCOME_NAMES = {o.value: o.name for o in Outcome}
+STATS_WAIT = 2.0  # [s] wall time to wait for the nodes' per-episode accounts after a result
 
 
 @dataclass
@@ -38,6 +39,8 @@ class EpisodeRecord:
     sim_time: float = 0.0
     path_length: float = 0.0
     planning_calls: int = 0
+    planning_failed: int = 0  # plan calls that found no path
+    planning_failed_time: float = 0.0  # their wall time [s]
     planning_time_total: float = 0.0
     planning_time_per_call: list[float] = field(default_factory=list)
     inference_time_total: float = 0.0  # the controller's own compute, summed
@@ -58,54 +61,31 @@ class EpisodeRecord:
 
 
 class EpisodeMonitor:
-    """Subscribes to the metric topics and runs episodes one after another."""
+    """Runs episodes one after another and gathers each one's account from the nodes.
 
-    def __init__(self, node: Node) -> None:
+    `planning`: a re-planning monitor runs and sends /navigation/planning_stats."""
+
+    def __init__(self, node: Node, planning: bool) -> None:
         self.node = node
-        self.client = LockstepClient(node)
-        self._reset_episode()
-        node.create_subscription(Twist, "/cmd_vel", self._on_cmd, 10)
-        node.create_subscription(LaserScan, "/scan", self._on_scan, 10)
-        node.create_subscription(Float64, "/navigation/planning_time", self._on_plan_time, 10)
-        node.create_subscription(UInt32, "/navigation/replans", self._on_replans, 10)
-        node.create_subscription(Float64, "/navigation/control_latency", self._on_latency, 10)
-        node.create_subscription(Float64, "/navigation/inference_time", self._on_compute, 10)
+        self.planning = planning
+        self.client = LockstepClient(node, with_scan=False)
+        self.planning_stats: dict[int, PlanningStats] = {}
+        self.control_stats: dict[int, ControlStats] = {}
+        node.create_subscription(PlanningStats, "/navigation/planning_stats", self._on_plan, 10)
+        node.create_subscription(ControlStats, "/navigation/control_stats", self._on_control, 10)
 
-    def _reset_episode(self) -> None:
-        self.ws: list[float] = []
-        self.min_range = math.inf
-        self.plan_times: list[float] = []
-        self.replans = 0
-        self.latencies: list[float] = []
-        self.compute: list[float] = []
-        self.active = False
+    def _on_plan(self, msg: PlanningStats) -> None:
+        self.planning_stats[stamp_ns(msg.header.stamp)] = msg
 
-    def _on_cmd(self, msg: Twist) -> None:
-        if self.active:
-            self.ws.append(msg.angular.z)
+    def _on_control(self, msg: ControlStats) -> None:
+        self.control_stats[stamp_ns(msg.header.stamp)] = msg
 
-    def _on_scan(self, msg: LaserScan) -> None:
-        if self.active:
-            r = np.asarray(msg.ranges, float)
-            r = r[np.isfinite(r)]
-            if len(r):
-                self.min_range = min(self.min_range, float(r.min()))
-
-    def _on_plan_time(self, msg: Float64) -> None:
-        if self.active:
-            self.plan_times.append(msg.data)
-
-    def _on_replans(self, msg: UInt32) -> None:
-        if self.active:
-            self.replans = max(self.replans, int(msg.data))
-
-    def _on_latency(self, msg: Float64) -> None:
-        if self.active:
-            self.latencies.append(msg.data)
-
-    def _on_compute(self, msg: Float64) -> None:
-        if self.active:
-            self.compute.append(msg.data)
+    def publishers_ready(self) -> bool:
+        """Every node whose account the launcher reads is there."""
+        topics = ["/navigation/control_stats"]
+        if self.planning:
+            topics += ["/navigation/planning_stats", "/subgoal"]
+        return all(self.node.count_publishers(t) > 0 for t in topics)
 
     def run_episode(
         self,
@@ -116,12 +96,10 @@ class EpisodeMonitor:
         stall: float = 3.0,
     ) -> EpisodeRecord:
         """Reset to `seed` and wait for its result. `alive()` raises if a child died. An episode
-        whose first observation a node missed (no /clock progress for `stall` s right after
+        whose first observation a node missed (no /odom progress for `stall` s right after
         the reset) is reset again: a reset is deterministic."""
-        self._reset_episode()  # a repeated reset keeps what the first one measured (its plan)
         for attempt in range(3):
             n_results = len(self.client.results)
-            self.active = True
             res = self.client.reset(seed, timeout=30.0)
             if not res.success:
                 raise RuntimeError(f"/sim/reset refused seed {seed}: {res.message}")
@@ -151,29 +129,35 @@ class EpisodeMonitor:
         raise TimeoutError(f"episode {index} (seed {seed}) never started moving")
 
     def _finish(self, rec: EpisodeRecord, res: EpisodeResult, wall: float) -> EpisodeRecord:
-        # let the last metric messages of the episode arrive
-        end = time.monotonic() + 0.05
-        while time.monotonic() < end:
+        """The record from the result and the nodes' accounts of the same stamp (a repeated
+        reset's first try, which nobody acted on, has none: its planning went into this one)."""
+        stamp = stamp_ns(res.header.stamp)
+
+        def arrived() -> bool:
+            return stamp in self.control_stats and (
+                not self.planning or stamp in self.planning_stats
+            )
+
+        end = time.monotonic() + STATS_WAIT
+        while not arrived() and time.monotonic() < end:
             self.client.executor.spin_once(timeout_sec=0.01)
-        self.active = False
         rec.outcome = OUTCOME_NAMES.get(res.outcome, "ABORTED")
         rec.steps, rec.sim_time = int(res.steps), float(res.sim_time)
-        rec.path_length, rec.cumulative_reward = (
-            float(res.path_length),
-            float(res.cumulative_reward),
-        )
-        rec.planning_calls = len(self.plan_times)
-        rec.planning_time_per_call = [round(t, 6) for t in self.plan_times]
-        rec.planning_time_total = float(sum(self.plan_times))
-        rec.inference_time_total = float(sum(self.compute))
-        if self.compute:
-            rec.inference_time_median = float(np.median(self.compute))
-        if self.latencies:
-            rec.control_latency_median = float(np.median(self.latencies))
+        rec.path_length = float(res.path_length)
+        rec.cumulative_reward = float(res.cumulative_reward)
+        rec.smoothness, rec.min_clearance = float(res.smoothness), float(res.min_clearance)
+        plan = self.planning_stats.pop(stamp, None)
+        if plan is not None:
+            rec.planning_calls, rec.planning_failed = int(plan.calls), int(plan.failed)
+            rec.planning_time_per_call = [round(float(t), 6) for t in plan.time_per_call]
+            rec.planning_time_total = float(sum(plan.time_per_call))
+            rec.planning_failed_time = float(plan.failed_time)
+            rec.replans = int(plan.replans)
+        ctrl = self.control_stats.pop(stamp, None)
+        if ctrl is not None:
+            rec.inference_time_total = float(ctrl.compute_total)
+            rec.inference_time_median = float(ctrl.compute_median)
+            rec.control_latency_median = float(ctrl.latency_median)
         rec.computation_time = rec.planning_time_total + rec.inference_time_total
-        rec.replans = self.replans
-        if len(self.ws) > 1:
-            rec.smoothness = float(np.mean(np.abs(np.diff(self.ws))))
-        rec.min_clearance = self.min_range
         rec.wall_time = wall
         return rec

@@ -12,12 +12,11 @@ from geometry_msgs.msg import Pose2D, Twist
 from hybridnav_msgs.msg import EpisodeResult
 from hybridnav_msgs.srv import ResetEpisode
 from nav_msgs.msg import Odometry
-from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from sensor_msgs.msg import LaserScan
 
 from hybridnav_ros.conversions import stamp_ns
-from hybridnav_ros.waiting import call_service
+from hybridnav_ros.waiting import call_service, make_executor
 
 
 class EpisodeEndedError(RuntimeError):
@@ -25,16 +24,21 @@ class EpisodeEndedError(RuntimeError):
 
 
 class LockstepClient:
-    def __init__(self, node: Node) -> None:
+    """`with_scan=False` (a watcher such as the launcher, which only needs to know that the
+    episode moves on): /odom alone marks a new observation, and no scan is delivered to it."""
+
+    def __init__(self, node: Node, with_scan: bool = True) -> None:
         self.node = node
-        self.executor = SingleThreadedExecutor(context=node.context)
+        self.with_scan = with_scan
+        self.executor = make_executor(node.context)
         self.executor.add_node(node)
         self.pub_cmd = node.create_publisher(Twist, "/cmd_vel", 10)
         self.reset_client = node.create_client(ResetEpisode, "/sim/reset")
         self.scan: LaserScan | None = None
         self.odom: Odometry | None = None
         self.results: list[EpisodeResult] = []
-        node.create_subscription(LaserScan, "/scan", self._on_scan, 10)
+        if with_scan:
+            node.create_subscription(LaserScan, "/scan", self._on_scan, 10)
         node.create_subscription(Odometry, "/odom", self._on_odom, 10)
         node.create_subscription(EpisodeResult, "/navigation/result", self.results.append, 10)
 
@@ -46,7 +50,11 @@ class LockstepClient:
 
     def stamp(self) -> int:
         """Newest stamp for which both /scan and /odom have arrived (ns), or -1."""
-        if self.scan is None or self.odom is None:
+        if self.odom is None:
+            return -1
+        if not self.with_scan:
+            return stamp_ns(self.odom.header.stamp)
+        if self.scan is None:
             return -1
         s, o = stamp_ns(self.scan.header.stamp), stamp_ns(self.odom.header.stamp)
         return s if s == o else -1

@@ -6,8 +6,9 @@ import sys
 from collections.abc import Callable
 
 import rclpy
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
+
+from hybridnav_ros.waiting import spin
 
 
 def run_node(
@@ -26,9 +27,7 @@ def run_node(
         rclpy.try_shutdown()
         return 2
     try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
+        spin(node)
     finally:
         if on_exit is not None:
             on_exit(node)

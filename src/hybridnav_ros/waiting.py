@@ -1,7 +1,12 @@
-"""Waiting on the ROS graph without piling up callbacks.
+"""Spinning and waiting on the ROS graph, on the executor every process here shares.
 
 rclpy's `spin_until_future_complete` called in a loop accumulates callbacks (a
-known rclpy issue), so every wait here drives `spin_once` itself.
+known rclpy issue), so every wait here drives `spin_once` itself. The executor is
+rclpy's EventsExecutor: a two-process ping-pong answers 1.35x faster than with the
+default SingleThreadedExecutor at half the CPU. In this rclpy it delivers nothing
+through `rclpy.spin` or `spin()` / `spin_once()` without a timeout (and then ignores
+SIGINT), so it is only ever driven by `spin_once(timeout_sec=...)` loops, as here.
+Its callbacks must be plain functions (no `async def`).
 """
 
 from __future__ import annotations
@@ -11,8 +16,31 @@ from collections.abc import Callable, Iterable
 from typing import Any
 
 from rclpy.client import Client
-from rclpy.executors import Executor, SingleThreadedExecutor
+from rclpy.context import Context
+from rclpy.executors import Executor, ExternalShutdownException
+from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
+
+SPIN_PERIOD = 0.1  # [s] the longest a spin loop sleeps before it looks at shutdown again
+
+
+def make_executor(context: Context) -> Executor:
+    """The executor of every node and client here (see the module docstring)."""
+    return EventsExecutor(context=context)
+
+
+def spin(node: Node) -> None:
+    """Run `node`'s callbacks until its context shuts down (SIGINT, SIGTERM) or Ctrl-C."""
+    ex = make_executor(node.context)
+    ex.add_node(node)
+    try:
+        while node.context.ok():
+            ex.spin_once(timeout_sec=SPIN_PERIOD)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        ex.remove_node(node)
+        ex.shutdown(timeout_sec=0)
 
 
 def spin_until(
@@ -24,7 +52,7 @@ def spin_until(
 ) -> None:
     """Spin `node` until `done()` is true; raise TimeoutError naming `what` after `timeout` s."""
     own = executor is None
-    ex = executor or SingleThreadedExecutor(context=node.context)
+    ex = executor or make_executor(node.context)
     if own:
         ex.add_node(node)
     try:

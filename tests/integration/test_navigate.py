@@ -65,9 +65,10 @@ def test_navigate_records_every_topic_and_summarises(tmp_path: Path) -> None:
     assert abs(counts["/scan"] - counts["/odom"]) <= 1  # the recorder may stop between the two
 
 
-def test_a_dead_child_stops_the_run_and_the_bag_is_readable(tmp_path: Path) -> None:
+def start_until_first_episode(tmp: Path) -> tuple[subprocess.Popen, dict[str, int]]:
+    """A long navigate run, once its first episode is over; the PIDs of its nodes by name."""
     proc = subprocess.Popen(
-        navigate(tmp_path, 50), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+        navigate(tmp, 50), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
     )
     pids: dict[str, int] = {}
     for line in proc.stdout:
@@ -75,6 +76,11 @@ def test_a_dead_child_stops_the_run_and_the_bag_is_readable(tmp_path: Path) -> N
             pids = {m[0]: int(m[1]) for m in re.findall(r"(\w+) \(pid (\d+)\)", line)}
         if line.startswith("episode 0:"):
             break
+    return proc, pids
+
+
+def test_a_dead_child_stops_the_run_and_the_bag_is_readable(tmp_path: Path) -> None:
+    proc, pids = start_until_first_episode(tmp_path)
     assert "replanning_monitor" in pids, pids
     os.kill(pids["replanning_monitor"], signal.SIGKILL)
     t0 = time.monotonic()
@@ -86,6 +92,29 @@ def test_a_dead_child_stops_the_run_and_the_bag_is_readable(tmp_path: Path) -> N
         with pytest.raises(ProcessLookupError):
             os.kill(pid, 0)
     assert read_bag(tmp_path / "bag")["/scan"] > 0
+
+
+def test_a_recorder_killed_outright_leaves_a_bag_that_is_recovered(tmp_path: Path) -> None:
+    """SIGKILL gives the recorder no chance to close its bag: the launcher stops the rest and
+    recovers every complete chunk (written at least once a second) into a bag rosbags reads."""
+    proc, pids = start_until_first_episode(tmp_path)
+    time.sleep(2.0)  # chunks on disk, and one open
+    os.kill(pids["recorder"], signal.SIGKILL)
+    out, err = proc.communicate(timeout=60)
+    assert proc.returncode != 0
+    assert "node 'recorder' died with exit code -9" in err
+    m = re.search(r"bag: (\S+) recovered from \S+ \((\d+) messages", out)
+    assert m, out[-2000:] + err[-2000:]
+    assert Path(m[1]) == tmp_path / "bag" and not (tmp_path / "bag.partial").exists()
+    counts = read_bag(tmp_path / "bag")
+    assert sum(counts.values()) == int(m[2]) > 0
+    assert counts["/scan"] > 10 and counts["/map"] == 1 and counts["/navigation/result"] >= 1
+
+
+def test_recover_bag_refuses_what_is_not_a_partial_bag(tmp_path: Path) -> None:
+    script = [sys.executable, str(REPO / "scripts/recover_bag.py")]
+    run = subprocess.run([*script, str(tmp_path / "nothing")], capture_output=True, text=True)
+    assert run.returncode == 2 and "nothing.partial: no partial bag to recover" in run.stderr
 
 
 def test_a_missing_policy_says_how_to_train_one(tmp_path: Path) -> None:

@@ -217,3 +217,37 @@ def test_rrt_repairs_only_the_blocked_part_of_its_last_path() -> None:
     assert path_is_free(cm, fixed.points)
     assert fixed.points[0] == moved and fixed.points[-1] == goal
     assert min(math.dist(q, (bx, by)) for q in fixed.points) > 0.35
+
+
+def test_incremental_inflation_equals_the_distance_transform_scan_after_scan() -> None:
+    """The costmap keeps its inflation by counting, per cell, the marks that cover it; after
+    every scan of a robot driving among moving obstacles it must equal a full recompute."""
+    from scipy import ndimage
+
+    from hybridnav.sim.episode import EpisodeEngine
+    from hybridnav.sim.go_to_goal import go_to_goal
+    from hybridnav.world.robot import LIDAR_OFFSET_X
+
+    world = load_world("worlds/dynamic_8x8.yaml")
+    engine = EpisodeEngine(world)
+    cm = Costmap(rasterize(world, engine.scene.fixed, 0.05), CostmapConfig(inflation_radius=0.35))
+    r = engine.reset(episode_seed(3, 0))
+    angle = 2 * math.pi / len(r.ranges)
+    for step in range(120):  # noqa: B007 - the count is asserted below
+        cm.update_from_scan(
+            r.pose.x, r.pose.y, r.pose.yaw, r.ranges, 0.0, angle, (LIDAR_OFFSET_X, 0.0)
+        )
+        radius = 0.35 / 0.05
+        lethal = (cm.static.data == OCCUPIED) | cm.marks
+        assert np.array_equal(cm.blocked(), ndimage.distance_transform_edt(~lethal) <= radius)
+        grown = ndimage.distance_transform_edt(~cm.marks) <= radius
+        assert np.array_equal(cm.obstructed(), lethal | (grown & cm.marks.any()))
+        if r.done:
+            break
+        r = engine.step(*go_to_goal(r.pose.x, r.pose.y, r.pose.yaw, *engine.scenario.goal))
+    assert step > 20 and cm.marks.any()
+    cm.clear_marks()
+    assert np.array_equal(
+        cm.blocked(), ndimage.distance_transform_edt(~(cm.static.data == OCCUPIED)) <= radius
+    )
+    engine.close()

@@ -15,3 +15,7 @@ float64 sim_time
 # Sum of odometry displacement [m].
 float64 path_length
 float64 cumulative_reward
+# Mean |w_t - w_(t-1)| of the commands that stepped the episode [rad/s]; NaN with fewer than two.
+float64 smoothness
+# Smallest LiDAR range of any observation of the episode [m].
+float64 min_clearance

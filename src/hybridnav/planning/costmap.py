@@ -6,6 +6,10 @@ appears on the route enters the map (design section 10). Inflation grows every
 occupied cell by `inflation_radius`, which must exceed the 0.2 m collision
 distance with a margin: a robot that tracks the plan exactly never collides
 with a static obstacle.
+
+The work per scan is incremental: the static map's inflation is computed once, and
+the marks' inflation is a count per cell of the marks whose disc covers it, changed
+only around the cells whose mark a scan set or cleared.
 """
 
 from __future__ import annotations
@@ -38,6 +42,9 @@ class Costmap:
             raise ValueError(f"inflation_radius must be >= 0, got {self.cfg.inflation_radius}")
         self.static = static
         self.marks = np.zeros(static.data.shape, bool)
+        self._static: tuple[NDArray[np.bool_], NDArray[np.bool_]] | None = None
+        self._disc = self._disc_offsets()
+        self._cover = np.zeros(static.data.shape, np.int32)  # marks whose disc covers a cell
         self._inflated: NDArray[np.bool_] | None = None
         self._lethal: NDArray[np.bool_] | None = None
         self._obstructed: NDArray[np.bool_] | None = None
@@ -51,22 +58,63 @@ class Costmap:
         return self.static.origin
 
     def clear_marks(self) -> None:
+        """Forget every mark (an episode ends); the static grid is read afresh on next use."""
         self.marks[:] = False
+        self._cover[:] = 0
+        self._static = None
         self._invalidate()
 
     def mark(self, x: float, y: float) -> None:
         """Mark the cell under (x, y) as an obstacle seen by a sensor."""
         row, col = self.static.cell_of(x, y)
         if self.static.contains(row, col):
-            self.marks[row, col] = True
-            self._invalidate()
+            new = self.marks.copy()
+            new[row, col] = True
+            self.set_marks(new)
+
+    def set_marks(self, new: NDArray[np.bool_]) -> None:
+        """Replace the obstacle layer, updating the inflation only where a mark changed."""
+        changed = new != self.marks
+        if not changed.any():
+            return
+        self._cover_add(changed & new, 1)
+        self._cover_add(changed & self.marks, -1)
+        self.marks = new
+        self._invalidate()
+
+    def _static_layers(self) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:
+        """The static obstacles and their inflation, computed once per map (on first use)."""
+        if self._static is None:
+            lethal = self.static.data == OCCUPIED
+            self._static = (lethal, self._grow(lethal))
+        return self._static
+
+    def _disc_offsets(self) -> NDArray[np.int64]:
+        """(row, col) offsets of the cells within inflation_radius of a cell (centre to centre),
+        the same cells `distance_transform_edt(...) <= r` finds."""
+        r = self.cfg.inflation_radius / self.resolution
+        k = math.floor(r)
+        dr, dc = np.mgrid[-k : k + 1, -k : k + 1]
+        inside = dr**2 + dc**2 <= r * r
+        return np.stack([dr[inside], dc[inside]], axis=1)
+
+    def _cover_add(self, cells: NDArray[np.bool_], delta: int) -> None:
+        rows, cols = np.nonzero(cells)
+        if len(rows) == 0:
+            return
+        h, w = self._cover.shape
+        rr = (rows[:, None] + self._disc[None, :, 0]).ravel()
+        cc = (cols[:, None] + self._disc[None, :, 1]).ravel()
+        ok = (rr >= 0) & (rr < h) & (cc >= 0) & (cc < w)
+        counts = np.bincount(rr[ok] * w + cc[ok], minlength=h * w).reshape(h, w)
+        self._cover += delta * counts.astype(np.int32)
 
     def _invalidate(self) -> None:
         self._lethal = self._inflated = self._obstructed = None
 
     def lethal(self) -> NDArray[np.bool_]:
         if self._lethal is None:
-            self._lethal = (self.static.data == OCCUPIED) | self.marks
+            self._lethal = self._static_layers()[0] | self.marks
         return self._lethal
 
     def _grow(self, cells: NDArray[np.bool_]) -> NDArray[np.bool_]:
@@ -79,7 +127,7 @@ class Costmap:
     def blocked(self) -> NDArray[np.bool_]:
         """Cells within inflation_radius of an obstacle (static or marked)."""
         if self._inflated is None:
-            self._inflated = self._grow(self.lethal())
+            self._inflated = self._static_layers()[1] | (self._cover > 0)
         return self._inflated
 
     def obstructed(self) -> NDArray[np.bool_]:
@@ -89,7 +137,7 @@ class Costmap:
         Computed apart from `blocked`: the monitor asks for this one every scan and for
         `blocked` only when it publishes or plans."""
         if self._obstructed is None:
-            self._obstructed = self.lethal() | self._grow(self.marks)
+            self._obstructed = self.lethal() | (self._cover > 0)
         return self._obstructed
 
     def is_free(self, x: float, y: float) -> bool:
@@ -153,16 +201,19 @@ class Costmap:
         length = np.where(r == -np.inf, 0.0, np.minimum(length, self.cfg.clear_max_range))
         res = self.resolution
         h, w = self.marks.shape
-        # clear: sample every beam up to half a cell short of its end
-        steps = np.arange(0.0, self.cfg.clear_max_range, res / 2)
-        d = steps[None, :]
-        keep = d < (length[:, None] - res)
-        px = ox + np.cos(angles)[:, None] * d
-        py = oy + np.sin(angles)[:, None] * d
-        cols = np.floor((px - self.origin[0]) / res).astype(int)
-        rows = np.floor((py - self.origin[1]) / res).astype(int)
-        keep &= (rows >= 0) & (rows < h) & (cols >= 0) & (cols < w)
-        self.marks[rows[keep], cols[keep]] = False
+        marks = self.marks.copy()
+        # clear: sample every beam up to half a cell short of its end (only the samples that
+        # count are computed, and none when nothing is marked)
+        if marks.any():
+            steps = np.arange(0.0, self.cfg.clear_max_range, res / 2)
+            beam, k = np.nonzero(steps[None, :] < (length[:, None] - res))
+            d = steps[k]
+            px = ox + np.cos(angles)[beam] * d
+            py = oy + np.sin(angles)[beam] * d
+            cols = np.floor((px - self.origin[0]) / res).astype(int)
+            rows = np.floor((py - self.origin[1]) / res).astype(int)
+            keep = (rows >= 0) & (rows < h) & (cols >= 0) & (cols < w)
+            marks[rows[keep], cols[keep]] = False
         # mark
         m = hit & (r <= self.cfg.mark_max_range)
         hx = ox + np.cos(angles[m]) * r[m]
@@ -170,8 +221,8 @@ class Costmap:
         cols = np.floor((hx - self.origin[0]) / res).astype(int)
         rows = np.floor((hy - self.origin[1]) / res).astype(int)
         ok = (rows >= 0) & (rows < h) & (cols >= 0) & (cols < w)
-        self.marks[rows[ok], cols[ok]] = True
-        self._invalidate()
+        marks[rows[ok], cols[ok]] = True
+        self.set_marks(marks)
 
     def as_grid(self) -> Grid:
         """For /global_costmap: 100 obstacle, 99 inflated, 0 free."""

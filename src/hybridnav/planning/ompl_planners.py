@@ -85,6 +85,18 @@ class OmplPlanner:
         self._tree_goal: Point | None = None
         self._last: tuple[Point, list[Point]] | None = None  # (goal, path) of the last plan
 
+    def reseed(self, seed: int) -> None:
+        """Start afresh with OMPL's random numbers seeded by `seed`: the same queries then give
+        the same paths. OMPL seeds each planner's generator when the planner is made, from
+        one process-wide seed, so the kept problem, tree and path are dropped too."""
+        level = ou.getLogLevel()
+        ou.setLogLevel(ou.LogLevel.LOG_NONE)  # "changing seed now ..." is what we mean
+        try:
+            ou.RNG.setSeed(int(seed) % (2**32 - 1) + 1)  # OMPL takes a non-zero 32-bit seed
+        finally:
+            ou.setLogLevel(level)
+        self._ss, self._key, self._tree_goal, self._last = None, None, None, None
+
     # -- the validity checker reads the costmap through plain lists: ~0.5 us a call ---------
     def _load(self, costmap: Costmap, ends: tuple[Point, ...]) -> None:
         # OMPL checks motions at a quarter cell against the blocked cells grown by one
@@ -175,7 +187,12 @@ class OmplPlanner:
         self._tree_goal = goal if self.reuse_tree else None
         # an anytime planner (RRT*) spends its whole budget improving: keep a fifth of it for
         # the exact check's rare re-plan, so a solvable query never ends without a path
-        budget = timeout * (self.ANYTIME_SHARE if self.name == "rrtstar" else 1.0)
+        # `timeout` is the whole query's budget: what a failed repair spent is gone
+        left = timeout - (time.perf_counter() - t0)
+        if left <= 0:
+            dt = time.perf_counter() - t0
+            return NoPath(f"{self.name}: no path within the timeout ({dt * 1e3:.1f} ms)", dt)
+        budget = left * (self.ANYTIME_SHARE if self.name == "rrtstar" else 1.0)
         pts = self._solve(self._ss, root, target, budget, keep_tree=keep)
         reused = keep and pts is not None
         # a stale tree (an obstacle appeared on it) or a corner clipped near the ends: the
