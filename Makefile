@@ -47,6 +47,7 @@ demo: setup
 
 bench: setup
 	@for b in scripts/bench_*.py; do echo "== $$b"; $(VPY) $$b || exit 1; done
+	$(VPY) scripts/report_benchmarks.py
 
 clean:
 	rm -rf build $(VENV)

@@ -39,6 +39,11 @@ PARAMS: dict[str, tuple[object, str]] = {
     "init_from": ("", "transfer: initialise networks and targets from this checkpoint"),
     "world": ("", "the simulator's world file, recorded in the run's metadata"),
     "progress": (True, "show a progress bar"),
+    "final_eval": (
+        -1,
+        "episodes of the final evaluation in this process (-1: the preset's; the launcher "
+        "passes 0 and evaluates over parallel chains itself)",
+    ),
 }
 
 
@@ -101,7 +106,8 @@ class TrainerNode(Node):
         summary["wall_s"] = round(time.perf_counter() - t0, 1)
         if summary["interrupted"]:
             return 130
-        final = self.preset.training.final_eval_episodes
+        final = int(self.p["final_eval"])
+        final = self.preset.training.final_eval_episodes if final < 0 else final
         done = self.out / "final_eval.json"
         if done.exists() and json.loads(done.read_text()).get("global_step") == trainer.global_step:
             final = 0  # this run was already evaluated at this step

@@ -18,7 +18,6 @@ the load average before the run).
 from __future__ import annotations
 
 import argparse
-import datetime
 import json
 import os
 import statistics
@@ -32,7 +31,7 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "src"))
 
 from hybridnav.records.atomic_write import write_json_atomic  # noqa: E402
-from hybridnav.records.provenance import git_commit  # noqa: E402
+from hybridnav.records.provenance import measurement_context  # noqa: E402
 
 sys.path.insert(0, str(REPO / "scripts"))
 from bench_train import bench_ros  # noqa: E402
@@ -260,12 +259,8 @@ def main() -> int:
             git, cwd=args.baseline, capture_output=True, text=True
         ).stdout.strip()
     out = {
-        "date": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
-        "commit": git_commit(),
+        **measurement_context(load_before),
         "baseline_commit": baseline_commit,
-        "cpus": os.cpu_count(),
-        "load_average_before": load_before,
-        "other_jobs": "none started by us; see load_average_before",
         "episodes_per_run": args.episodes,
         "rounds": args.rounds,
         "results": res,

@@ -27,6 +27,7 @@ from hybridnav.planning.ompl_planners import OmplPlanner
 from hybridnav.planning.planner import NoPath, path_is_free
 from hybridnav.planning.planner import Path as PlanPath
 from hybridnav.records.atomic_write import write_json_atomic
+from hybridnav.records.provenance import measurement_context
 from hybridnav.world.occupancy import rasterize
 from hybridnav.world.scenario import episode_seed, sample_scenario
 from hybridnav.world.scene import Scene
@@ -143,11 +144,13 @@ def main() -> int:
     args = ap.parse_args()
     if args.reuse_only:
         result = json.loads(Path(args.out).read_text()) if Path(args.out).exists() else {}
+        result.update(measurement_context())
         result["rrt_reuse_dynamic_8x8"] = reuse_events("dynamic_8x8", args.queries, args.timeout)
         print("reuse:", json.dumps(result["rrt_reuse_dynamic_8x8"]))
         print(f"wrote {write_json_atomic(args.out, result)}")
         return 0
     result: dict[str, object] = {
+        **measurement_context(),
         "queries": args.queries,
         "timeout_s": args.timeout,
         "resolution_m": 0.05,

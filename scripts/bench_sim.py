@@ -21,6 +21,7 @@ import time
 from pathlib import Path
 
 from hybridnav.records.atomic_write import write_json_atomic
+from hybridnav.records.provenance import measurement_context
 from hybridnav.sim.episode import EpisodeEngine, SimConfig
 from hybridnav.sim.go_to_goal import go_to_goal
 from hybridnav.sim.lidar import LidarSpec
@@ -150,6 +151,7 @@ def main() -> int:
     args = ap.parse_args()
 
     result: dict[str, object] = {
+        **measurement_context(),
         "machine": {
             "cpus": os.cpu_count(),
             "python": platform.python_version(),

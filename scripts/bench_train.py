@@ -30,6 +30,7 @@ sys.path.insert(0, str(REPO / "src"))
 
 from hybridnav.learning.presets import load_preset  # noqa: E402
 from hybridnav.records.atomic_write import write_json_atomic  # noqa: E402
+from hybridnav.records.provenance import measurement_context  # noqa: E402
 
 
 def bench_updates(obs_size: int, rounds: int = 20, updates: int = 50) -> dict:
@@ -139,6 +140,7 @@ def bench_ros(planner: str, steps: int, learning_starts: int, tree: Path = REPO)
 
 
 def main() -> int:
+    context = measurement_context()
     obs_size = load_preset("default").observation.size
     updates = bench_updates(obs_size)
     print(
@@ -152,7 +154,7 @@ def main() -> int:
         print(f"ROS training ({planner}): {r['steps_per_s_with_updates_median']:.0f} steps/s")
     write_json_atomic(
         REPO / "results" / "bench_train.json",
-        {"cpu_count": os.cpu_count(), "updates": updates, "ros_training": ros},
+        {**context, "updates": updates, "ros_training": ros},
     )
     return 0
 

@@ -4,8 +4,9 @@
     python scripts/launch.py navigate --world W --episodes N --seed S --policy P --planner rrt
     python scripts/launch.py train --algorithm td3 --planner rrt --world W --steps N --out DIR
 
+    python scripts/launch.py evaluate --policy P --planner rrt --scenarios 100 --jobs 2 --out DIR
+
 `train` resumes when DIR holds a checkpoint (`--steps` is the total to reach).
-Subcommands that are not built yet say so and exit with status 3; nothing is faked.
 """
 
 from __future__ import annotations
@@ -18,15 +19,6 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "src"))
-NOT_BUILT = 3
-
-
-def not_built(what: str, needs: str) -> int:
-    sys.stderr.write(
-        f"launch.py: '{what}' is not built yet: it needs {needs}.\n"
-        "See the open issues (`issues`) for the plan; nothing was run.\n"
-    )
-    return NOT_BUILT
 
 
 class ChildDiedError(RuntimeError):
@@ -51,14 +43,17 @@ def versions() -> dict[str, str]:
 def print_summary(records: list[dict]) -> dict:
     import numpy as np
 
+    from hybridnav.evaluation.outcome_rates import outcome_rates
     from hybridnav.learning.training import rates
 
-    out: dict = rates([r["outcome"] for r in records])
+    outcomes = [r["outcome"] for r in records]
+    out: dict = rates(outcomes)
+    out["intervals"] = outcome_rates(outcomes)
     keys = ("steps", "path_length", "planning_time_total", "computation_time", "replans",
             "smoothness", "min_clearance", "cumulative_reward")  # fmt: skip
     print(f"\n{'metric':<22}{'mean':>12}{'std':>12}")
-    for k, v in out.items():
-        print(f"{k + ' rate':<22}{v:>12.2f}")
+    for k, v in out["intervals"].items():
+        print(f"{k + ' rate':<22}{v['rate']:>12.2f}   95% [{v['low']:.2f}, {v['high']:.2f}]")
     for k in keys:
         vals = np.array([r[k] for r in records if r[k] is not None], float)
         if len(vals):
@@ -183,7 +178,7 @@ def cmd_navigate(args: argparse.Namespace) -> int:
                 what=f"nodes {sorted(names)} and their topics",
             )
             limit = 60.0 * 10 if args.realtime else 300.0
-            for k in range(args.episodes):
+            for k in range(args.first_episode, args.first_episode + args.episodes):
                 rec = mon.run_episode(k, episode_seed(args.seed, k), limit, alive).as_dict()
                 records.append(rec)
                 print(
@@ -241,6 +236,64 @@ def cmd_navigate(args: argparse.Namespace) -> int:
                 },
             )
     return rc
+
+
+def cmd_evaluate(args: argparse.Namespace) -> int:
+    """The fixed-scenario evaluation: episodes 0..N-1 of --scenario-seed over --jobs chains."""
+    from hybridnav.learning.agents.checkpoint import CheckpointError
+    from hybridnav.learning.policy import load_policy
+    from hybridnav.records.atomic_write import write_json_atomic
+    from hybridnav_ros.evaluation_jobs import Shard, ShardFailedError, run_shards, shard_bounds
+
+    try:
+        load_policy(args.policy)  # a bad policy file fails here, once, not in every shard
+    except CheckpointError as e:
+        sys.stderr.write(f"launch.py evaluate: {e}\n")
+        return 2
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    cmd = [sys.executable, str(Path(__file__).resolve()), "navigate", "--world", args.world,
+           "--policy", args.policy, "--planner", args.planner,
+           "--seed", str(args.scenario_seed)]  # fmt: skip
+    logs = out / "shards"
+    shards = [
+        Shard(first, count, logs / f"{first:05d}.json", logs / f"{first:05d}.log")
+        for first, count in shard_bounds(args.scenarios, args.jobs)
+    ]
+    print(f"evaluate: {args.scenarios} episodes of scenario seed {args.scenario_seed} in "
+          f"{len(shards)} run(s); logs in {out / 'shards'}", flush=True)  # fmt: skip
+    t0 = time.monotonic()
+    try:
+        records = run_shards(cmd, shards)
+    except ShardFailedError as e:
+        sys.stderr.write(f"launch.py evaluate: {e}\n")
+        return 1
+    except KeyboardInterrupt:
+        sys.stderr.write("launch.py evaluate: Ctrl-C: every run stopped\n")
+        return 130
+    wall = time.monotonic() - t0
+    summary = print_summary(records)
+    steps = sum(r["steps"] for r in records)
+    print(f"{len(records)} episodes, {steps} control steps in {wall:.1f} s wall ({args.jobs} jobs)")
+    write_json_atomic(
+        out / "summary.json",
+        {
+            "command": sys.argv,
+            "versions": versions(),
+            "world": args.world,
+            "policy": args.policy,
+            "planner": args.planner,
+            "scenario_seed": args.scenario_seed,
+            "scenarios": args.scenarios,
+            "jobs": args.jobs,
+            "mode": "lockstep",
+            "episodes": records,
+            "summary": summary,
+            "wall_s": wall,
+        },
+    )
+    print(f"summary: {out / 'summary.json'}")
+    return 0
 
 
 def watch(group, main, others_grace: float = 60.0) -> int:
@@ -303,10 +356,53 @@ def train_stage(
         }
         if init_from:
             params["init_from"] = str(Path(init_from).resolve())
+        params["final_eval"] = 0  # evaluated below, over parallel chains
         trainer = group.start(
             "trainer", REPO / "nodes/trainer_node.py", ros_args(params), to_terminal=True
         )
-        return watch(group, trainer)
+        rc = watch(group, trainer)
+    if rc != 0:
+        return rc
+    episodes = preset.training.final_eval_episodes if args.final_eval is None else args.final_eval
+    return final_evaluation(out, world, args.planner, preset.training.eval_seed, episodes, args)
+
+
+def final_evaluation(
+    out: Path, world: str, planner: str, scenario_seed: int, episodes: int, args
+) -> int:
+    """The run's checkpoint on the fixed scenarios, by `evaluate` over `--eval-jobs` chains;
+    written to OUT/final_eval.json (the rows `ship_model.py` reads) and OUT/final_eval/."""
+    import json
+
+    from hybridnav.records.atomic_write import write_json_atomic
+
+    progress = json.loads((out / "progress.json").read_text())
+    done = out / "final_eval.json"
+    if episodes <= 0 or (
+        done.exists() and json.loads(done.read_text()).get("global_step") == progress["global_step"]
+    ):
+        return 0  # skipped, or this run was already evaluated at this step
+    print(f"final evaluation: {episodes} episodes of scenario seed {scenario_seed}", flush=True)
+    ev_dir = out / "final_eval"
+    ev_args = argparse.Namespace(
+        world=world, policy=str(out / "checkpoint.pt"), planner=planner, scenarios=episodes,
+        scenario_seed=scenario_seed, jobs=args.eval_jobs, out=str(ev_dir),
+    )  # fmt: skip
+    rc = cmd_evaluate(ev_args)
+    if rc != 0:
+        return rc
+    summary = json.loads((ev_dir / "summary.json").read_text())
+    eps = summary["episodes"]
+    rows = [{"seed": e["seed"], "return": e["cumulative_reward"], "outcome": e["outcome"],
+             "path_length": e["path_length"], "steps": e["steps"]} for e in eps]  # fmt: skip
+    rates = {k: v["rate"] for k, v in summary["summary"]["intervals"].items()}
+    write_json_atomic(done, {
+        "episodes": len(rows), **rates, "intervals": summary["summary"]["intervals"],
+        "mean_return": sum(r["return"] for r in rows) / max(len(rows), 1), "rows": rows,
+        "global_step": progress["global_step"], "wall_s": round(summary["wall_s"], 1),
+        "summary": str(ev_dir / "summary.json"),
+    })  # fmt: skip
+    return 0
 
 
 def cmd_train(args: argparse.Namespace) -> int:
@@ -335,13 +431,28 @@ def build_parser() -> argparse.ArgumentParser:
     nav = sub.add_parser("navigate", help="run navigation episodes with a trained policy")
     nav.add_argument("--world", default=str(REPO / "worlds/dynamic_8x8.yaml"))
     nav.add_argument("--episodes", type=int, default=5)
-    nav.add_argument("--seed", type=int, default=0)
+    nav.add_argument("--seed", type=int, default=0, help="scenario seed")
+    nav.add_argument(
+        "--first-episode", type=int, default=0, help="run episodes K.. of the scenario seed"
+    )
     nav.add_argument("--policy", default=str(REPO / "models/td3_rrt_default.pt"))
     nav.add_argument("--planner", choices=["rrt", "astar", "prm", "none"], default="rrt")
     nav.add_argument("--realtime", action="store_true")
     nav.add_argument("--record", metavar="DIR")
     nav.add_argument("--summary", metavar="FILE")
     nav.set_defaults(func=cmd_navigate)
+
+    ev = sub.add_parser(
+        "evaluate", help="the fixed-scenario evaluation of a policy, over parallel chains"
+    )
+    ev.add_argument("--world", default=str(REPO / "worlds/dynamic_8x8.yaml"))
+    ev.add_argument("--policy", default=str(REPO / "models/td3_rrt_default.pt"))
+    ev.add_argument("--planner", choices=["rrt", "astar", "prm", "none"], default="rrt")
+    ev.add_argument("--scenarios", type=int, default=100, help="episodes 0..N-1")
+    ev.add_argument("--scenario-seed", type=int, default=1000)
+    ev.add_argument("--jobs", type=int, default=1, help="chains run side by side")
+    ev.add_argument("--out", required=True, help="directory for summary.json and the logs")
+    ev.set_defaults(func=cmd_evaluate)
 
     train = sub.add_parser("train", help="train a policy through ROS")
     train.add_argument("--algorithm", choices=["td3", "ddpg", "sac"], default="td3")
@@ -359,6 +470,11 @@ def build_parser() -> argparse.ArgumentParser:
         help="first train in the preset's source world (static_4x4), then start from those weights",
     )
     train.add_argument("--out", required=True)
+    train.add_argument(
+        "--final-eval", type=int, metavar="N",
+        help="episodes of the final evaluation (default: the preset's; 0 skips it)",
+    )  # fmt: skip
+    train.add_argument("--eval-jobs", type=int, default=2, help="chains for the final evaluation")
     train.set_defaults(func=cmd_train)
     return parser
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -36,7 +37,9 @@ def test_hybrid_training_through_ros_writes_metrics_and_resumes(tmp_path: Path) 
         rows = list(csv.DictReader(f))
     assert [int(r["global_step"]) for r in rows] == list(range(200, 1501, 200))
     assert float(rows[-1]["steps_per_s"]) > 0 and rows[-1]["critic_loss"] != "nan"
-    assert (out / "final_eval.json").is_file()
+    final = json.loads((out / "final_eval.json").read_text())  # the quick preset: 3 episodes
+    assert final["episodes"] == 3 and len(final["rows"]) == 3 and final["global_step"] == 1500
+    assert "final evaluation: 3 episodes" in first.stdout
 
     second = train(out, 2000)
     assert second.returncode == 0, second.stderr[-3000:]

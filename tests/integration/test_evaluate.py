@@ -1,0 +1,45 @@
+"""`launch.py evaluate`: episode k of a scenario seed is the same episode whichever of the
+parallel chains plays it, so two jobs give exactly what one gives (TD3 alone in lockstep is
+deterministic)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+pytestmark = pytest.mark.integration
+SAME = ("episode", "seed", "start", "goal", "outcome", "steps", "path_length",
+        "cumulative_reward", "smoothness", "min_clearance")  # fmt: skip
+
+
+def evaluate(out: Path, jobs: int) -> dict:
+    cmd = [
+        sys.executable, str(REPO / "scripts/launch.py"), "evaluate",
+        "--world", str(REPO / "worlds/static_4x4.yaml"), "--policy",
+        str(REPO / "models/td3_default.pt"), "--planner", "none", "--scenarios", "4",
+        "--scenario-seed", "77", "--jobs", str(jobs), "--out", str(out),
+    ]  # fmt: skip
+    run = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-3000:]
+    return json.loads((out / "summary.json").read_text())
+
+
+def test_two_jobs_give_what_one_gives(tmp_path: Path) -> None:
+    one, two = evaluate(tmp_path / "one", 1), evaluate(tmp_path / "two", 2)
+    assert [e["episode"] for e in two["episodes"]] == [0, 1, 2, 3]
+    for a, b in zip(one["episodes"], two["episodes"], strict=True):
+        assert {k: a[k] for k in SAME} == {k: b[k] for k in SAME}
+    assert one["summary"]["intervals"] == two["summary"]["intervals"]
+    assert len(list((tmp_path / "two" / "shards").glob("*.json"))) == 2
+
+
+def test_a_bad_policy_fails_once_with_its_name(tmp_path: Path) -> None:
+    cmd = [sys.executable, str(REPO / "scripts/launch.py"), "evaluate", "--policy",
+           str(tmp_path / "missing.pt"), "--out", str(tmp_path / "ev")]  # fmt: skip
+    run = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
+    assert run.returncode == 2 and "missing.pt: no such policy file" in run.stderr
