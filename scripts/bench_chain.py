@@ -4,9 +4,9 @@
 For each code tree (this checkout, and with `--baseline DIR` an older checkout run
 side by side, rounds interleaved so both see the same machine):
 - `navigate` in lockstep on dynamic_8x8 with the shipped TD3+RRT policy, with and without
-  the recorder: control steps per second, CPU ms per control step of every process
-  (sampled from /proc while it runs), plan calls, failed plan calls and their wall time,
-  the controller's scan -> cmd_vel latency, and bag bytes per step;
+  the recorder: control steps per second, CPU ms per control step of every process after
+  the first episode (start-up excluded; sampled from /proc), plan calls, failed plan calls
+  and their wall time, the controller's scan -> cmd_vel latency, and bag bytes per step;
 - hybrid training (TD3+RRT, default preset, one update per step): steps per second;
 - the simulator node alone, stepped by an outside client with rclpy's defaults
   (SingleThreadedExecutor, subscribed to /scan, /odom and /clock).
@@ -88,9 +88,20 @@ class CpuSampler:
                 self.last[pid] = (cpu, self.last.get(pid, (0, name))[1])
             self._stop.wait(self.period)
 
+    def snapshot(self) -> dict[str, float]:
+        """CPU seconds per process name now."""
+        self.last.update(
+            (pid, (cpu, self.last.get(pid, (0, name))[1]))
+            for pid, (cpu, name) in descendants(self.root).items()
+        )
+        return self._by_name()
+
     def stop(self) -> dict[str, float]:
         self._stop.set()
         self._thread.join()
+        return self._by_name()
+
+    def _by_name(self) -> dict[str, float]:
         out: dict[str, float] = {}
         for cpu, name in self.last.values():
             out[name] = out.get(name, 0.0) + cpu / TICKS
@@ -109,17 +120,27 @@ def navigate(tree: Path, episodes: int, record: bool, seed: int) -> dict:
         if record:
             cmd += ["--record", str(Path(tmp) / "bag")]
         proc = subprocess.Popen(
-            cmd, cwd=tree, env=tree_env(tree), stdout=subprocess.PIPE, stderr=subprocess.STDOUT
-        )
+            cmd, cwd=tree, env=tree_env(tree), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+            text=True,
+        )  # fmt: skip
         sampler = CpuSampler(proc.pid)
-        out, _ = proc.communicate(timeout=1800)
+        # CPU between the end of the first episode (start-up, imports and policy load behind
+        # us) and the end of the last (before the tear-down)
+        lines, after_first, after_last = [], None, None
+        for line in proc.stdout:
+            lines.append(line)
+            if line.startswith("episode "):
+                after_last = sampler.snapshot()
+                after_first = after_first or after_last
+        proc.wait(timeout=1800)
         cpu = sampler.stop()
         if proc.returncode != 0:
-            raise RuntimeError(f"navigate failed in {tree}:\n{out.decode()[-3000:]}")
+            raise RuntimeError(f"navigate failed in {tree}:\n{''.join(lines)[-3000:]}")
         data = json.loads(summary.read_text())
         bag_bytes = sum(f.stat().st_size for f in (Path(tmp) / "bag").glob("*")) if record else 0
     eps = data["episodes"]
     steps = sum(e["steps"] for e in eps)
+    later = max(steps - eps[0]["steps"], 1)  # steps of the episodes after the first
     calls = [t for e in eps for t in e["planning_time_per_call"]]
     if all("planning_failed" in e for e in eps):
         failed = sum(e["planning_failed"] for e in eps)
@@ -134,8 +155,16 @@ def navigate(tree: Path, episodes: int, record: bool, seed: int) -> dict:
         "outcomes": [e["outcome"] for e in eps],
         "steps": steps,
         "steps_per_s": data["steps_per_s"],
-        "cpu_ms_per_step": {k: round(1e3 * v / steps, 3) for k, v in sorted(cpu.items())},
-        "cpu_ms_per_step_total": round(1e3 * sum(cpu.values()) / steps, 3),
+        "cpu_ms_per_step_incl_startup": {
+            k: round(1e3 * v / steps, 3) for k, v in sorted(cpu.items())
+        },
+        "cpu_ms_per_step": {
+            k: round(1e3 * (v - after_first.get(k, 0.0)) / later, 3)
+            for k, v in sorted(after_last.items())
+        },
+        "cpu_ms_per_step_total": round(
+            1e3 * (sum(after_last.values()) - sum(after_first.values())) / later, 3
+        ),
         "plan_calls": len(calls),
         "plan_calls_failed": failed,
         "failed_plan_wall_s": round(failed_s, 3),

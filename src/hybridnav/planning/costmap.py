@@ -206,7 +206,10 @@ class Costmap:
         # count are computed, and none when nothing is marked)
         if marks.any():
             steps = np.arange(0.0, self.cfg.clear_max_range, res / 2)
-            beam, k = np.nonzero(steps[None, :] < (length[:, None] - res))
+            # per beam, the samples short of its end: steps[0 .. count-1]
+            count = np.searchsorted(steps, length - res, side="left")
+            beam = np.repeat(np.arange(len(r)), count)
+            k = np.arange(len(beam)) - np.repeat(np.cumsum(count) - count, count)
             d = steps[k]
             px = ox + np.cos(angles)[beam] * d
             py = oy + np.sin(angles)[beam] * d
