@@ -248,6 +248,10 @@ def sim_outside_client(tree: Path, steps: int) -> float:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--baseline", type=Path, help="an older checkout, run side by side")
+    ap.add_argument(
+        "--baseline-commit", metavar="REV",
+        help="check REV out into a temporary worktree and run it side by side",
+    )  # fmt: skip
     ap.add_argument("--episodes", type=int, default=3)
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--train-steps", type=int, default=4000)
@@ -255,6 +259,20 @@ def main() -> int:
     ap.add_argument("--skip-train", action="store_true")
     ap.add_argument("--out", type=Path, default=REPO / "results" / "bench_chain.json")
     args = ap.parse_args()
+    worktree = None
+    if args.baseline_commit:
+        worktree = Path(tempfile.mkdtemp(prefix="hybridnav-baseline-"))
+        git = ["git", "-C", str(REPO), "worktree"]
+        subprocess.run([*git, "add", "--detach", str(worktree), args.baseline_commit], check=True)
+        args.baseline = worktree
+    try:
+        return run(args)
+    finally:
+        if worktree is not None:
+            subprocess.run([*git, "remove", "--force", str(worktree)], check=False)
+
+
+def run(args: argparse.Namespace) -> int:
     trees = {"current": REPO} | ({"baseline": args.baseline.resolve()} if args.baseline else {})
     load_before = os.getloadavg()
     res: dict[str, dict] = {name: {"navigate": [], "navigate_no_record": []} for name in trees}
