@@ -84,6 +84,7 @@ class ReplanningMonitorNode(Node):
         self.replans = 0  # this episode, after its first plan
         self.failed = 0  # plan calls of this episode that found no path
         self.call_times: list[float] = []  # wall time of each plan call of this episode
+        self.call_stamps: list[float] = []  # sim time of each, from the /odom it planned from
         self.failed_time = 0.0
         self.untold: list[int] = []  # scan stamps whose tick waits for the plan in flight
 
@@ -122,7 +123,8 @@ class ReplanningMonitorNode(Node):
         if stamp <= self.ended_at:
             return  # the goal of an episode that has ended
         self.goal, self.goal_stamp = (x, y), stamp
-        self.call_times, self.failed, self.failed_time = [], 0, 0.0  # the account is per goal
+        # the account is per goal
+        self.call_times, self.call_stamps, self.failed, self.failed_time = [], [], 0, 0.0
         odom = self.odom
         if odom is not None and stamp_ns(odom.header.stamp) >= stamp and self.pending is None:
             self.request_plan(odom, "new goal", stamp * 1e-9)
@@ -141,9 +143,10 @@ class ReplanningMonitorNode(Node):
             PlanningStats(
                 header=msg.header, calls=len(self.call_times), failed=self.failed,
                 replans=self.replans, time_per_call=self.call_times, failed_time=self.failed_time,
+                call_stamps=self.call_stamps,
             )
         )  # fmt: skip
-        self.call_times, self.failed_time = [], 0.0
+        self.call_times, self.call_stamps, self.failed_time = [], [], 0.0
         if self.costmap is not None:
             self.costmap.clear_marks()
         self.path, self.planned_goal, self.replans, self.failed = [], None, 0, 0
@@ -250,6 +253,7 @@ class ReplanningMonitorNode(Node):
         took = time.perf_counter() - t0
         self.pub_time.publish(Float64(data=took))
         self.call_times.append(took)
+        self.call_stamps.append(stamp_ns(req.start.header.stamp) * 1e-9)
         if not first:
             self.replans += 1
             self.pub_replans.publish(UInt32(data=self.replans))

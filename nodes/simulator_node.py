@@ -16,7 +16,7 @@ import time
 from array import array
 
 from geometry_msgs.msg import Pose2D, PoseStamped, Twist
-from hybridnav_msgs.msg import EpisodeResult, SubGoal
+from hybridnav_msgs.msg import EpisodeResult, FailureAnalysis, SubGoal
 from hybridnav_msgs.srv import ResetEpisode
 from nav_msgs.msg import OccupancyGrid, Odometry
 from rclpy.node import Node
@@ -25,6 +25,7 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import LaserScan
 from tf2_msgs.msg import TFMessage
 
+from hybridnav.evaluation.failure_analysis import FailureReport, Trace, analyse
 from hybridnav.sim.episode import EpisodeEngine, SimConfig, StepResult, sanitize_command
 from hybridnav.sim.lidar import LidarSpec
 from hybridnav.task.reward import Outcome
@@ -50,6 +51,10 @@ PARAMS: dict[str, tuple[object, str]] = {
     "wheel_accel_limit": (0.0, "wheel-rim acceleration limit [m/s^2]; 0 disables it"),
     "map_resolution": (0.05, "/map cell size [m]"),
     "cmd_timeout": (0.5, "realtime mode: a command older than this [s] becomes zero"),
+    "analysis_inflation": (
+        0.35,
+        "the planner's inflation [m], for the failure analysis of each failed episode",
+    ),
     "publish_goal": (
         True,
         "publish each episode's goal on /goal_pose (latched) for the planner chain",
@@ -62,6 +67,16 @@ OUTCOME_CODES = {
     Outcome.TIMEOUT: EpisodeResult.TIMEOUT,
     Outcome.ABORTED: EpisodeResult.ABORTED,
 }
+
+
+def fill_failure(msg: FailureAnalysis, rep: FailureReport) -> None:
+    for name in ("hit_kind", "hit_id", "sector", "timeout_class"):
+        setattr(msg, name, getattr(rep, name))
+    for name in ("bearing_deg", "visible_s", "robot_speed", "obstacle_speed",
+                 "robot_closing_speed", "obstacle_closing_speed"):  # fmt: skip
+        setattr(msg, name, float(getattr(rep, name)))
+    through = rep.subgoal_through_inflation
+    msg.subgoal_through_inflation = -1 if through is None else int(through)
 
 
 class SimulatorNode(Node):
@@ -84,6 +99,8 @@ class SimulatorNode(Node):
         self.mode = p["mode"]
         self.cmd_timeout = float(p["cmd_timeout"])
         self.publish_goal = bool(p["publish_goal"])
+        self.analysis_inflation = float(p["analysis_inflation"])
+        self.trace = Trace()
 
         latched = QoSProfile(
             depth=1,
@@ -192,6 +209,8 @@ class SimulatorNode(Node):
         """The episode's goal on /goal_pose (so the planning chain can plan), then its first
         observation; both carry the episode's first stamp."""
         self.min_range, self.turn_changes, self.last_w = math.inf, [], None
+        self.trace = Trace()
+        self.trace.add(r.t, r.pose.x, r.pose.y, r.pose.yaw, r.v, r.w, None)
         if self.publish_goal:
             goal = PoseStamped()
             goal.header.stamp, goal.header.frame_id = to_time(self.clock_offset + r.t), "map"
@@ -210,11 +229,21 @@ class SimulatorNode(Node):
         ch = self.turn_changes
         msg.smoothness = sum(ch) / len(ch) if ch else math.nan
         msg.min_clearance = self.min_range
+        if r.outcome in (Outcome.COLLISION, Outcome.TIMEOUT):
+            fill_failure(msg.failure, self.analyse(r))
         self.pub_result.publish(msg)
         self.get_logger().info(
             f"episode {self.episode_id} (seed {self.current_seed}): "
             f"{r.outcome.name} after {r.step} steps, {r.path_length:.2f} m"
         )
+
+    def analyse(self, r: StepResult) -> FailureReport:
+        """Why the episode failed, from its scene and trace (ground truth, for evaluation)."""
+        e = self.engine
+        return analyse(
+            e.scene, e.appeared_at, self.trace, r.outcome.name, self.cfg.lidar,
+            inflation=self.analysis_inflation,
+        )  # fmt: skip
 
     def advance(self, v: float, w: float) -> None:
         last = self.engine.last
@@ -224,7 +253,9 @@ class SimulatorNode(Node):
         if self.last_w is not None:
             self.turn_changes.append(abs(w - self.last_w))
         self.last_w = w
-        self.publish(self.engine.step(v, w, self.subgoal))
+        r = self.engine.step(v, w, self.subgoal)
+        self.trace.add(r.t, r.pose.x, r.pose.y, r.pose.yaw, r.v, r.w, self.subgoal)
+        self.publish(r)
 
     # -- callbacks -------------------------------------------------------------------------
     def on_cmd_vel(self, msg: Twist) -> None:

@@ -43,6 +43,7 @@ def versions() -> dict[str, str]:
 def print_summary(records: list[dict]) -> dict:
     import numpy as np
 
+    from hybridnav.evaluation.failure_analysis import failure_table
     from hybridnav.evaluation.outcome_rates import outcome_rates
     from hybridnav.learning.training import rates
 
@@ -59,7 +60,20 @@ def print_summary(records: list[dict]) -> dict:
         if len(vals):
             out[k] = {"mean": float(vals.mean()), "std": float(vals.std())}
             print(f"{k:<22}{vals.mean():>12.3f}{vals.std():>12.3f}")
+    out["failures"] = failure_table([r.get("failure") for r in records])
+    print_failures(out["failures"])
     return out
+
+
+def print_failures(table: dict) -> None:
+    """Collisions by what was hit and from where; timeouts by kind."""
+    if table["collisions"]:
+        sectors = ("front", "side", "rear")
+        print(f"\n{'collision with':<22}" + "".join(f"{s:>8}" for s in sectors))
+        for kind, row in sorted(table["collisions"].items()):
+            print(f"{kind:<22}" + "".join(f"{row.get(s, 0):>8}" for s in sectors))
+    if table["timeouts"]:
+        print("timeouts: " + ", ".join(f"{k} {v}" for k, v in sorted(table["timeouts"].items())))
 
 
 def report_bag(path: Path, code: int | None) -> None:

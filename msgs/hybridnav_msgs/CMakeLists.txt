@@ -9,6 +9,7 @@ find_package(geometry_msgs REQUIRED)
 rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/SubGoal.msg"
   "msg/EpisodeResult.msg"
+  "msg/FailureAnalysis.msg"
   "msg/PlanningStats.msg"
   "msg/ControlStats.msg"
   "srv/ResetEpisode.srv"

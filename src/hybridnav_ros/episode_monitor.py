@@ -52,12 +52,31 @@ class EpisodeRecord:
     min_clearance: float = math.inf
     cumulative_reward: float = 0.0
     wall_time: float = 0.0
+    failure: dict | None = None  # why it failed (hybridnav_msgs/FailureAnalysis), else None
 
     def as_dict(self) -> dict:
         d = asdict(self)
         return {
             k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in d.items()
         }
+
+
+def failure_dict(res: EpisodeResult, outcome: str, plan: PlanningStats | None) -> dict:
+    """The simulator's failure analysis, plus the seconds since the last plan call."""
+    f = res.failure
+    out: dict = {"outcome": outcome}
+    for name in ("hit_kind", "hit_id", "sector", "timeout_class"):
+        out[name] = getattr(f, name)
+    for name in ("bearing_deg", "visible_s", "robot_speed", "obstacle_speed",
+                 "robot_closing_speed", "obstacle_closing_speed"):  # fmt: skip
+        v = float(getattr(f, name))
+        out[name] = round(v, 3) if math.isfinite(v) else None
+    through = int(f.subgoal_through_inflation)
+    out["subgoal_through_inflation"] = None if through < 0 else bool(through)
+    end = stamp_ns(res.header.stamp) * 1e-9
+    stamps = list(plan.call_stamps) if plan is not None else []
+    out["since_last_plan_s"] = round(end - max(stamps), 3) if stamps else None
+    return out
 
 
 class EpisodeMonitor:
@@ -159,5 +178,7 @@ class EpisodeMonitor:
             rec.inference_time_median = float(ctrl.compute_median)
             rec.control_latency_median = float(ctrl.latency_median)
         rec.computation_time = rec.planning_time_total + rec.inference_time_total
+        if rec.outcome in ("COLLISION", "TIMEOUT"):
+            rec.failure = failure_dict(res, rec.outcome, plan)
         rec.wall_time = wall
         return rec

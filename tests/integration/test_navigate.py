@@ -53,6 +53,13 @@ def test_navigate_records_every_topic_and_summarises(tmp_path: Path) -> None:
         assert set(rec) >= METRICS, METRICS - set(rec)
         assert rec["outcome"] in ("SUCCESS", "COLLISION", "TIMEOUT")
         assert rec["planning_calls"] >= 1 and rec["planning_time_total"] > 0
+        if rec["outcome"] == "SUCCESS":
+            assert rec["failure"] is None
+        else:  # the simulator's failure analysis, and the time since the last plan call
+            assert rec["failure"]["outcome"] == rec["outcome"]
+            assert rec["failure"]["since_last_plan_s"] is not None
+            assert bool(rec["failure"]["hit_kind"]) == (rec["outcome"] == "COLLISION")
+    assert set(summary["summary"]["failures"]) == {"collisions", "timeouts"}
     counts = read_bag(tmp_path / "bag")
     steps = sum(r["steps"] for r in summary["episodes"])
     for topic in ("/scan", "/odom", "/tf", "/tf_static", "/clock", "/map", "/cmd_vel",

@@ -156,3 +156,21 @@ def test_occupancy_grid_conventions() -> None:
     assert grid.data[0, :].min() == OCCUPIED  # the bottom wall is row 0
     # cell (row, col) centre maps back into the same cell
     assert grid.cell_of(*grid.center_of(10, 20)) == (10, 20)
+
+
+def test_a_box_never_appears_where_turning_in_place_would_collide() -> None:
+    """A box due while the robot stands 0.21 m from where it would appear waits: turning in
+    place swings the LiDAR, and 0.2 m from the LiDAR is a collision."""
+    from hybridnav.sim.episode import EpisodeEngine
+
+    box = {
+        "id": "late", "shape": {"type": "box", "size": [0.2, 0.2], "height": 0.5},
+        "count": [1, 1], "regions": [{"type": "rect", "x": [0.31, 0.311], "y": [0.0, 0.001]}],
+        "clearance": 0.0, "appear": {"mode": "during_episode", "window": [0.5, 0.5]},
+    }  # fmt: skip
+    engine = EpisodeEngine(box_world(random=[box]))
+    r = engine.reset(1, start=(0.0, 0.0, 0.0), goal=(-1.5, 1.5))
+    for _ in range(40):  # 4 s turning in place, the box's edge 0.21 m from the robot's centre
+        r = engine.step(0.0, 2.0)
+        assert not r.done, r.outcome
+    assert not engine.appeared

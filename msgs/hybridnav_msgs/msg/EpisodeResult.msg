@@ -19,3 +19,5 @@ float64 cumulative_reward
 float64 smoothness
 # Smallest LiDAR range of any observation of the episode [m].
 float64 min_clearance
+# Why it failed (empty for a success).
+FailureAnalysis failure

@@ -10,3 +10,5 @@ uint32 replans
 float64[] time_per_call
 # Wall time of the calls that found no path [s].
 float64 failed_time
+# Sim time [s] of each call (the stamp of the /odom it planned from), in call order.
+float64[] call_stamps

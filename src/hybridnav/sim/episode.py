@@ -18,7 +18,7 @@ import numpy as np
 from hybridnav.sim.drive import BulletWheelDrive, Drive, KinematicDrive, Pose2, integrate_arc
 from hybridnav.sim.lidar import AnalyticLidar, BulletLidar, LidarSpec, measured_ranges
 from hybridnav.task.reward import Outcome, RewardConfig, step_reward
-from hybridnav.world.robot import FOOTPRINT_RADIUS, MAX_ANGULAR, MAX_LINEAR, URDF
+from hybridnav.world.robot import FOOTPRINT_RADIUS, LIDAR_OFFSET_X, MAX_ANGULAR, MAX_LINEAR, URDF
 from hybridnav.world.scenario import Scenario, sample_scenario
 from hybridnav.world.scene import Scene
 from hybridnav.world.shapes import F, ShapeSet, signed_distance
@@ -105,6 +105,7 @@ class EpisodeEngine:
         self.scenario: Scenario | None = None
         self.last: StepResult | None = None
         self.appeared: set[int] = set()
+        self.appeared_at: dict[int, float] = {}  # random obstacle -> sim time it appeared
         self.rng = np.random.default_rng(0)
 
     # -- state at the current time -------------------------------------------------------
@@ -116,8 +117,14 @@ class EpisodeEngine:
             if i in self.appeared or rb.appear_time > t:
                 continue
             d = float(signed_distance(rb.shapes(), np.array([pose.x]), np.array([pose.y]))[0])
-            if d > self.cfg.footprint_radius + 0.1:  # never drop a box onto the robot
+            # never drop a box onto the robot, nor where turning in place would bring the LiDAR
+            # within the collision distance of it
+            reach = max(
+                self.cfg.footprint_radius, self.cfg.collision_distance + abs(LIDAR_OFFSET_X)
+            )
+            if d > reach + 0.1:
                 self.appeared.add(i)
+                self.appeared_at[i] = t
 
     def _observe(
         self, t: float, step: int, pose: Pose2, substeps: list[Pose2]
@@ -194,7 +201,7 @@ class EpisodeEngine:
         if self._bullet is not None:
             self._bullet.set_random(self.scene)
             self._bullet.update(0.0, set())
-        self.appeared = set()
+        self.appeared, self.appeared_at = set(), {}
         self.rng = np.random.default_rng([seed, 1])  # LiDAR noise, independent of the draws
         self.drive.reset(Pose2(*scenario.start))
         self.last = self._result(0.0, 0, [], None, scenario.goal, 0.0, 0.0)
