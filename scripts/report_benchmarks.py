@@ -90,6 +90,18 @@ def rows() -> list[tuple[str, str, str, str]]:
             what = "TD3 alone" if r["planner"] == "none" else "TD3+RRT"
             rate = f"{r['steps_per_s_with_updates_median']:.0f} steps/s"
             out.append((f"ROS training with one update per step, {what}", rate, "160", src))
+    for path in sorted((REPO / "results").glob("eval_*.json")):
+        ev = json.loads(path.read_text())
+        iv = ev["summary"]["intervals"]
+        s, c = iv["success"], iv["collision"]
+        commit = ev["versions"].get("hybridnav_commit", "")[:10]
+        out.append((
+            f"{Path(ev['policy']).stem} + {ev['planner']}, {ev['scenarios']} fixed scenarios "
+            f"(seed {ev['scenario_seed']}) of {Path(ev['world']).stem}",
+            f"{s['rate']:.0%} success [{s['low']:.0%}, {s['high']:.0%}], "
+            f"{c['rate']:.0%} collision [{c['low']:.0%}, {c['high']:.0%}]",
+            "95% / 3%", f"{path.name} ({commit})",
+        ))  # fmt: skip
     return out
 
 
