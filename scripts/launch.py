@@ -15,6 +15,7 @@ import argparse
 import signal
 import sys
 import time
+from contextlib import contextmanager
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
@@ -76,6 +77,29 @@ def print_failures(table: dict) -> None:
         print("timeouts: " + ", ".join(f"{k} {v}" for k, v in sorted(table["timeouts"].items())))
 
 
+def died(child) -> str:
+    """One report of a dead child: its name, exit code and the tail of its log."""
+    return (
+        f"node '{child.name}' died with exit code {child.poll()}; the end of its log "
+        f"({child.log_path}):\n{child.log_tail(15)}"
+    )
+
+
+@contextmanager
+def domain_group(log_dir: Path, domain_id: int | None):
+    """The run's process group on `--domain-id` (or a leased free one), the domain printed
+    so that a user can attach their own nodes and tools."""
+    from hybridnav_ros.process_group import process_group
+
+    with process_group(log_dir, domain_id, exact=domain_id is not None) as group:
+        print(
+            f"domain: ROS_DOMAIN_ID={group.domain_id} (attach with ROS_DOMAIN_ID="
+            f"{group.domain_id} ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST)",
+            flush=True,
+        )
+        yield group
+
+
 def report_bag(path: Path, code: int | None) -> None:
     """Say where the bag is; if the recorder died before closing it, recover its chunks."""
     from hybridnav_ros.bag import recover
@@ -104,7 +128,7 @@ def cmd_navigate(args: argparse.Namespace) -> int:
     from hybridnav.learning.policy import load_policy
     from hybridnav.records.atomic_write import write_json_atomic
     from hybridnav.world.scenario import episode_seed
-    from hybridnav_ros.process_group import process_group, ros_args
+    from hybridnav_ros.process_group import ros_args
 
     try:
         policy = load_policy(args.policy)
@@ -120,7 +144,7 @@ def cmd_navigate(args: argparse.Namespace) -> int:
     # in lockstep every message carries its stamp and the simulator waits for each command:
     # only realtime needs /clock in the nodes (and the controller's stale-input watchdog)
     sim_time = {"use_sim_time": bool(args.realtime)}
-    with process_group(run_dir / "logs") as group:
+    with domain_group(run_dir / "logs", args.domain_id) as group:
         mode = "realtime" if args.realtime else "lockstep"
         group.start(
             "simulator",
@@ -161,7 +185,7 @@ def cmd_navigate(args: argparse.Namespace) -> int:
         def alive() -> None:
             dead = group.first_dead()
             if dead is not None:
-                raise ChildDiedError(f"node '{dead.name}' died with exit code {dead.poll()}")
+                raise ChildDiedError(died(dead))
 
         import rclpy
         from rclpy.context import Context
@@ -177,7 +201,7 @@ def cmd_navigate(args: argparse.Namespace) -> int:
         rc = 0
         try:
             mon = EpisodeMonitor(node, planning=hybrid)
-            mon.client.wait_connected(60)
+            mon.client.wait_connected(60, alive)
             names = {c.name for c in group.children}
             spin_until(
                 node,
@@ -202,7 +226,7 @@ def cmd_navigate(args: argparse.Namespace) -> int:
                     flush=True,
                 )
         except ChildDiedError as e:
-            sys.stderr.write(f"launch.py: {e}; stopping the others\n")
+            sys.stderr.write(f"launch.py: {e}\nstopping the others\n")
             rc = 1
         except KeyboardInterrupt:
             sys.stderr.write("launch.py: Ctrl-C: stopping every node\n")
@@ -317,10 +341,7 @@ def watch(group, main, others_grace: float = 60.0) -> int:
         while main.poll() is None:
             dead = group.first_dead(ignore=main)
             if dead is not None:
-                sys.stderr.write(
-                    f"launch.py: node '{dead.name}' died with exit code {dead.poll()}; "
-                    f"stopping the others. Its log ({dead.log_path}):\n{dead.log_tail(15)}\n"
-                )
+                sys.stderr.write(f"launch.py: {died(dead)}\nstopping the others\n")
                 main.stop(others_grace)
                 return 1
             time.sleep(0.2)
@@ -335,12 +356,12 @@ def train_stage(
     args: argparse.Namespace, world: str, steps: int, out: Path, init_from: str | None
 ) -> int:
     from hybridnav.learning.presets import load_preset
-    from hybridnav_ros.process_group import process_group, ros_args
+    from hybridnav_ros.process_group import ros_args
 
     preset = load_preset(args.preset)
     hybrid = args.planner != "none"
     out.mkdir(parents=True, exist_ok=True)
-    with process_group(out / "logs") as group:
+    with domain_group(out / "logs", args.domain_id) as group:
         sim_params = {"world": world, "seed": args.seed}
         group.start(
             "simulator",
@@ -454,6 +475,9 @@ def build_parser() -> argparse.ArgumentParser:
     nav.add_argument("--realtime", action="store_true")
     nav.add_argument("--record", metavar="DIR")
     nav.add_argument("--summary", metavar="FILE")
+    nav.add_argument(
+        "--domain-id", type=int, metavar="N", help="ROS_DOMAIN_ID to run on (default: a free one)"
+    )
     nav.set_defaults(func=cmd_navigate)
 
     ev = sub.add_parser(
@@ -489,6 +513,9 @@ def build_parser() -> argparse.ArgumentParser:
         help="episodes of the final evaluation (default: the preset's; 0 skips it)",
     )  # fmt: skip
     train.add_argument("--eval-jobs", type=int, default=2, help="chains for the final evaluation")
+    train.add_argument(
+        "--domain-id", type=int, metavar="N", help="ROS_DOMAIN_ID to run on (default: a free one)"
+    )
     train.set_defaults(func=cmd_train)
     return parser
 
@@ -498,8 +525,18 @@ def main(argv: list[str] | None = None) -> int:
     # (where a shell starts us with SIGINT ignored)
     signal.signal(signal.SIGINT, signal.default_int_handler)
     signal.signal(signal.SIGTERM, signal.default_int_handler)
-    args = build_parser().parse_args(argv)
-    return args.func(args)
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    domain = getattr(args, "domain_id", None)
+    if domain is not None and not 0 <= domain <= 101:
+        parser.error(f"--domain-id {domain}: use 0..101 (Fast DDS's port mapping on Linux)")
+    from hybridnav_ros.process_group import DomainInUseError
+
+    try:
+        return args.func(args)
+    except DomainInUseError as e:
+        sys.stderr.write(f"launch.py: {e}\n")
+        return 2
 
 
 if __name__ == "__main__":

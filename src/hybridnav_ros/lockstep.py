@@ -7,6 +7,7 @@ them waits for exactly the same thing: the /scan and /odom of the step it caused
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 
 from geometry_msgs.msg import Pose2D, Twist
 from hybridnav_msgs.msg import EpisodeResult
@@ -76,9 +77,12 @@ class LockstepClient:
             self.executor.spin_once(timeout_sec=0.01)
         return self.stamp()
 
-    def wait_connected(self, timeout: float = 20.0) -> None:
+    def wait_connected(
+        self, timeout: float = 20.0, alive: Callable[[], None] | None = None
+    ) -> None:
         """Until the simulator subscribes to /cmd_vel, publishes /scan and /odom, and its reset
-        service is up: an observation sent before that would be lost."""
+        service is up: an observation sent before that would be lost. `alive()` is called
+        as it waits and may raise (a launcher's child died: say so now, not at the timeout)."""
         deadline = time.monotonic() + timeout
 
         def ready() -> bool:
@@ -92,6 +96,8 @@ class LockstepClient:
             )
 
         while not ready():
+            if alive is not None:
+                alive()
             if time.monotonic() > deadline:
                 raise TimeoutError("simulator not connected (/cmd_vel, /scan, /odom, /sim/reset)")
             self.executor.spin_once(timeout_sec=0.05)

@@ -26,6 +26,10 @@ DOMAIN_IDS = range(1, 102)
 LOCK_DIR = Path(tempfile.gettempdir()) / "hybridnav-domains"
 
 
+class DomainInUseError(RuntimeError):
+    """The domain id asked for is held by another run."""
+
+
 @dataclass
 class DomainLease:
     """A `ROS_DOMAIN_ID` held exclusively (across processes) until released."""
@@ -40,10 +44,17 @@ class DomainLease:
             self._fd = -1
 
 
-def lease_domain_id(preferred: int | None = None) -> DomainLease:
-    """Take the first free domain id (starting at `preferred` or a PID-based offset)."""
+def lease_domain_id(preferred: int | None = None, exact: bool = False) -> DomainLease:
+    """Take the first free domain id (starting at `preferred` or a PID-based offset); with
+    `exact`, `preferred` itself or an error that says who holds it."""
     LOCK_DIR.mkdir(parents=True, exist_ok=True)
     ids = list(DOMAIN_IDS)
+    if exact:
+        if preferred not in ids and preferred != 0:
+            raise ValueError(
+                f"ROS_DOMAIN_ID {preferred}: use 0..{ids[-1]} (Fast DDS's port mapping on Linux)"
+            )
+        ids = [preferred]
     start = ids.index(preferred) if preferred in ids else os.getpid() % len(ids)
     for domain_id in ids[start:] + ids[:start]:
         fd = os.open(LOCK_DIR / f"{domain_id}.lock", os.O_CREAT | os.O_RDWR, 0o644)
@@ -53,6 +64,11 @@ def lease_domain_id(preferred: int | None = None) -> DomainLease:
             os.close(fd)
             continue
         return DomainLease(domain_id, fd)
+    if exact:
+        raise DomainInUseError(
+            f"ROS_DOMAIN_ID {preferred} is in use by another hybridnav run "
+            f"(lock {LOCK_DIR / f'{preferred}.lock'}); choose another --domain-id"
+        )
     raise RuntimeError(f"no free ROS_DOMAIN_ID in {DOMAIN_IDS} (locks in {LOCK_DIR})")
 
 
@@ -180,9 +196,12 @@ class ProcessGroup:
 
 
 @contextmanager
-def process_group(log_dir: Path, domain_id: int | None = None) -> Iterator[ProcessGroup]:
-    """A `ProcessGroup` on a leased domain; on exit every child is stopped, even on error."""
-    lease = lease_domain_id(domain_id)
+def process_group(
+    log_dir: Path, domain_id: int | None = None, exact: bool = False
+) -> Iterator[ProcessGroup]:
+    """A `ProcessGroup` on a leased domain (exactly `domain_id` with `exact`); on exit every
+    child is stopped, even on error."""
+    lease = lease_domain_id(domain_id, exact)
     group = ProcessGroup(lease.domain_id, log_dir)
     try:
         yield group

@@ -148,3 +148,43 @@ def test_two_runs_at_once_do_not_interfere(tmp_path: Path) -> None:
     a, b = (json.loads((tmp_path / f"run{k}" / "summary.json").read_text()) for k in range(2))
     keys = ("outcome", "steps", "path_length", "cumulative_reward")
     assert [a["episodes"][0][k] for k in keys] == [b["episodes"][0][k] for k in keys]
+
+
+def test_a_child_that_dies_at_start_up_is_reported_at_once_with_its_log(tmp_path: Path) -> None:
+    """A world whose random boxes cannot be placed: the simulator exits with code 2 and a
+    clear line; the launcher says so with that line, without waiting out its 60 s."""
+    import yaml
+
+    world = yaml.safe_load((REPO / "worlds/static_4x4.yaml").read_text())
+    world["random_obstacles"] = [{
+        "id": "crate", "shape": {"type": "box", "size": [0.5, 0.5], "height": 0.5},
+        "count": [6, 6], "regions": [{"type": "rect", "x": [0.0, 0.1], "y": [0.0, 0.1]}],
+        "clearance": 1.0, "appear": {"mode": "episode_start"},
+    }]  # fmt: skip
+    bad = tmp_path / "crowded.yaml"
+    bad.write_text(yaml.safe_dump(world))
+    cmd = navigate(tmp_path, 1)
+    cmd[cmd.index(str(REPO / "worlds/static_4x4.yaml"))] = str(bad)
+    t0 = time.monotonic()
+    run = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+    assert run.returncode == 1, run.stderr[-2000:]
+    assert "node 'simulator' died with exit code 2" in run.stderr
+    assert "no valid random obstacle" in run.stderr  # the child's own words, from its log
+    assert time.monotonic() - t0 < 40, "the launcher waited for its connection timeout"
+
+
+def test_domain_id_is_chosen_and_printed(tmp_path: Path) -> None:
+    from hybridnav_ros.process_group import lease_domain_id
+
+    lease = lease_domain_id()  # a free id, held while we pick it and then let go
+    domain = lease.domain_id
+    lease.release()
+    cmd = navigate(tmp_path, 1, "--domain-id", str(domain))
+    cmd[cmd.index("rrt")] = "none"
+    cmd[cmd.index(str(POLICY))] = str(REPO / "models/td3_default.pt")
+    run = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stderr[-2000:]
+    assert f"ROS_DOMAIN_ID={domain} " in run.stdout
+    bad = subprocess.run(navigate(tmp_path / "x", 1, "--domain-id", "500"), capture_output=True,
+                         text=True, timeout=60)  # fmt: skip
+    assert bad.returncode == 2 and "--domain-id 500" in bad.stderr

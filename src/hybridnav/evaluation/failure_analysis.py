@@ -128,15 +128,12 @@ def _rays(spec: LidarSpec, x: float, y: float, yaw: float) -> tuple[float, float
     return ox, oy, np.stack([np.cos(a), np.sin(a)], axis=1)
 
 
-def _seen_by(spec: LidarSpec, obstacles: list[Obstacle], x, y, yaw) -> np.ndarray:
-    """Index of the obstacle each beam hits first (-1: nothing within range)."""
-    ox, oy, dirs = _rays(spec, x, y, yaw)
-    ranges = np.stack(
-        [ray_distances(o.shapes.above(LIDAR_HEIGHT), ox, oy, dirs, spec.range_max)
-         for o in obstacles]
-    )  # fmt: skip
-    first = np.argmin(ranges, axis=0)
-    return np.where(np.isfinite(ranges.min(axis=0)), first, -1)
+def _in_scan(spec: LidarSpec, target: ShapeSet, everything: ShapeSet, trace: Trace, j: int) -> bool:
+    """Whether the scan of row j of the trace hits `target` first on some beam."""
+    ox, oy, dirs = _rays(spec, trace.x[j], trace.y[j], trace.yaw[j])
+    mine = ray_distances(target.above(LIDAR_HEIGHT), ox, oy, dirs, spec.range_max)
+    first = ray_distances(everything.above(LIDAR_HEIGHT), ox, oy, dirs, spec.range_max)
+    return bool(np.any(np.isfinite(mine) & (mine <= first + 1e-9)))
 
 
 def analyse(
@@ -191,15 +188,15 @@ def _collision(report, scene, appeared_at, trace, spec, inflation, footprint) ->
     ux, uy = ux / norm, uy / norm
     report.robot_closing_speed = v * (math.cos(yaw) * ux + math.sin(yaw) * uy)
     report.obstacle_closing_speed = -(hit.velocity[0] * ux + hit.velocity[1] * uy)
-    # how long it had been in the scan, unbroken, up to the impact
+    # how long it had been in the scan, unbroken, up to the impact: a step sees it when some
+    # beam reaches it no later than it reaches anything else
     first = None
     for j in range(k, -1, -1):
-        now = obstacles_at(scene, trace.t[j], appeared_at)
-        names = [(o.kind, o.ident) for o in now]
-        if (hit.kind, hit.ident) not in names:
-            break
-        seen = _seen_by(spec, now, trace.x[j], trace.y[j], trace.yaw[j])
-        if names.index((hit.kind, hit.ident)) not in seen:
+        tj = trace.t[j]
+        present = {i for i, at in appeared_at.items() if at <= tj}
+        now = {(o.kind, o.ident): o for o in obstacles_at(scene, tj, appeared_at)}
+        ob = now.get((hit.kind, hit.ident))
+        if ob is None or not _in_scan(spec, ob.shapes, scene.at(tj, present), trace, j):
             break
         first = j
     report.visible_s = trace.t[k] - trace.t[first] if first is not None else 0.0
