@@ -153,16 +153,9 @@ def test_two_runs_at_once_do_not_interfere(tmp_path: Path) -> None:
 def test_a_child_that_dies_at_start_up_is_reported_at_once_with_its_log(tmp_path: Path) -> None:
     """A world whose random boxes cannot be placed: the simulator exits with code 2 and a
     clear line; the launcher says so with that line, without waiting out its 60 s."""
-    import yaml
+    from tests.unit.synthetic_worlds import crowded_world
 
-    world = yaml.safe_load((REPO / "worlds/static_4x4.yaml").read_text())
-    world["random_obstacles"] = [{
-        "id": "crate", "shape": {"type": "box", "size": [0.5, 0.5], "height": 0.5},
-        "count": [6, 6], "regions": [{"type": "rect", "x": [0.0, 0.1], "y": [0.0, 0.1]}],
-        "clearance": 1.0, "appear": {"mode": "episode_start"},
-    }]  # fmt: skip
-    bad = tmp_path / "crowded.yaml"
-    bad.write_text(yaml.safe_dump(world))
+    bad = crowded_world(tmp_path)
     cmd = navigate(tmp_path, 1)
     cmd[cmd.index(str(REPO / "worlds/static_4x4.yaml"))] = str(bad)
     t0 = time.monotonic()
