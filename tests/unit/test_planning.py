@@ -12,7 +12,14 @@ import pytest
 from hybridnav.planning.astar_planner import AStarPlanner, grid_astar
 from hybridnav.planning.costmap import Costmap, CostmapConfig
 from hybridnav.planning.ompl_planners import OmplPlanner
-from hybridnav.planning.planner import NoPath, Path, path_is_free, resample, shortcut
+from hybridnav.planning.planner import (
+    NoPath,
+    Path,
+    path_is_free,
+    plan_with_escape,
+    resample,
+    shortcut,
+)
 from hybridnav.world.occupancy import OCCUPIED, Grid, rasterize
 from hybridnav.world.scenario import episode_seed, sample_scenario
 from hybridnav.world.scene import Scene
@@ -57,6 +64,9 @@ def test_bad_requests_name_the_reason(name: str) -> None:
     assert "outside the map" in p.plan(cm, (-5.0, 0.0), (1.5, 0.0), 0.2).reason
     assert "inflated obstacle" in p.plan(cm, (-1.5, 0.0), (0.0, 0.0), 0.2).reason
     assert "not finite" in p.plan(cm, (math.nan, 0.0), (1.5, 0.0), 0.2).reason
+    # the planner node plans through plan_with_escape, which must not trip over it first
+    out = plan_with_escape(p, cm, (-1.5, 1.0), (math.inf, 0.0), 0.2, 0.3)
+    assert isinstance(out, NoPath) and "goal (inf, 0.0) is not finite" in out.reason
 
 
 @pytest.mark.parametrize("name", ["rrt", "rrtconnect", "prm", "astar"])

@@ -159,8 +159,8 @@ def plan_with_escape(
 ) -> Path | NoPath:
     """Plan; a start or goal inside the inflation (within `escape` of free space) is planned
     from / to the nearest free cell and joined to it by a straight segment."""
-    if escape <= 0:
-        return planner.plan(costmap, start, goal, timeout)
+    if escape <= 0 or not all(math.isfinite(v) for v in (*start, *goal)):
+        return planner.plan(costmap, start, goal, timeout)  # it names a non-finite pose
     s = nearest_free(costmap, start, escape, hard)
     g = nearest_free(costmap, goal, escape, hard)
     if s is None or g is None:  # let the planner name the reason
