@@ -81,19 +81,19 @@ class CpuSampler:
         self._thread = threading.Thread(target=self._run, daemon=True)
         self._thread.start()
 
+    def _sample(self) -> None:
+        for pid, (cpu, name) in descendants(self.root).items():
+            # a zombie's cmdline is empty: keep the name it had while it ran
+            self.last[pid] = (cpu, self.last.get(pid, (0, name))[1])
+
     def _run(self) -> None:
         while not self._stop.is_set():
-            for pid, (cpu, name) in descendants(self.root).items():
-                # a zombie's cmdline is empty: keep the name it had while it ran
-                self.last[pid] = (cpu, self.last.get(pid, (0, name))[1])
+            self._sample()
             self._stop.wait(self.period)
 
     def snapshot(self) -> dict[str, float]:
         """CPU seconds per process name now."""
-        self.last.update(
-            (pid, (cpu, self.last.get(pid, (0, name))[1]))
-            for pid, (cpu, name) in descendants(self.root).items()
-        )
+        self._sample()
         return self._by_name()
 
     def stop(self) -> dict[str, float]:

@@ -46,11 +46,10 @@ def print_summary(records: list[dict]) -> dict:
 
     from hybridnav.evaluation.failure_analysis import failure_table
     from hybridnav.evaluation.outcome_rates import outcome_rates
-    from hybridnav.learning.training import rates
 
-    outcomes = [r["outcome"] for r in records]
-    out: dict = rates(outcomes)
-    out["intervals"] = outcome_rates(outcomes)
+    intervals = outcome_rates([r["outcome"] for r in records])
+    out: dict = {k: v["rate"] for k, v in intervals.items()}  # success, collision, timeout
+    out["intervals"] = intervals
     keys = ("steps", "path_length", "planning_time_total", "computation_time", "replans",
             "smoothness", "min_clearance", "cumulative_reward")  # fmt: skip
     print(f"\n{'metric':<22}{'mean':>12}{'std':>12}")
