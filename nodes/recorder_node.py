@@ -4,13 +4,15 @@
 Subscribes raw (serialized CDR, no decode) to the topics in `hybridnav_ros.bag.TOPICS`;
 latched topics with transient-local QoS so /map, /tf_static and the plan are there
 even when published before the recorder started. Timestamps are sim time (/clock).
-Ctrl-C or SIGTERM closes the bag (metadata.yaml written, DIR.partial renamed to DIR).
+Ctrl-C or SIGTERM closes the bag (metadata.yaml written, DIR.partial renamed to DIR) once
+nothing has arrived for 0.25 s, so the last messages of a run still in flight are kept.
 """
 
 from __future__ import annotations
 
 import signal
 import sys
+import time
 
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
@@ -18,6 +20,7 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from hybridnav_ros.bag import TOPICS, BagWriter, message_class
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import declare_parameters
+from hybridnav_ros.waiting import spin_then_drain
 
 PARAMS: dict[str, tuple[object, str]] = {"output": ("runs/bag", "bag directory to create")}
 
@@ -40,10 +43,12 @@ class RecorderNode(Node):
                 latched if is_latched else 100,
                 raw=True,
             )
+        self.last_arrival = time.monotonic()
         self.get_logger().info(f"recording {len(TOPICS)} topics to {self.bag.path}")
 
     def on_message(self, topic: str, data: bytes) -> None:
         self.bag.write(topic, self.get_clock().now().nanoseconds, data)
+        self.last_arrival = time.monotonic()
 
 
 def close(node: RecorderNode) -> None:
@@ -54,11 +59,15 @@ def close(node: RecorderNode) -> None:
     node.get_logger().info(f"bag closed: {path} ({node.bag.count} messages)")
 
 
+def drain(node: RecorderNode) -> None:
+    spin_then_drain(node, lambda: node.last_arrival)
+
+
 def main(argv: list[str] | None = None) -> int:
-    signal.signal(signal.SIGTERM, signal.default_int_handler)
     return run_node(
-        "recorder", RecorderNode, argv, fatal=(ValueError, FileExistsError), on_exit=close
-    )
+        "recorder", RecorderNode, argv, fatal=(ValueError, FileExistsError), on_exit=close,
+        spin_node=drain,
+    )  # fmt: skip
 
 
 if __name__ == "__main__":

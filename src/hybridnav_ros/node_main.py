@@ -7,6 +7,7 @@ from collections.abc import Callable
 
 import rclpy
 from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
 
 from hybridnav_ros.waiting import spin
 
@@ -17,9 +18,14 @@ def run_node(
     argv: list[str] | None = None,
     fatal: tuple[type[Exception], ...] = (ValueError,),
     on_exit: Callable[[Node], None] | None = None,
+    spin_node: Callable[[Node], None] | None = None,
 ) -> int:
-    """Exit code 2 with one line naming the problem when `make` raises one of `fatal`."""
-    rclpy.init(args=argv)
+    """Exit code 2 with one line naming the problem when `make` raises one of `fatal`.
+    `spin_node` replaces `spin`; it then handles SIGINT and SIGTERM itself (rclpy's
+    handlers are not installed)."""
+    rclpy.init(
+        args=argv, signal_handler_options=None if spin_node is None else SignalHandlerOptions.NO
+    )
     try:
         node = make()
     except fatal as exc:
@@ -27,7 +33,7 @@ def run_node(
         rclpy.try_shutdown()
         return 2
     try:
-        spin(node)
+        (spin_node or spin)(node)
     finally:
         if on_exit is not None:
             on_exit(node)

@@ -11,6 +11,7 @@ Its callbacks must be plain functions (no `async def`).
 
 from __future__ import annotations
 
+import signal
 import time
 from collections.abc import Callable, Iterable
 from typing import Any
@@ -37,6 +38,37 @@ def spin(node: Node) -> None:
         while node.context.ok():
             ex.spin_once(timeout_sec=SPIN_PERIOD)
     except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        ex.remove_node(node)
+        ex.shutdown(timeout_sec=0)
+
+
+def spin_then_drain(
+    node: Node, last_arrival: Callable[[], float], quiet: float = 0.25, limit: float = 5.0
+) -> None:
+    """Like `spin`, but SIGINT or SIGTERM only asks to stop: spinning goes on until nothing
+    has arrived for `quiet` s (at most `limit` s), so messages still in flight when a
+    stop was asked for are not lost. `last_arrival()` is the monotonic time of the last
+    callback. The process must have been initialised without rclpy's signal handlers."""
+    asked: list[float] = []
+
+    def ask(_signum: int, _frame: object) -> None:
+        if not asked:
+            asked.append(time.monotonic())
+
+    signal.signal(signal.SIGINT, ask)
+    signal.signal(signal.SIGTERM, ask)
+    ex = make_executor(node.context)
+    ex.add_node(node)
+    try:
+        while node.context.ok():
+            ex.spin_once(timeout_sec=0.05)
+            if asked:
+                now = time.monotonic()
+                if now - max(asked[0], last_arrival()) >= quiet or now - asked[0] >= limit:
+                    break
+    except ExternalShutdownException:
         pass
     finally:
         ex.remove_node(node)
