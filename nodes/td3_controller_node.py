@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """Learned local controller: /scan + /odom + /subgoal -> /cmd_vel, with a trained policy.
 
+Behind the collision monitor (`cmd_topic` /cmd_vel_nav) the monitor sends the /cmd_vel.
+
 Acts once per observation: when the /scan, /odom and (with `use_subgoals`) the
 /subgoal of one stamp are all in, it builds the observation with the same
 `ObservationBuilder` training used (the spec is read from the policy file) and
@@ -41,6 +43,7 @@ PARAMS: dict[str, tuple[object, str]] = {
     "use_subgoals": (True, "act towards /subgoal (false: towards /goal_pose, TD3 alone)"),
     "input_timeout": (0.5, "sim seconds after which a stale scan or sub-goal stops the robot"),
     "watchdog": (True, "stop the robot on stale inputs (needs /clock); off in lockstep"),
+    "cmd_topic": ("/cmd_vel", "where commands go: /cmd_vel, or /cmd_vel_nav behind the monitor"),
 }
 
 
@@ -65,7 +68,7 @@ class ControllerNode(Node):
         self.latencies: list[float] = []
         self.compute: list[float] = []
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
-        self.pub = self.create_publisher(Twist, "/cmd_vel", 10)
+        self.pub = self.create_publisher(Twist, str(p["cmd_topic"]), 10)
         self.pub_stats = self.create_publisher(ControlStats, "/navigation/control_stats", 10)
         self.episode_latencies: list[float] = []
         self.episode_compute: list[float] = []

@@ -19,6 +19,12 @@ from contextlib import contextmanager
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
+SAFETY = {
+    "choices": ["off", "monitor"],
+    "default": "monitor",
+    "help": "monitor: nodes/collision_monitor_node.py checks every command (default); "
+    "off: the controller drives alone",
+}
 sys.path.insert(0, str(REPO / "src"))
 
 
@@ -165,12 +171,20 @@ def cmd_navigate(args: argparse.Namespace) -> int:
             group.start(
                 "replanning_monitor", REPO / "nodes/replanning_monitor_node.py", ros_args(sim_time)
             )
+        guarded = args.safety == "monitor"
         group.start(
             "td3_controller",
             REPO / "nodes/td3_controller_node.py",
             ros_args({"policy": str(Path(args.policy).resolve()), "use_subgoals": hybrid,
-                      "watchdog": bool(args.realtime), **sim_time}),
+                      "watchdog": bool(args.realtime), **sim_time,
+                      "cmd_topic": "/cmd_vel_nav" if guarded else "/cmd_vel"}),
         )  # fmt: skip
+        if guarded:
+            group.start(
+                "collision_monitor",
+                REPO / "nodes/collision_monitor_node.py",
+                ros_args(sim_time, REPO / "config/collision_monitor.yaml"),
+            )
         recorder = None
         if args.record:
             recorder = group.start(
@@ -199,7 +213,7 @@ def cmd_navigate(args: argparse.Namespace) -> int:
         records: list[dict] = []
         rc = 0
         try:
-            mon = EpisodeMonitor(node, planning=hybrid)
+            mon = EpisodeMonitor(node, planning=hybrid, safety=guarded)
             mon.client.wait_connected(60, alive)
             names = {c.name for c in group.children}
             spin_until(
@@ -251,6 +265,16 @@ def cmd_navigate(args: argparse.Namespace) -> int:
             vals = sorted(r[key] for r in records if r[key] is not None)
             return f"{1e3 * vals[len(vals) // 2]:.2f} ms" if vals else "n/a"
 
+        if args.safety == "monitor":
+            changed = sum(r["safety_changed"] for r in records)
+            checked = sum(r["safety_commands"] for r in records)
+            print(f"safety monitor: changed {changed} of {checked} commands "
+                  f"({100 * changed / max(checked, 1):.1f}%): slowed "
+                  f"{sum(r['safety_slowed'] for r in records)}, steered "
+                  f"{sum(r['safety_steered'] for r in records)}, stopped "
+                  f"{sum(r['safety_stopped'] for r in records)}")  # fmt: skip
+        else:
+            print("safety monitor: off")
         print(
             f"{steps} control steps in {wall:.1f} s: {steps / max(wall, 1e-9):.0f} steps/s; "
             f"controller: /scan -> /cmd_vel median {median_ms('control_latency_median')}, "
@@ -266,6 +290,7 @@ def cmd_navigate(args: argparse.Namespace) -> int:
                     "world": args.world,
                     "policy": args.policy,
                     "planner": args.planner,
+                    "safety": args.safety,
                     "mode": "realtime" if args.realtime else "lockstep",
                     "episodes": records,
                     "summary": summary,
@@ -290,7 +315,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     cmd = [sys.executable, str(Path(__file__).resolve()), "navigate", "--world", args.world,
-           "--policy", args.policy, "--planner", args.planner,
+           "--policy", args.policy, "--planner", args.planner, "--safety", args.safety,
            "--seed", str(args.scenario_seed)]  # fmt: skip
     logs = out / "shards"
     shards = [
@@ -404,7 +429,8 @@ def train_stage(
 def final_evaluation(
     out: Path, world: str, planner: str, scenario_seed: int, episodes: int, args
 ) -> int:
-    """The run's checkpoint on the fixed scenarios, by `evaluate` over `--eval-jobs` chains;
+    """The run's checkpoint on the fixed scenarios, by `evaluate` over `--eval-jobs` chains
+    without the collision monitor;
     written to OUT/final_eval.json (the rows `ship_model.py` reads) and OUT/final_eval/."""
     import json
 
@@ -421,6 +447,7 @@ def final_evaluation(
     ev_args = argparse.Namespace(
         world=world, policy=str(out / "checkpoint.pt"), planner=planner, scenarios=episodes,
         scenario_seed=scenario_seed, jobs=args.eval_jobs, out=str(ev_dir),
+        safety="off",  # the learned controller alone: what training made
     )  # fmt: skip
     rc = cmd_evaluate(ev_args)
     if rc != 0:
@@ -472,6 +499,7 @@ def build_parser() -> argparse.ArgumentParser:
     nav.add_argument("--policy", default=str(REPO / "models/td3_rrt_default.pt"))
     nav.add_argument("--planner", choices=["rrt", "astar", "prm", "none"], default="rrt")
     nav.add_argument("--realtime", action="store_true")
+    nav.add_argument("--safety", **SAFETY)
     nav.add_argument("--record", metavar="DIR")
     nav.add_argument("--summary", metavar="FILE")
     nav.add_argument(
@@ -485,6 +513,7 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--world", default=str(REPO / "worlds/dynamic_8x8.yaml"))
     ev.add_argument("--policy", default=str(REPO / "models/td3_rrt_default.pt"))
     ev.add_argument("--planner", choices=["rrt", "astar", "prm", "none"], default="rrt")
+    ev.add_argument("--safety", **SAFETY)
     ev.add_argument("--scenarios", type=int, default=100, help="episodes 0..N-1")
     ev.add_argument("--scenario-seed", type=int, default=1000)
     ev.add_argument("--jobs", type=int, default=1, help="chains run side by side")

@@ -12,6 +12,8 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/FailureAnalysis.msg"
   "msg/PlanningStats.msg"
   "msg/ControlStats.msg"
+  "msg/SafetyState.msg"
+  "msg/SafetyStats.msg"
   "srv/ResetEpisode.srv"
   DEPENDENCIES std_msgs geometry_msgs
 )

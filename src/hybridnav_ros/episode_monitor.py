@@ -6,7 +6,8 @@ Per episode: outcome, steps, sim time, path length (odometry), smoothness (mean
 from the simulator's /navigation/result; planning time (sum and per call, the planner
 service's wall clock as the monitor measured it), failed plan calls and re-plans from the
 monitor's /navigation/planning_stats; the controller's latency and own compute from its
-/navigation/control_stats; computation time = planning plus policy inference. Nothing
+/navigation/control_stats; what the collision monitor (with `--safety monitor`) did from
+its /safety/stats; computation time = planning plus policy inference. Nothing
 reaches the launcher per control step but /odom, which tells it the episode moves on.
 """
 
@@ -17,7 +18,7 @@ import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 
-from hybridnav_msgs.msg import ControlStats, EpisodeResult, PlanningStats
+from hybridnav_msgs.msg import ControlStats, EpisodeResult, PlanningStats, SafetyStats
 from rclpy.node import Node
 
 from hybridnav.task.reward import Outcome
@@ -53,6 +54,11 @@ class EpisodeRecord:
     cumulative_reward: float = 0.0
     wall_time: float = 0.0
     failure: dict | None = None  # why it failed (hybridnav_msgs/FailureAnalysis), else None
+    safety_commands: int = 0  # commands the collision monitor checked (0: no monitor)
+    safety_changed: int = 0  # of them, sent changed: slowed + steered + stopped
+    safety_slowed: int = 0
+    safety_steered: int = 0
+    safety_stopped: int = 0
 
     def as_dict(self) -> dict:
         d = asdict(self)
@@ -82,16 +88,21 @@ def failure_dict(res: EpisodeResult, outcome: str, plan: PlanningStats | None) -
 class EpisodeMonitor:
     """Runs episodes one after another and gathers each one's account from the nodes.
 
-    `planning`: a re-planning monitor runs and sends /navigation/planning_stats."""
+    `planning`: a re-planning monitor runs and sends /navigation/planning_stats; `safety`: a
+    collision monitor runs and sends /safety/stats."""
 
-    def __init__(self, node: Node, planning: bool) -> None:
+    def __init__(self, node: Node, planning: bool, safety: bool = False) -> None:
         self.node = node
         self.planning = planning
+        self.safety = safety
+        self.safety_stats: dict[int, SafetyStats] = {}
         self.client = LockstepClient(node, with_scan=False)
         self.planning_stats: dict[int, PlanningStats] = {}
         self.control_stats: dict[int, ControlStats] = {}
         node.create_subscription(PlanningStats, "/navigation/planning_stats", self._on_plan, 10)
         node.create_subscription(ControlStats, "/navigation/control_stats", self._on_control, 10)
+        if safety:
+            node.create_subscription(SafetyStats, "/safety/stats", self._on_safety, 10)
 
     def _on_plan(self, msg: PlanningStats) -> None:
         self.planning_stats[stamp_ns(msg.header.stamp)] = msg
@@ -99,11 +110,16 @@ class EpisodeMonitor:
     def _on_control(self, msg: ControlStats) -> None:
         self.control_stats[stamp_ns(msg.header.stamp)] = msg
 
+    def _on_safety(self, msg: SafetyStats) -> None:
+        self.safety_stats[stamp_ns(msg.header.stamp)] = msg
+
     def publishers_ready(self) -> bool:
         """Every node whose account the launcher reads is there."""
         topics = ["/navigation/control_stats"]
         if self.planning:
             topics += ["/navigation/planning_stats", "/subgoal"]
+        if self.safety:
+            topics += ["/safety/stats"]
         return all(self.node.count_publishers(t) > 0 for t in topics)
 
     def run_episode(
@@ -153,8 +169,10 @@ class EpisodeMonitor:
         stamp = stamp_ns(res.header.stamp)
 
         def arrived() -> bool:
-            return stamp in self.control_stats and (
-                not self.planning or stamp in self.planning_stats
+            return (
+                stamp in self.control_stats
+                and (not self.planning or stamp in self.planning_stats)
+                and (not self.safety or stamp in self.safety_stats)
             )
 
         end = time.monotonic() + STATS_WAIT
@@ -177,6 +195,12 @@ class EpisodeMonitor:
             rec.inference_time_total = float(ctrl.compute_total)
             rec.inference_time_median = float(ctrl.compute_median)
             rec.control_latency_median = float(ctrl.latency_median)
+        safe = self.safety_stats.pop(stamp, None)
+        if safe is not None:
+            rec.safety_commands = int(safe.commands)
+            rec.safety_slowed, rec.safety_steered = int(safe.slowed), int(safe.steered)
+            rec.safety_stopped = int(safe.stopped)
+            rec.safety_changed = rec.safety_slowed + rec.safety_steered + rec.safety_stopped
         rec.computation_time = rec.planning_time_total + rec.inference_time_total
         if rec.outcome in ("COLLISION", "TIMEOUT"):
             rec.failure = failure_dict(res, rec.outcome, plan)

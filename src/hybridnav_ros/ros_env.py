@@ -155,5 +155,10 @@ class RosNavigationEnv:
             info = {"outcome": outcome.name, "path_length": res.path_length, "steps": res.steps}
             terminated = outcome in (Outcome.SUCCESS, Outcome.COLLISION)
             return Step(obs, r, terminated, not terminated, info)
-        r = step_reward(self.reward, Outcome.RUNNING, d_prev, d_now)
+        r = step_reward(self.reward, Outcome.RUNNING, d_prev, d_now, self._min_range())
         return Step(self._observe(stamp), r, False, False)
+
+    def _min_range(self) -> float:
+        r = np.asarray(self.client.scan.ranges, float)
+        r = r[np.isfinite(r)]
+        return float(r.min()) if len(r) else math.inf

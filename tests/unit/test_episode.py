@@ -94,6 +94,32 @@ def test_reward_values() -> None:
     assert step_reward(shaped, Outcome.RUNNING, 2.0, 1.95) == pytest.approx(14.0)
 
 
+def test_the_proximity_cost_grows_as_the_nearest_range_shrinks_below_its_range() -> None:
+    cfg = RewardConfig(proximity_gain=5.0, proximity_range=1.0)
+    far = step_reward(cfg, Outcome.RUNNING, 2.0, 1.95, min_range=1.5)
+    assert far == pytest.approx(15.0)  # nothing within 1 m: no cost
+    assert step_reward(cfg, Outcome.RUNNING, 2.0, 1.95, min_range=0.6) == pytest.approx(13.0)
+    assert step_reward(cfg, Outcome.RUNNING, 2.0, 1.95, min_range=0.3) == pytest.approx(11.5)
+    assert step_reward(cfg, Outcome.COLLISION, 2.0, 1.95, min_range=0.1) == -120.0
+    assert step_reward(RewardConfig(), Outcome.RUNNING, 2.0, 1.95, min_range=0.3) == far
+
+
+def test_strided_frames_show_the_scan_of_stride_periods_ago() -> None:
+    from hybridnav.task.observation import ObservationBuilder, ObservationSpec
+
+    spec = ObservationSpec(sectors=4, frames=3, frame_stride=3)
+    b = ObservationBuilder(spec)
+    inc = 2 * math.pi / 360
+    seen = []
+    for k in range(8):  # scan k: every range k / 10 + 0.5 m
+        obs = b.build(np.full(360, 0.5 + k / 10), inc, 1.0, 0.0)
+        seen.append(np.round(obs[: 4 * 3 : 4] * spec.range_max - 0.5, 3) * 10)
+    assert spec.size == 4 * 3 + 2
+    assert list(seen[0]) == [0, 0, 0]  # the first scan stands in for the older ones
+    assert list(seen[4]) == [4, 1, 0]
+    assert list(seen[7]) == [7, 4, 1]
+
+
 def test_reward_is_measured_to_the_subgoal_in_force() -> None:
     e = EpisodeEngine(box_world())
     e.reset(1, start=(0.0, 0.0, 0.0), goal=(1.5, 1.5))

@@ -16,7 +16,7 @@ import pytest
 REPO = Path(__file__).resolve().parents[2]
 CORE = REPO / "src" / "hybridnav"
 # lowest first: a module may import its own wing and the ones before it
-WINGS = ("records", "world", "task", "planning", "sim", "learning", "evaluation")
+WINGS = ("records", "world", "task", "planning", "safety", "sim", "learning", "evaluation")
 ROS_ROOTS = ("rclpy", "rcl", "rmw", "rosidl", "rosgraph_msgs", "builtin_interfaces", "tf2")
 
 

@@ -170,7 +170,7 @@ class EpisodeEngine:
         reward = 0.0
         if d_prev is not None:
             d_now = math.hypot(target[0] - pose.x, target[1] - pose.y)
-            reward = step_reward(self.cfg.reward, outcome, d_prev, d_now)
+            reward = step_reward(self.cfg.reward, outcome, d_prev, d_now, min_true)
         return StepResult(
             t,
             step,

@@ -4,8 +4,10 @@ Scan (a field of view min-pooled into sectors), clipped to [range_min, range_max
 and divided by range_max; then the distance to the sub-goal (divided by a
 normalising distance, capped at 1) and its angle in the robot frame divided by pi.
 The `paper` preset stops there. Other presets may add (design section 10) the
-previous `frames - 1` pooled scans (motion cues), the final goal's distance and
-angle, and the previous normalised action; `ObservationBuilder` keeps that state.
+previous `frames - 1` pooled scans (motion cues), `frame_stride` control periods apart
+(one 0.1 s period moves an obstacle at 0.3 m/s by 3 cm, under one 4-degree sector at 0.5 m;
+a stride of 3 makes it 9 cm), the final goal's distance and angle, and the previous
+normalised action; `ObservationBuilder` keeps that state.
 """
 
 from __future__ import annotations
@@ -26,11 +28,14 @@ class ObservationSpec:
     range_max: float = 3.5
     distance_scale: float = 10.0
     frames: int = 1  # pooled scans: the current one first, then older ones
+    frame_stride: int = 1  # control periods between two of those scans
     goal_input: bool = False  # also the final goal's distance and angle
     previous_action: bool = False  # also the previous normalised action (2 values)
 
     def __post_init__(self) -> None:
-        if self.sectors < 1 or self.frames < 1 or not 0 < self.fov_deg <= 360:
+        if self.sectors < 1 or self.frames < 1 or self.frame_stride < 1:
+            raise ValueError(f"observation: bad spec {self}")
+        if not 0 < self.fov_deg <= 360:
             raise ValueError(f"observation: bad spec {self}")
 
     @property
@@ -88,12 +93,13 @@ class ObservationBuilder:
         """`goal` is the final goal's (distance, angle); `previous_action` in [-1, 1]^2."""
         spec = self.spec
         pooled = pool_scan(spec, ranges, angle_increment)
-        self.history = [pooled, *self.history][: spec.frames]
-        while len(self.history) < spec.frames:  # an episode's first step repeats its scan
-            self.history.append(pooled)
+        keep = (spec.frames - 1) * spec.frame_stride + 1
+        self.history = [pooled, *self.history][:keep]
+        while len(self.history) < keep:  # an episode's first steps repeat its first scan
+            self.history.append(self.history[-1])
         n = spec.sectors * spec.frames
         obs = np.empty(spec.size, np.float32)
-        obs[:n] = np.concatenate(self.history)
+        obs[:n] = np.concatenate(self.history[:: spec.frame_stride])
         obs[n] = min(subgoal_distance / spec.distance_scale, 1.0)
         obs[n + 1] = subgoal_angle / math.pi
         i = n + 2

@@ -24,15 +24,28 @@ class RewardConfig:
     progress_gain: float = 300.0
     # not in the paper: a per-step cost (design section 10 found -1 needed to learn)
     step_penalty: float = 0.0
+    # not in the paper: a cost for closeness, proximity_gain * (proximity_range - min range)
+    # per step while the nearest LiDAR range is under proximity_range [m] (Cimurs et al.
+    # use gain 0.5 below 1 m); 0 turns it off
+    proximity_gain: float = 0.0
+    proximity_range: float = 0.0
 
 
-def step_reward(cfg: RewardConfig, outcome: Outcome, d_prev: float, d_now: float) -> float:
+def step_reward(
+    cfg: RewardConfig,
+    outcome: Outcome,
+    d_prev: float,
+    d_now: float,
+    min_range: float = float("inf"),
+) -> float:
     """Reward of one step; d_prev and d_now are distances to the *same* sub-goal
-    (the one in force during the step), so switching sub-goals is never lost progress."""
+    (the one in force during the step), so switching sub-goals is never lost progress;
+    `min_range` is the nearest LiDAR range after the step [m]."""
     if outcome == Outcome.SUCCESS:
         return cfg.goal
     if outcome == Outcome.COLLISION:
         return cfg.collision
     if outcome == Outcome.TIMEOUT:
         return cfg.timeout
-    return cfg.progress_gain * (d_prev - d_now) - cfg.step_penalty
+    near = max(0.0, cfg.proximity_range - min_range) if cfg.proximity_gain else 0.0
+    return cfg.progress_gain * (d_prev - d_now) - cfg.step_penalty - cfg.proximity_gain * near

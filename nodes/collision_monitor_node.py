@@ -1,0 +1,141 @@
+#!/usr/bin/env python3
+"""Collision monitor: /cmd_vel_nav -> /cmd_vel, steering clear of what the scans show.
+
+Between the controller and the simulator (`launch.py navigate --safety monitor`): every
+/cmd_vel_nav is checked against the latest /scan, with the moving obstacles tracked from
+successive scans (`hybridnav.safety`), and exactly one /cmd_vel goes out for it: the
+command itself when its time to collision is at least `min_ttc`, otherwise the closest
+twist that stays clear. It sees only what a robot has (/scan, /odom); /goal_pose and
+/navigation/result only mark the episodes for its account. Per command it publishes
+/safety/state (hybridnav_msgs/SafetyState); per episode /safety/stats (SafetyStats).
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+
+import numpy as np
+from geometry_msgs.msg import PoseStamped, Twist
+from hybridnav_msgs.msg import EpisodeResult, SafetyState, SafetyStats
+from nav_msgs.msg import Odometry
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile
+from sensor_msgs.msg import LaserScan
+
+from hybridnav.safety.collision_monitor import Decision, SafetyConfig
+from hybridnav.safety.safety_layer import SafetyLayer
+from hybridnav_ros.conversions import quaternion_yaw, stamp_ns
+from hybridnav_ros.node_main import run_node
+from hybridnav_ros.parameters import declare_parameters
+
+DEFAULTS = SafetyConfig()
+PARAMS: dict[str, tuple[object, str]] = {
+    "horizon": (DEFAULTS.horizon, "seconds each twist is rolled out"),
+    "min_ttc": (DEFAULTS.min_ttc, "least time to collision [s] a command may have to pass"),
+    "stop_distance": (
+        DEFAULTS.stop_distance,
+        "clearance [m] from the LiDAR that counts as a collision in the roll-out",
+    ),
+    "min_linear": (DEFAULTS.min_linear, "slowest linear speed [m/s] it may send (< 0: reverse)"),
+}
+
+
+class CollisionMonitorNode(Node):
+    def __init__(self) -> None:
+        super().__init__("collision_monitor")
+        p = declare_parameters(self, PARAMS)
+        cfg = SafetyConfig(
+            horizon=float(p["horizon"]),
+            min_ttc=float(p["min_ttc"]),
+            stop_distance=float(p["stop_distance"]),
+            min_linear=float(p["min_linear"]),
+        )
+        self.layer = SafetyLayer(cfg)
+        self.odom: dict[int, Odometry] = {}
+        self.scan: LaserScan | None = None  # waiting for its odometry
+        self.checked_stamp = None
+        self.compute: list[float] = []
+        self.pub = self.create_publisher(Twist, "/cmd_vel", 10)
+        self.pub_state = self.create_publisher(SafetyState, "/safety/state", 10)
+        self.pub_stats = self.create_publisher(SafetyStats, "/safety/stats", 10)
+        latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self.create_subscription(LaserScan, "/scan", self.on_scan, 10)
+        self.create_subscription(Odometry, "/odom", self.on_odom, 10)
+        self.create_subscription(Twist, "/cmd_vel_nav", self.on_command, 10)
+        self.create_subscription(PoseStamped, "/goal_pose", self.on_goal, latched)
+        self.create_subscription(EpisodeResult, "/navigation/result", self.on_result, 10)
+        self.get_logger().info(
+            f"horizon {cfg.horizon} s, min time to collision {cfg.min_ttc} s, "
+            f"stop distance {cfg.stop_distance} m"
+        )
+
+    def on_goal(self, _msg: PoseStamped) -> None:
+        self.layer.reset()
+
+    def on_result(self, msg: EpisodeResult) -> None:
+        c = self.layer.counts
+        stats = SafetyStats(header=msg.header, commands=sum(c.values()))
+        stats.passed, stats.slowed = c[Decision.PASS], c[Decision.SLOWED]
+        stats.steered, stats.stopped = c[Decision.STEERED], c[Decision.STOPPED]
+        stats.compute_median = float(np.median(self.compute)) if self.compute else math.nan
+        stats.compute_max = float(max(self.compute)) if self.compute else math.nan
+        self.pub_stats.publish(stats)
+        self.layer.reset()
+        self.compute = []
+
+    def on_odom(self, msg: Odometry) -> None:
+        self.odom[stamp_ns(msg.header.stamp)] = msg
+        while len(self.odom) > 16:
+            del self.odom[min(self.odom)]
+        self.observe()
+
+    def on_scan(self, msg: LaserScan) -> None:
+        self.scan = msg
+        self.observe()
+
+    def observe(self, fallback: bool = False) -> None:
+        """Feed the waiting scan to the tracker once the odometry of its stamp is in (or,
+        with `fallback`, the newest odometry there is)."""
+        if self.scan is None:
+            return
+        odom = self.odom.get(stamp_ns(self.scan.header.stamp))
+        if odom is None and fallback and self.odom:
+            odom = self.odom[max(self.odom)]
+        if odom is None:
+            return
+        o = odom.pose.pose
+        pose = (o.position.x, o.position.y, quaternion_yaw(o.orientation))
+        s = self.scan
+        t = stamp_ns(s.header.stamp) * 1e-9
+        self.layer.observe(t, pose, np.asarray(s.ranges, float), s.angle_increment)
+        self.checked_stamp, self.scan = s.header.stamp, None
+
+    def on_command(self, msg: Twist) -> None:
+        t0 = time.perf_counter()
+        self.observe(fallback=True)
+        v, w = msg.linear.x, msg.angular.z
+        if not (math.isfinite(v) and math.isfinite(w)):
+            self.get_logger().warning(f"/cmd_vel_nav ({v}, {w}) is not finite: sending a stop")
+            v, w = 0.0, 0.0
+        out = self.layer.check(v, w)
+        cmd = Twist()
+        cmd.linear.x, cmd.angular.z = out.v, out.w
+        self.pub.publish(cmd)
+        self.compute.append(time.perf_counter() - t0)
+        state = SafetyState(decision=int(out.decision), v_in=v, w_in=w, v_out=out.v, w_out=out.w)
+        if self.checked_stamp is not None:
+            state.header.stamp = self.checked_stamp
+        state.header.frame_id = "base_footprint"
+        state.ttc_in, state.ttc_out, state.clearance = out.ttc, out.ttc_out, out.clearance
+        state.tracks = len(self.layer.moving)
+        self.pub_state.publish(state)
+
+
+def main(argv: list[str] | None = None) -> int:
+    return run_node("collision_monitor", CollisionMonitorNode, argv)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,217 @@
+"""What moves, from the scans alone: small clusters of scan points followed from scan to scan.
+
+A real robot knows no obstacle velocities; it sees them move. Each scan is split into
+clusters (consecutive beams whose points lie close together); a cluster no wider than
+`max_extent` may be an obstacle that moves (a wider one is structure: a wall, a room
+corner) and is matched to the nearest track predicted from the last scans. A track's
+velocity is the least-squares slope of its centroid over the last `window` scans, in
+the odometry frame, so the robot's own motion drops out. A cluster whose extent the
+scan cuts short cannot be followed: one that ends next to a nearer beam (it is partly
+hidden) or lies near the end of the range (the far part of a wall). Centroids of partly
+visible shapes still wander a little as the view changes; tracks slower than
+`min_speed` count as static. A track's position is the shape's estimated centre, not the
+centroid of its visible points (`shape_centre`).
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+@dataclass
+class TrackerConfig:
+    gap: float = 0.12  # [m] consecutive points farther apart than this (or 3 beam spacings) split
+    max_extent: float = 0.6  # [m] clusters wider than this are structure, never tracked
+    gate: float = 0.3  # [m] the farthest a cluster may be from where its track was predicted
+    window: int = 8  # scans the velocity is fitted over
+    min_hits: int = 3  # scans before a track's velocity counts
+    max_age: float = 0.35  # [s] a track unseen this long is dropped
+    min_speed: float = 0.15  # [m/s] slower tracks count as static (still shapes seen from a
+    # moving robot seem to move up to about 0.2 m/s, 2% of the time above this)
+    max_speed: float = 1.0  # [m/s] faster fits are mismatches and count as static
+    range_margin: float = 0.3  # [m] clusters with a point this near the range's end: untracked
+
+
+@dataclass
+class Track:
+    ident: int
+    x: float  # centroid, odometry frame [m]
+    y: float
+    radius: float  # half the cluster's extent [m]
+    vx: float = 0.0
+    vy: float = 0.0
+    hits: int = 1
+    seen: float = 0.0  # sim time of the last scan that had it [s]
+    history: deque = field(default_factory=deque)
+
+    @property
+    def speed(self) -> float:
+        return math.hypot(self.vx, self.vy)
+
+
+@dataclass
+class Clusters:
+    """One scan's clusters: the world-frame points of each, whether the scan sees all of it
+    (neither end hidden behind a nearer beam), its farthest range, and each beam's cluster
+    (-1: none)."""
+
+    points: list[np.ndarray]
+    beam_cluster: np.ndarray
+    whole: list[bool] = field(default_factory=list)
+    far: list[float] = field(default_factory=list)
+
+
+def scan_points(
+    origin: tuple[float, float, float], ranges: np.ndarray, angle_increment: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """Odometry-frame points of the finite beams of a scan taken at `origin` (x, y, yaw of
+    the LiDAR), and the indices of those beams."""
+    ranges = np.asarray(ranges, float)
+    beams = np.flatnonzero(np.isfinite(ranges))
+    a = origin[2] + beams * angle_increment
+    r = ranges[beams]
+    pts = np.column_stack((origin[0] + r * np.cos(a), origin[1] + r * np.sin(a)))
+    return pts, beams
+
+
+def cluster_scan(
+    origin: tuple[float, float, float],
+    ranges: np.ndarray,
+    angle_increment: float,
+    gap: float,
+) -> Clusters:
+    """Split a scan into clusters of consecutive beams (the scan wraps around)."""
+    n = len(ranges)
+    beam_cluster = np.full(n, -1, int)
+    pts, beams = scan_points(origin, ranges, angle_increment)
+    if len(beams) == 0:
+        return Clusters([], beam_cluster)
+    r = np.asarray(ranges, float)[beams]
+    step = np.linalg.norm(np.diff(pts, axis=0, append=pts[:1]), axis=1)  # i -> i+1 (wraps)
+    beam_gap = (np.roll(beams, -1) - beams) % n  # beams skipped between them, wrapping
+    limit = np.maximum(gap, 3.0 * np.maximum(r, np.roll(r, -1)) * angle_increment * beam_gap)
+    joined = (step <= limit) & (beam_gap <= 3)
+    if joined.all():  # one ring of points: one cluster
+        beam_cluster[beams] = 0
+        return Clusters([pts], beam_cluster, [True], [float(r.max())])
+    first = int(np.flatnonzero(~joined)[0]) + 1  # start after a split, so none wraps
+    order = np.roll(np.arange(len(beams)), -first)
+    groups: list[list[int]] = [[]]
+    for i in order:
+        groups[-1].append(int(i))
+        if not joined[i]:
+            groups.append([])
+    out = Clusters([], beam_cluster)
+    full = np.asarray(ranges, float)
+    for g in (g for g in groups if g):
+        beam_cluster[beams[g]] = len(out.points)
+        out.points.append(pts[g])
+        ends = ((beams[g[0]], beams[g[0]] - 1), (beams[g[-1]], (beams[g[-1]] + 1) % n))
+        out.whole.append(all(not full[nb] < full[end] for end, nb in ends))  # inf: farther
+        out.far.append(float(r[g].max()))
+    return out
+
+
+def extent(points: np.ndarray) -> float:
+    """The largest distance between two points of a cluster (its ends, for a scan arc)."""
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    return float(np.hypot(*(hi - lo)))
+
+
+def shape_centre(
+    points: np.ndarray, origin: tuple[float, float, float], radius: float
+) -> tuple[float, float]:
+    """Where the centre of a small shape lies whose visible side is `points`: the centroid
+    of a half circle of `radius` lies 2 radius / pi in front of the centre, towards the
+    viewer. The plain centroid would slide round a still shape as the robot drives round it."""
+    cx, cy = points.mean(axis=0)
+    dx, dy = cx - origin[0], cy - origin[1]
+    d = math.hypot(dx, dy)
+    if d < 1e-9:
+        return float(cx), float(cy)
+    k = 2.0 * radius / math.pi / d
+    return float(cx + k * dx), float(cy + k * dy)
+
+
+class ObstacleTracker:
+    """Tracks of small scan clusters with their velocities (see the module docstring)."""
+
+    def __init__(self, cfg: TrackerConfig | None = None, range_max: float = 3.5) -> None:
+        self.cfg = cfg or TrackerConfig()
+        self.range_max = range_max
+        self.tracks: list[Track] = []
+        self._next = 0
+        self.clusters = Clusters([], np.zeros(0, int))
+        self.cluster_track: list[int] = []  # per cluster of the last scan: its track id, or -1
+
+    def reset(self) -> None:
+        self.tracks, self.cluster_track = [], []
+        self.clusters = Clusters([], np.zeros(0, int))
+
+    def update(
+        self, t: float, origin: tuple[float, float, float], ranges, angle_increment: float
+    ) -> list[Track]:
+        """Take the scan of sim time `t` from the LiDAR pose `origin`; return the moving tracks."""
+        cfg = self.cfg
+        self.clusters = cluster_scan(origin, ranges, angle_increment, cfg.gap)
+        self.tracks = [tr for tr in self.tracks if t - tr.seen <= cfg.max_age]
+        free = {tr.ident: tr for tr in self.tracks}
+        self.cluster_track = []
+        range_end = self.range_max - cfg.range_margin
+        for k, pts in enumerate(self.clusters.points):
+            size = extent(pts)
+            cut = not self.clusters.whole[k] or self.clusters.far[k] > range_end
+            if size > cfg.max_extent or cut:
+                self.cluster_track.append(-1)
+                continue
+            cx, cy = shape_centre(pts, origin, size / 2)
+            best, best_d = None, cfg.gate
+            for tr in free.values():
+                dt = t - tr.seen
+                d = math.hypot(cx - (tr.x + tr.vx * dt), cy - (tr.y + tr.vy * dt))
+                if d < best_d:
+                    best, best_d = tr, d
+            if best is None:
+                best = Track(self._next, float(cx), float(cy), size / 2, seen=t)
+                best.history = deque(maxlen=cfg.window)
+                self._next += 1
+                self.tracks.append(best)
+            else:
+                del free[best.ident]
+                best.hits += 1
+            best.x, best.y, best.radius, best.seen = float(cx), float(cy), size / 2, t
+            best.history.append((t, best.x, best.y))
+            self._fit(best)
+            self.cluster_track.append(best.ident)
+        return self.moving()
+
+    def _fit(self, tr: Track) -> None:
+        if len(tr.history) < 3:
+            tr.vx = tr.vy = 0.0
+            return
+        h = np.asarray(tr.history)
+        ts = h[:, 0] - h[:, 0].mean()
+        den = float(ts @ ts)
+        if den <= 0:
+            return
+        tr.vx, tr.vy = float(ts @ h[:, 1] / den), float(ts @ h[:, 2] / den)
+
+    def is_moving(self, tr: Track) -> bool:
+        cfg = self.cfg
+        return tr.hits >= cfg.min_hits and cfg.min_speed <= tr.speed <= cfg.max_speed
+
+    def moving(self) -> list[Track]:
+        return [tr for tr in self.tracks if self.is_moving(tr)]
+
+    def moving_beams(self) -> dict[int, np.ndarray]:
+        """For each moving track seen in the last scan: the indices of its beams."""
+        ids = {tr.ident for tr in self.moving()}
+        out: dict[int, np.ndarray] = {}
+        for k, ident in enumerate(self.cluster_track):
+            if ident in ids:
+                out[ident] = np.flatnonzero(self.clusters.beam_cluster == k)
+        return out

@@ -1,0 +1,155 @@
+"""A collision monitor that steers: the closest twist to the command that stays clear.
+
+Every twist (v, w) of a grid over the action box, plus the command itself, is rolled out
+as an arc over `horizon` seconds; at each `step` its LiDAR is checked against the scan's
+static points and against the tracked moving obstacles' points moved on at their
+velocities. A twist's time to collision is the first time its LiDAR comes within
+`stop_distance` of any of them. The command passes when that time is at least `min_ttc`;
+otherwise the admissible twist (time to collision >= `min_ttc`) closest to the command
+is sent, and when there is none, the twist that stays clear longest. A bare stop is no
+refuge here: a stopped robot gets hit by what moves, so stopping is just one candidate.
+
+Two cases a plain approach check gets wrong (Nav2 collision_monitor issues 3171, 4355):
+- pure rotation moves the LiDAR, which sits behind the centre; the roll-out moves it too;
+- a robot already inside `stop_distance` may not be frozen: a twist is then admissible
+  while it gets no closer than it already is, so it can turn and drive away.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import IntEnum
+
+import numpy as np
+
+from hybridnav.world.robot import LIDAR_OFFSET_X, MAX_ANGULAR, MAX_LINEAR
+
+
+class Decision(IntEnum):
+    PASS = 0  # the command as it came
+    SLOWED = 1  # the command's turn rate, less speed
+    STEERED = 2  # another turn rate
+    STOPPED = 3  # v = w = 0
+
+
+@dataclass
+class SafetyConfig:
+    horizon: float = 2.0  # [s] how far each twist is rolled out
+    step: float = 0.1  # [s] between checks along the roll-out
+    min_ttc: float = 1.0  # [s] the least time to collision a twist may have
+    stop_distance: float = 0.25  # [m] from the LiDAR: the 0.2 m collision rule plus a margin
+    linear_samples: int = 11  # grid over [min_linear, max_linear]
+    angular_samples: int = 17  # grid over [-max_angular, max_angular]
+    min_linear: float = 0.0  # [m/s] below 0 allows reversing
+    max_linear: float = MAX_LINEAR
+    max_angular: float = MAX_ANGULAR
+
+
+@dataclass
+class Verdict:
+    v: float
+    w: float
+    decision: Decision
+    ttc: float  # [s] of the command (inf: clear over the whole horizon)
+    ttc_out: float  # [s] of what is sent
+    clearance: float  # [m] from the LiDAR to the nearest point now
+
+
+@dataclass
+class MovingPoints:
+    """Scan points of one moving obstacle and its velocity, both in the robot frame."""
+
+    points: np.ndarray  # (M, 2)
+    velocity: tuple[float, float]
+
+
+def lidar_paths(v: np.ndarray, w: np.ndarray, times: np.ndarray) -> np.ndarray:
+    """LiDAR positions (C, H, 2) in the robot frame of now, for twists (v[c], w[c]) held
+    constant, at each of `times`."""
+    v, w = v[:, None], w[:, None]
+    th = w * times[None, :]
+    straight = np.abs(w) < 1e-6
+    safe_w = np.where(straight, 1.0, w)
+    x = np.where(straight, v * times, v / safe_w * np.sin(th))
+    y = np.where(straight, 0.0, v / safe_w * (1.0 - np.cos(th)))
+    return np.stack((x + LIDAR_OFFSET_X * np.cos(th), y + LIDAR_OFFSET_X * np.sin(th)), axis=-1)
+
+
+class CollisionMonitor:
+    def __init__(self, cfg: SafetyConfig | None = None) -> None:
+        self.cfg = cfg = cfg or SafetyConfig()
+        n = round(cfg.horizon / cfg.step)
+        self.times = np.arange(n + 1) * cfg.step
+        self.grid_v = np.linspace(cfg.min_linear, cfg.max_linear, cfg.linear_samples)
+        self.grid_w = np.linspace(-cfg.max_angular, cfg.max_angular, cfg.angular_samples)
+
+    def time_to_collision(
+        self, v: np.ndarray, w: np.ndarray, static: np.ndarray, moving: list[MovingPoints]
+    ) -> tuple[np.ndarray, float]:
+        """Per twist: the first time along its roll-out that breaks the clearance rule
+        (inf when none); and the clearance now."""
+        cfg = self.cfg
+        paths = lidar_paths(v, w, self.times)  # (C, H, 2)
+        reach = cfg.max_linear * cfg.horizon + cfg.stop_distance + 0.1
+        clear = np.full(paths.shape[:2], np.inf)
+        if len(static):
+            near = static[np.hypot(static[:, 0], static[:, 1]) < reach]
+            if len(near):
+                d = np.linalg.norm(paths[:, :, None, :] - near[None, None], axis=-1)
+                clear = np.minimum(clear, d.min(axis=2))
+        for m in moving:
+            vel = np.asarray(m.velocity, float)
+            ahead = m.points[None] + self.times[:, None, None] * vel  # (H, M, 2)
+            d = np.linalg.norm(paths[:, :, None, :] - ahead[None], axis=-1)
+            clear = np.minimum(clear, d.min(axis=2))
+        now = float(clear[0, 0])
+        limit = cfg.stop_distance if now >= cfg.stop_distance else now - 1e-3
+        bad = clear[:, 1:] < limit
+        first = np.where(bad.any(axis=1), bad.argmax(axis=1) + 1, -1)
+        ttc = np.where(first < 0, np.inf, self.times[np.maximum(first, 0)])
+        return ttc, now
+
+    def filter(
+        self, v_cmd: float, w_cmd: float, static: np.ndarray, moving: list[MovingPoints]
+    ) -> Verdict:
+        """The twist to send instead of (v_cmd, w_cmd); `static` (N, 2) scan points in the
+        robot frame, `moving` the tracked obstacles."""
+        cfg = self.cfg
+        ttc, now = self.time_to_collision(np.array([v_cmd]), np.array([w_cmd]), static, moving)
+        if ttc[0] >= cfg.min_ttc:
+            return Verdict(v_cmd, w_cmd, Decision.PASS, float(ttc[0]), float(ttc[0]), now)
+        vs = np.union1d(self.grid_v, [min(max(v_cmd, cfg.min_linear), cfg.max_linear)])
+        ws = np.union1d(self.grid_w, [w_cmd])
+        gv, gw = (a.ravel() for a in np.meshgrid(vs, ws, indexing="ij"))
+        ttcs, _ = self.time_to_collision(gv, gw, static, moving)
+        cost = ((gv - v_cmd) / cfg.max_linear) ** 2 + ((gw - w_cmd) / cfg.max_angular) ** 2
+        ok = ttcs >= cfg.min_ttc
+        if ok.any():
+            k = int(np.argmin(np.where(ok, cost, np.inf)))
+        else:  # nothing stays clear long enough: the longest clear, then the closest
+            k = int(np.lexsort((cost, -np.minimum(ttcs, cfg.horizon)))[0])
+        v, w = float(gv[k]), float(gw[k])
+        if v == 0.0 and w == 0.0:
+            decision = Decision.STOPPED
+        elif abs(w - w_cmd) < 1e-9:
+            decision = Decision.SLOWED
+        else:
+            decision = Decision.STEERED
+        return Verdict(v, w, decision, float(ttc[0]), float(ttcs[k]), now)
+
+
+def split_scan(
+    ranges: np.ndarray, angle_increment: float, moving_beams: dict[int, np.ndarray]
+) -> tuple[np.ndarray, dict[int, np.ndarray]]:
+    """Robot-frame points of a scan: the static ones, and those of each moving track."""
+    ranges = np.asarray(ranges, float)
+    finite = np.isfinite(ranges)
+    a = np.arange(len(ranges)) * angle_increment
+    r = np.where(finite, ranges, 0.0)
+    pts = np.column_stack((LIDAR_OFFSET_X + r * np.cos(a), r * np.sin(a)))
+    static = finite.copy()
+    moving = {}
+    for ident, beams in moving_beams.items():
+        static[beams] = False
+        moving[ident] = pts[beams]
+    return pts[static], moving

@@ -1,0 +1,64 @@
+"""The safety layer as the collision monitor node runs it: scans and odometry in, twists out.
+
+Each scan updates the obstacle tracker (in the odometry frame); each command is checked
+against that scan, its static points held still and each moving track's points moved on
+at the track's velocity (turned into the robot frame). It also keeps the per-episode
+account of what it did.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+
+import numpy as np
+
+from hybridnav.planning.obstacle_tracker import ObstacleTracker, TrackerConfig
+from hybridnav.safety.collision_monitor import (
+    CollisionMonitor,
+    Decision,
+    MovingPoints,
+    SafetyConfig,
+    Verdict,
+    split_scan,
+)
+from hybridnav.world.robot import LIDAR_OFFSET_X
+
+
+class SafetyLayer:
+    def __init__(
+        self, cfg: SafetyConfig | None = None, tracking: TrackerConfig | None = None
+    ) -> None:
+        self.monitor = CollisionMonitor(cfg)
+        self.tracker = ObstacleTracker(tracking)
+        self.static = np.zeros((0, 2))
+        self.moving: list[MovingPoints] = []
+        self.counts: Counter[Decision] = Counter()
+
+    def reset(self) -> None:
+        """A new episode: no tracks, no scan, a fresh account."""
+        self.tracker.reset()
+        self.static, self.moving = np.zeros((0, 2)), []
+        self.counts = Counter()
+
+    def observe(
+        self, t: float, pose: tuple[float, float, float], ranges, angle_increment: float
+    ) -> None:
+        """A scan of sim time `t` [s] taken with the robot at `pose` (x, y, yaw; odometry)."""
+        x, y, yaw = pose
+        c, s = math.cos(yaw), math.sin(yaw)
+        origin = (x + LIDAR_OFFSET_X * c, y + LIDAR_OFFSET_X * s, yaw)
+        self.tracker.update(t, origin, ranges, angle_increment)
+        beams = self.tracker.moving_beams()
+        self.static, points = split_scan(ranges, angle_increment, beams)
+        by_id = {tr.ident: tr for tr in self.tracker.tracks}
+        self.moving = []
+        for ident, pts in points.items():
+            tr = by_id[ident]  # odometry-frame velocity into the robot frame
+            vel = (c * tr.vx + s * tr.vy, -s * tr.vx + c * tr.vy)
+            self.moving.append(MovingPoints(pts, vel))
+
+    def check(self, v: float, w: float) -> Verdict:
+        verdict = self.monitor.filter(v, w, self.static, self.moving)
+        self.counts[verdict.decision] += 1
+        return verdict

@@ -1,0 +1,171 @@
+"""The obstacle tracker and the steering collision monitor, on scripted scenes ray-cast here."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from hybridnav.planning.obstacle_tracker import ObstacleTracker, cluster_scan
+from hybridnav.safety.collision_monitor import CollisionMonitor, Decision, MovingPoints
+from hybridnav.safety.safety_layer import SafetyLayer
+from hybridnav.sim.drive import Pose2, integrate_arc
+from hybridnav.world.robot import LIDAR_OFFSET_X
+from hybridnav.world.shapes import ShapeSet, ray_distances, segment_box, signed_distance
+
+BEAMS = 360
+INC = 2 * math.pi / BEAMS
+
+
+def scene(circles=(), boxes=()) -> ShapeSet:
+    c = np.array(circles, float).reshape(-1, 3)
+    b = np.array(boxes, float).reshape(-1, 5)
+    return ShapeSet(c, np.full(len(c), 0.5), b, np.full(len(b), 0.5))
+
+
+def wall(p0, p1) -> np.ndarray:
+    return segment_box(p0, p1, 0.1)
+
+
+def lidar_at(p: Pose2) -> tuple[float, float]:
+    return p.x + LIDAR_OFFSET_X * math.cos(p.yaw), p.y + LIDAR_OFFSET_X * math.sin(p.yaw)
+
+
+def scan(shapes: ShapeSet, p: Pose2) -> np.ndarray:
+    lx, ly = lidar_at(p)
+    a = p.yaw + np.arange(BEAMS) * INC
+    r = ray_distances(shapes, lx, ly, np.column_stack((np.cos(a), np.sin(a))), 3.5)
+    return np.where(r < 0.12, 0.12, r)
+
+
+def clearance(shapes: ShapeSet, p: Pose2) -> float:
+    lx, ly = lidar_at(p)
+    return float(signed_distance(shapes, np.array([lx]), np.array([ly]))[0])
+
+
+# -- the tracker -----------------------------------------------------------------------------
+def test_clusters_split_a_wall_from_a_cylinder_in_front_of_it():
+    shapes = scene(circles=[(1.0, 0.0, 0.15)], boxes=[wall((2.0, -2.0), (2.0, 2.0))])
+    p = Pose2(0.0, 0.0, 0.0)
+    cl = cluster_scan((*lidar_at(p), 0.0), scan(shapes, p), INC, 0.12)
+    sizes = sorted(len(c) for c in cl.points)
+    assert len(cl.points) == 3  # the cylinder, and the wall on either side of its shadow
+    assert sizes[0] >= 5
+
+
+def test_tracker_estimates_a_crossing_cylinders_velocity_and_calls_a_wall_static():
+    tracker = ObstacleTracker()
+    p = Pose2(0.0, 0.0, 0.0)
+    for k in range(12):  # the robot drives at 0.2 m/s; the cylinder crosses at 0.3 m/s
+        t = 0.1 * k
+        shapes = scene(circles=[(1.5, 1.0 - 0.3 * t, 0.15)], boxes=[wall((3.0, -3), (3.0, 3))])
+        moving = tracker.update(t, (*lidar_at(p), p.yaw), scan(shapes, p), INC)
+        p = integrate_arc(p, 0.2, 0.0, 0.1)
+    assert len(moving) == 1
+    tr = moving[0]
+    assert tr.vx == pytest.approx(0.0, abs=0.05) and tr.vy == pytest.approx(-0.3, abs=0.05)
+
+
+def test_a_static_box_seen_from_a_moving_robot_is_not_moving():
+    tracker = ObstacleTracker()
+    p = Pose2(0.0, 0.0, 0.3)
+    shapes = scene(boxes=[(1.2, 0.8, 0.15, 0.15, 0.4)])
+    for k in range(15):
+        tracker.update(0.1 * k, (*lidar_at(p), p.yaw), scan(shapes, p), INC)
+        p = integrate_arc(p, 0.3, 0.8, 0.1)
+    assert tracker.moving() == []
+
+
+# -- the monitor's decisions ----------------------------------------------------------------
+def verdict(shapes: ShapeSet, p: Pose2, v: float, w: float, moving=()):
+    layer = SafetyLayer()
+    layer.observe(0.0, (p.x, p.y, p.yaw), scan(shapes, p), INC)
+    layer.moving += list(moving)
+    return layer.check(v, w)
+
+
+def test_a_clear_command_passes():
+    shapes = scene(boxes=[wall((3.0, -3), (3.0, 3))])
+    out = verdict(shapes, Pose2(0, 0, 0), 0.5, 0.3)
+    assert out.decision == Decision.PASS and (out.v, out.w) == (0.5, 0.3)
+
+
+def test_driving_at_a_wall_is_slowed_to_a_speed_that_stays_clear():
+    shapes = scene(boxes=[wall((0.55, -3), (0.55, 3))])  # the face 0.5 m ahead of the centre
+    out = verdict(shapes, Pose2(0, 0, 0), 0.5, 0.0)
+    assert out.decision == Decision.SLOWED and 0 < out.v < 0.5 and out.w == 0.0
+    assert out.ttc < 1.0 <= out.ttc_out
+
+
+def test_boxed_in_the_robot_stops_rather_than_drive_or_turn_into_a_wall():
+    shapes = scene(boxes=[wall((0.24, -1), (0.24, 1)), wall((-1, 0.23), (1, 0.23)),
+                          wall((-1, -0.23), (1, -0.23))])  # fmt: skip
+    out = verdict(shapes, Pose2(0, 0, 0), 0.5, 0.0)
+    assert out.decision == Decision.STOPPED
+
+
+def test_rotation_in_place_swings_the_lidar_and_counts():
+    # a wall 0.26 m to the left of the LiDAR: turning right swings the LiDAR, which sits
+    # behind the centre, towards it, to 0.26 - 0.032
+    shapes = scene(boxes=[wall((-2, 0.31), (2, 0.31))])
+    p = Pose2(0, 0, 0)
+    mon = CollisionMonitor()
+    layer = SafetyLayer()
+    layer.observe(0.0, (0, 0, 0), scan(shapes, p), INC)
+    ttc, now = mon.time_to_collision(np.array([0.0, 0.0]), np.array([-2.0, 2.0]), layer.static, [])
+    assert now == pytest.approx(0.26, abs=0.01)
+    assert ttc[0] < 1.0 <= ttc[1]  # right: into the wall; left: away (for a while)
+
+
+def test_a_start_inside_the_stop_zone_may_turn_and_drive_away_but_not_closer():
+    shapes = scene(boxes=[wall((-2, 0.22), (2, 0.22))])  # LiDAR 0.17 m from the wall
+    out = verdict(shapes, Pose2(0, 0, 0), 0.0, -2.0)  # turning right swings it closer
+    assert out.decision != Decision.PASS
+    p = Pose2(0, 0, 0)
+    before = clearance(shapes, p)
+    for _ in range(10):
+        p = integrate_arc(p, out.v, out.w, 0.1)
+        assert clearance(shapes, p) >= before - 0.005
+
+
+def test_a_stopped_robot_with_a_cylinder_coming_from_the_side_moves_out_of_its_way():
+    cyl = scene(circles=[(0.0, 0.6, 0.15)])
+    pts = np.column_stack((0.15 * np.cos(np.linspace(-2.5, -0.6, 20)),
+                           0.6 + 0.15 * np.sin(np.linspace(-2.5, -0.6, 20))))  # fmt: skip
+    out = verdict(scene(), Pose2(0, 0, 0), 0.0, 0.0, [MovingPoints(pts, (0.0, -0.3))])
+    assert clearance(cyl, Pose2(0, 0, 0)) > 0.4  # not too close: about to be
+    assert out.decision != Decision.PASS and out.v > 0 and out.ttc_out >= 1.0
+
+
+# -- closed loop: a robot driving straight across a cylinder's path ------------------------
+def drive_across(with_layer: bool) -> tuple[float, SafetyLayer]:
+    """The robot drives straight along +x at 0.3 m/s; a cylinder comes from its left and
+    crosses its path where the robot would be. Returns the least LiDAR clearance."""
+    layer = SafetyLayer()
+    p = Pose2(-1.5, 0.0, 0.0)
+    least = math.inf
+    for k in range(80):
+        t = 0.1 * k
+        walls = [wall((-3.5, -3.5), (-3.5, 3.5)), wall((3.5, -3.5), (3.5, 3.5))]
+        shapes = scene(circles=[(0.0, 1.5 - 0.3 * t, 0.15)], boxes=walls)
+        least = min(least, clearance(shapes, p))
+        v, w = 0.3, 0.0
+        if with_layer:
+            layer.observe(t, (p.x, p.y, p.yaw), scan(shapes, p), INC)
+            out = layer.check(v, w)
+            v, w = out.v, out.w
+        p = integrate_arc(p, v, w, 0.1)
+    return least, layer
+
+
+def test_without_the_layer_the_crossing_cylinder_hits_the_robot():
+    least, _ = drive_across(with_layer=False)
+    assert least < 0.2
+
+
+def test_with_the_layer_it_does_not_and_the_interventions_are_counted():
+    least, layer = drive_across(with_layer=True)
+    assert least >= 0.2
+    changed = sum(n for d, n in layer.counts.items() if d != Decision.PASS)
+    assert changed > 0 and layer.counts[Decision.PASS] > changed
