@@ -2,5 +2,7 @@
 
 Given what a real robot has (the scan, its odometry, and the moving obstacles tracked from
 the scans by `planning.obstacle_tracker`), it keeps a commanded twist from running into
-anything within a short horizon. May import `records`, `world`, `task` and `planning`.
+anything within a short horizon.
+
+Imports: `records`, `world`, `task`, `planning`.
 """
