@@ -33,10 +33,19 @@ from hybridnav_ros.parameters import declare_parameters
 DEFAULTS = SafetyConfig()
 PARAMS: dict[str, tuple[object, str]] = {
     "horizon": (DEFAULTS.horizon, "seconds each twist is rolled out"),
-    "min_ttc": (DEFAULTS.min_ttc, "least time to collision [s] a command may have to pass"),
+    "min_ttc": (DEFAULTS.min_ttc, "least time to collision [s] with a still point to pass"),
+    "min_ttc_moving": (
+        DEFAULTS.min_ttc_moving,
+        "least time to collision [s] with a tracked moving obstacle to pass",
+    ),
     "stop_distance": (
         DEFAULTS.stop_distance,
-        "clearance [m] from the LiDAR that counts as a collision in the roll-out",
+        "clearance [m] from the LiDAR to a still point that counts as a collision in the roll-out",
+    ),
+    "moving_margin": (DEFAULTS.moving_margin, "extra clearance [m] from a moving obstacle"),
+    "moving_margin_rate": (
+        DEFAULTS.moving_margin_rate,
+        "growth [m/s] of that margin along the roll-out (the velocity is an estimate)",
     ),
     "min_linear": (DEFAULTS.min_linear, "slowest linear speed [m/s] it may send (< 0: reverse)"),
 }
@@ -49,7 +58,10 @@ class CollisionMonitorNode(Node):
         cfg = SafetyConfig(
             horizon=float(p["horizon"]),
             min_ttc=float(p["min_ttc"]),
+            min_ttc_moving=float(p["min_ttc_moving"]),
             stop_distance=float(p["stop_distance"]),
+            moving_margin=float(p["moving_margin"]),
+            moving_margin_rate=float(p["moving_margin_rate"]),
             min_linear=float(p["min_linear"]),
         )
         self.layer = SafetyLayer(cfg)

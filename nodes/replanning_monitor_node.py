@@ -2,7 +2,9 @@
 """Re-planning monitor: keeps /global_costmap and asks /plan_path for a new route when needed.
 
 /map plus the obstacles the scan sees (marked at the hits, cleared along the beams,
-so moving obstacles leave no trail) is the costmap; it is published on
+so moving obstacles leave no trail; with `track_moving` the hits of a scan cluster that
+the obstacle tracker sees moving are not marked at all, so a passing cylinder does not
+wall off the route) is the costmap; it is published on
 /global_costmap, which the planner plans on. On every scan the monitor checks the
 re-plan triggers (design section 4, paper section 3.5): a new goal (/goal_pose, which
 the simulator sends at each episode start), no plan, the robot off the plan by more
@@ -38,6 +40,7 @@ from sensor_msgs.msg import LaserScan
 from std_msgs.msg import Float64, Header, UInt32
 
 from hybridnav.planning.costmap import Costmap, CostmapConfig
+from hybridnav.planning.obstacle_tracker import ObstacleTracker
 from hybridnav.planning.subgoals import ReplanTriggers
 from hybridnav.world.robot import LIDAR_OFFSET_X
 from hybridnav_ros.conversions import grid_from_msg, grid_message, quaternion_yaw, stamp_ns
@@ -50,6 +53,10 @@ PARAMS: dict[str, tuple[object, str]] = {
     "mark_max_range": (3.0, "scan hits closer than this [m] mark obstacles"),
     "replan_interval": (1.0, "least sim time [s] between two re-plans (a new goal waits not)"),
     "costmap_period": (0.5, "sim time [s] between /global_costmap updates"),
+    "track_moving": (
+        True,
+        "follow small scan clusters from scan to scan and leave those that move unmarked",
+    ),
 }
 
 
@@ -67,6 +74,7 @@ class ReplanningMonitorNode(Node):
         )
         self.replan_interval = float(p["replan_interval"])
         self.costmap_period = float(p["costmap_period"])
+        self.tracker = ObstacleTracker() if bool(p["track_moving"]) else None
         self.costmap: Costmap | None = None
         self.frame = "map"
         self.odom: Odometry | None = None
@@ -123,6 +131,8 @@ class ReplanningMonitorNode(Node):
         if stamp <= self.ended_at:
             return  # the goal of an episode that has ended
         self.goal, self.goal_stamp = (x, y), stamp
+        if self.tracker is not None:
+            self.tracker.reset()
         # the account is per goal
         self.call_times, self.call_stamps, self.failed, self.failed_time = [], [], 0, 0.0
         odom = self.odom
@@ -178,14 +188,18 @@ class ReplanningMonitorNode(Node):
             return  # lockstep and realtime both publish /odom just before its /scan
         x, y = odom.pose.pose.position.x, odom.pose.pose.position.y
         yaw = quaternion_yaw(odom.pose.pose.orientation)
+        ranges = np.asarray(msg.ranges, float)
+        unmarked = None
+        if self.tracker is not None:
+            c, s = math.cos(yaw), math.sin(yaw)
+            origin = (x + LIDAR_OFFSET_X * c, y + LIDAR_OFFSET_X * s, yaw)
+            t = stamp_ns(msg.header.stamp) * 1e-9
+            self.tracker.update(t, origin, ranges, msg.angle_increment)
+            unmarked = np.zeros(len(ranges), bool)
+            for beams in self.tracker.moving_beams().values():
+                unmarked[beams] = True
         self.costmap.update_from_scan(
-            x,
-            y,
-            yaw,
-            np.asarray(msg.ranges, float),
-            msg.angle_min,
-            msg.angle_increment,
-            (LIDAR_OFFSET_X, 0.0),
+            x, y, yaw, ranges, msg.angle_min, msg.angle_increment, (LIDAR_OFFSET_X, 0.0), unmarked
         )
         now = stamp_ns(msg.header.stamp) * 1e-9
         if now - self.last_costmap >= self.costmap_period:

@@ -2,6 +2,8 @@
 """Learned local controller: /scan + /odom + /subgoal -> /cmd_vel, with a trained policy.
 
 Behind the collision monitor (`cmd_topic` /cmd_vel_nav) the monitor sends the /cmd_vel.
+Within `goal_approach` metres of the final goal a go-to-goal law replaces the policy
+(`hybridnav.task.goal_approach`: the trained policies rock in place there).
 
 Acts once per observation: when the /scan, /odom and (with `use_subgoals`) the
 /subgoal of one stamp are all in, it builds the observation with the same
@@ -32,7 +34,8 @@ from sensor_msgs.msg import LaserScan
 from hybridnav.learning.agents.checkpoint import CheckpointError
 from hybridnav.learning.policy import load_policy
 from hybridnav.learning.training import set_threads
-from hybridnav.task.actions import to_command
+from hybridnav.task.actions import from_command, to_command
+from hybridnav.task.goal_approach import GoalApproach
 from hybridnav.task.observation import ObservationBuilder, relative_target
 from hybridnav_ros.conversions import quaternion_yaw, stamp_ns
 from hybridnav_ros.node_main import run_node
@@ -44,6 +47,11 @@ PARAMS: dict[str, tuple[object, str]] = {
     "input_timeout": (0.5, "sim seconds after which a stale scan or sub-goal stops the robot"),
     "watchdog": (True, "stop the robot on stale inputs (needs /clock); off in lockstep"),
     "cmd_topic": ("/cmd_vel", "where commands go: /cmd_vel, or /cmd_vel_nav behind the monitor"),
+    "goal_approach": (
+        GoalApproach.radius,
+        "metres from the final goal within which a go-to-goal law replaces the policy "
+        "(hybridnav.task.goal_approach); 0 turns it off",
+    ),
 }
 
 
@@ -56,6 +64,7 @@ class ControllerNode(Node):
         self.builder = ObservationBuilder(self.policy.spec)
         self.use_subgoals = bool(p["use_subgoals"])
         self.timeout_ns = int(float(p["input_timeout"]) * 1e9)
+        self.approach = GoalApproach(radius=float(p["goal_approach"]))
         self.scan: LaserScan | None = None
         self.scan_wall = 0.0
         self.odom: dict[int, Odometry] = {}
@@ -90,6 +99,7 @@ class ControllerNode(Node):
         if stamp > self.ended_at:
             self.goal, self.goal_stamp = (msg.pose.position.x, msg.pose.position.y), stamp
             self.builder.reset()
+            self.approach.reset()
             self.action = np.zeros(2, np.float32)
             self.try_act()  # the goal may come after the episode's first observation
 
@@ -143,16 +153,13 @@ class ControllerNode(Node):
         else:
             target = goal
         d, a = relative_target(x, y, yaw, *target)
+        to_goal = relative_target(x, y, yaw, *goal)
         obs = self.builder.build(
-            np.asarray(scan.ranges, float),
-            scan.angle_increment,
-            d,
-            a,
-            relative_target(x, y, yaw, *goal),
-            self.action,
+            np.asarray(scan.ranges, float), scan.angle_increment, d, a, to_goal, self.action
         )
-        self.action = self.policy.act(obs)
-        v, w = to_command(self.action)
+        v, w = to_command(self.policy.act(obs))
+        v, w = self.approach.command(*to_goal, v, w)
+        self.action = from_command(v, w)
         cmd = Twist()
         cmd.linear.x, cmd.angular.z = v, w
         self.acted = stamp

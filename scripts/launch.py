@@ -25,6 +25,13 @@ SAFETY = {
     "help": "monitor: nodes/collision_monitor_node.py checks every command (default); "
     "off: the controller drives alone",
 }
+GOAL_APPROACH = {
+    "type": float,
+    "default": 0.5,
+    "metavar": "M",
+    "help": "within M metres of the final goal a go-to-goal law replaces the policy "
+    "(hybridnav.task.goal_approach; default 0.5); 0: the policy alone",
+}
 sys.path.insert(0, str(REPO / "src"))
 
 
@@ -68,7 +75,23 @@ def print_summary(records: list[dict]) -> dict:
             print(f"{k:<22}{vals.mean():>12.3f}{vals.std():>12.3f}")
     out["failures"] = failure_table([r.get("failure") for r in records])
     print_failures(out["failures"])
+    out["safety"] = safety_account(records)
     return out
+
+
+def safety_account(records: list[dict]) -> dict | None:
+    """What the collision monitor did over all episodes (None: it did not run)."""
+    checked = sum(r["safety_commands"] for r in records)
+    if not checked:
+        print("safety monitor: off")
+        return None
+    acc = {k: sum(r[f"safety_{k}"] for r in records) for k in
+           ("commands", "changed", "slowed", "steered", "stopped")}  # fmt: skip
+    acc["changed_share"] = acc["changed"] / checked
+    print(f"safety monitor: changed {acc['changed']} of {checked} commands "
+          f"({100 * acc['changed_share']:.1f}%): slowed {acc['slowed']}, steered "
+          f"{acc['steered']}, stopped {acc['stopped']}")  # fmt: skip
+    return acc
 
 
 def print_failures(table: dict) -> None:
@@ -177,7 +200,8 @@ def cmd_navigate(args: argparse.Namespace) -> int:
             REPO / "nodes/td3_controller_node.py",
             ros_args({"policy": str(Path(args.policy).resolve()), "use_subgoals": hybrid,
                       "watchdog": bool(args.realtime), **sim_time,
-                      "cmd_topic": "/cmd_vel_nav" if guarded else "/cmd_vel"}),
+                      "cmd_topic": "/cmd_vel_nav" if guarded else "/cmd_vel",
+                      "goal_approach": args.goal_approach}),
         )  # fmt: skip
         if guarded:
             group.start(
@@ -265,16 +289,6 @@ def cmd_navigate(args: argparse.Namespace) -> int:
             vals = sorted(r[key] for r in records if r[key] is not None)
             return f"{1e3 * vals[len(vals) // 2]:.2f} ms" if vals else "n/a"
 
-        if args.safety == "monitor":
-            changed = sum(r["safety_changed"] for r in records)
-            checked = sum(r["safety_commands"] for r in records)
-            print(f"safety monitor: changed {changed} of {checked} commands "
-                  f"({100 * changed / max(checked, 1):.1f}%): slowed "
-                  f"{sum(r['safety_slowed'] for r in records)}, steered "
-                  f"{sum(r['safety_steered'] for r in records)}, stopped "
-                  f"{sum(r['safety_stopped'] for r in records)}")  # fmt: skip
-        else:
-            print("safety monitor: off")
         print(
             f"{steps} control steps in {wall:.1f} s: {steps / max(wall, 1e-9):.0f} steps/s; "
             f"controller: /scan -> /cmd_vel median {median_ms('control_latency_median')}, "
@@ -291,6 +305,7 @@ def cmd_navigate(args: argparse.Namespace) -> int:
                     "policy": args.policy,
                     "planner": args.planner,
                     "safety": args.safety,
+                    "goal_approach": args.goal_approach,
                     "mode": "realtime" if args.realtime else "lockstep",
                     "episodes": records,
                     "summary": summary,
@@ -316,6 +331,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     out.mkdir(parents=True, exist_ok=True)
     cmd = [sys.executable, str(Path(__file__).resolve()), "navigate", "--world", args.world,
            "--policy", args.policy, "--planner", args.planner, "--safety", args.safety,
+           "--goal-approach", str(args.goal_approach),
            "--seed", str(args.scenario_seed)]  # fmt: skip
     logs = out / "shards"
     shards = [
@@ -345,6 +361,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
             "world": args.world,
             "policy": args.policy,
             "planner": args.planner,
+            "safety": args.safety,
+            "goal_approach": args.goal_approach,
             "scenario_seed": args.scenario_seed,
             "scenarios": args.scenarios,
             "jobs": args.jobs,
@@ -447,7 +465,7 @@ def final_evaluation(
     ev_args = argparse.Namespace(
         world=world, policy=str(out / "checkpoint.pt"), planner=planner, scenarios=episodes,
         scenario_seed=scenario_seed, jobs=args.eval_jobs, out=str(ev_dir),
-        safety="off",  # the learned controller alone: what training made
+        safety="off", goal_approach=0.0,  # the learned controller alone: what training made
     )  # fmt: skip
     rc = cmd_evaluate(ev_args)
     if rc != 0:
@@ -500,6 +518,7 @@ def build_parser() -> argparse.ArgumentParser:
     nav.add_argument("--planner", choices=["rrt", "astar", "prm", "none"], default="rrt")
     nav.add_argument("--realtime", action="store_true")
     nav.add_argument("--safety", **SAFETY)
+    nav.add_argument("--goal-approach", **GOAL_APPROACH)
     nav.add_argument("--record", metavar="DIR")
     nav.add_argument("--summary", metavar="FILE")
     nav.add_argument(
@@ -514,6 +533,7 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--policy", default=str(REPO / "models/td3_rrt_default.pt"))
     ev.add_argument("--planner", choices=["rrt", "astar", "prm", "none"], default="rrt")
     ev.add_argument("--safety", **SAFETY)
+    ev.add_argument("--goal-approach", **GOAL_APPROACH)
     ev.add_argument("--scenarios", type=int, default=100, help="episodes 0..N-1")
     ev.add_argument("--scenario-seed", type=int, default=1000)
     ev.add_argument("--jobs", type=int, default=1, help="chains run side by side")

@@ -200,3 +200,50 @@ def test_a_box_never_appears_where_turning_in_place_would_collide() -> None:
         r = engine.step(0.0, 2.0)
         assert not r.done, r.outcome
     assert not engine.appeared
+
+
+def drive_to_goal(start, goal, previous: np.ndarray, shim: bool, world=None):
+    """The shipped TD3+RRT policy near `goal` (in an empty room unless `world`); `previous`
+    is the previous action it is given at the first step. Returns the outcome and steps."""
+    from hybridnav.learning.policy import load_policy
+    from hybridnav.task.actions import from_command, to_command
+    from hybridnav.task.goal_approach import GoalApproach
+    from hybridnav.task.observation import ObservationBuilder, relative_target
+
+    policy = load_policy("models/td3_rrt_default.pt")
+    builder, approach = ObservationBuilder(policy.spec), GoalApproach()
+    e = EpisodeEngine(world or box_world(), SimConfig(max_steps=150))
+    r = e.reset(1, start=start, goal=goal)
+    action = previous
+    while not r.done:
+        d, a = relative_target(r.pose.x, r.pose.y, r.pose.yaw, *goal)
+        obs = builder.build(r.ranges, e.cfg.lidar.angle_increment, d, a, (d, a), action)
+        v, w = to_command(policy.act(obs))
+        if shim:
+            v, w = approach.command(d, a, v, w)
+        action = from_command(v, w)
+        r = e.step(v, w)
+    return r.outcome, r.step
+
+
+# where a fixed-scenario episode (scenario seed 1000, episode 7) timed out: 0.31 m from
+# the goal, 42-58 degrees to the left, standing, the last command a hard turn to the right
+ROCK_START, ROCK_GOAL = (-2.989, -0.619, -1.645), (-2.754, -0.824)
+ROCK_PREVIOUS = np.array([-1.0, -0.99], np.float32)
+
+
+def test_the_policy_alone_rocks_in_place_near_the_goal() -> None:
+    world = load_world("worlds/dynamic_8x8.yaml")
+    outcome, _ = drive_to_goal(ROCK_START, ROCK_GOAL, ROCK_PREVIOUS, False, world)
+    assert outcome == Outcome.TIMEOUT
+
+
+def test_with_the_goal_approach_it_arrives() -> None:
+    world = load_world("worlds/dynamic_8x8.yaml")
+    outcome, steps = drive_to_goal(ROCK_START, ROCK_GOAL, ROCK_PREVIOUS, True, world)
+    assert outcome == Outcome.SUCCESS and steps < 20
+
+
+def test_a_robot_half_a_metre_from_a_goal_behind_it_arrives() -> None:
+    outcome, steps = drive_to_goal((0.0, 0.0, 0.0), (-0.5, 0.0), np.zeros(2, np.float32), True)
+    assert outcome == Outcome.SUCCESS and steps < 30

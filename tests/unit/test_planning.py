@@ -157,6 +157,21 @@ def test_costmap_marks_scan_hits_and_clears_them_again() -> None:
     assert cm.is_free(1.0, 0.0) and not cm.marks.any()
 
 
+def test_beams_of_a_moving_obstacle_clear_but_do_not_mark() -> None:
+    cm = Costmap(
+        Grid(np.zeros((80, 80), np.int8), 0.05, (-2.0, -2.0)), CostmapConfig(inflation_radius=0.2)
+    )
+    ranges = np.full(360, np.inf)
+    ranges[0], ranges[90] = 1.0, 1.0  # one hit ahead, one to the left
+    cm.update_from_scan(0.0, 0.0, 0.0, ranges, 0.0, math.radians(1))
+    ranges[0] = 0.5  # the one ahead moved closer and is tracked as moving
+    moving = np.zeros(360, bool)
+    moving[0] = True
+    cm.update_from_scan(0.0, 0.0, 0.0, ranges, 0.0, math.radians(1), unmarked=moving)
+    assert cm.is_free(0.5, 0.0) and cm.is_free(1.0, 0.0)  # not marked, and its old mark cleared
+    assert not cm.is_free(0.0, 1.0)  # the still one stays
+
+
 def test_static_cells_are_never_cleared() -> None:
     world = load_world("worlds/static_4x4.yaml")
     cm = Costmap(rasterize(world, Scene.of(world).fixed, 0.05))

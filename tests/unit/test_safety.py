@@ -92,7 +92,9 @@ def test_a_clear_command_passes():
 
 
 def test_driving_at_a_wall_is_slowed_to_a_speed_that_stays_clear():
-    shapes = scene(boxes=[wall((0.55, -3), (0.55, 3))])  # the face 0.5 m ahead of the centre
+    # a dead end: the end wall's face 0.5 m ahead of the centre, side walls 0.25 m away
+    shapes = scene(boxes=[wall((0.55, -1), (0.55, 1)), wall((-2, 0.3), (0.6, 0.3)),
+                          wall((-2, -0.3), (0.6, -0.3))])  # fmt: skip
     out = verdict(shapes, Pose2(0, 0, 0), 0.5, 0.0)
     assert out.decision == Decision.SLOWED and 0 < out.v < 0.5 and out.w == 0.0
     assert out.ttc < 1.0 <= out.ttc_out
@@ -106,15 +108,17 @@ def test_boxed_in_the_robot_stops_rather_than_drive_or_turn_into_a_wall():
 
 
 def test_rotation_in_place_swings_the_lidar_and_counts():
-    # a wall 0.26 m to the left of the LiDAR: turning right swings the LiDAR, which sits
-    # behind the centre, towards it, to 0.26 - 0.032
-    shapes = scene(boxes=[wall((-2, 0.31), (2, 0.31))])
+    # a wall 0.245 m to the left of the LiDAR: turning right swings the LiDAR, which sits
+    # behind the centre, towards it, to 0.245 - 0.032 (inside the 0.22 m stop distance)
+    shapes = scene(boxes=[wall((-2, 0.295), (2, 0.295))])
     p = Pose2(0, 0, 0)
     mon = CollisionMonitor()
     layer = SafetyLayer()
     layer.observe(0.0, (0, 0, 0), scan(shapes, p), INC)
-    ttc, now = mon.time_to_collision(np.array([0.0, 0.0]), np.array([-2.0, 2.0]), layer.static, [])
-    assert now == pytest.approx(0.26, abs=0.01)
+    ttc, _, now = mon.time_to_collision(
+        np.array([0.0, 0.0]), np.array([-2.0, 2.0]), layer.static, []
+    )
+    assert now == pytest.approx(0.245, abs=0.005)
     assert ttc[0] < 1.0 <= ttc[1]  # right: into the wall; left: away (for a while)
 
 
@@ -135,7 +139,7 @@ def test_a_stopped_robot_with_a_cylinder_coming_from_the_side_moves_out_of_its_w
                            0.6 + 0.15 * np.sin(np.linspace(-2.5, -0.6, 20))))  # fmt: skip
     out = verdict(scene(), Pose2(0, 0, 0), 0.0, 0.0, [MovingPoints(pts, (0.0, -0.3))])
     assert clearance(cyl, Pose2(0, 0, 0)) > 0.4  # not too close: about to be
-    assert out.decision != Decision.PASS and out.v > 0 and out.ttc_out >= 1.0
+    assert out.decision != Decision.PASS and out.v > 0 and out.ttc_out >= 2.0
 
 
 # -- closed loop: a robot driving straight across a cylinder's path ------------------------

@@ -189,8 +189,10 @@ class Costmap:
         angle_min: float,
         angle_increment: float,
         sensor_offset: tuple[float, float] = (0.0, 0.0),
+        unmarked: NDArray[np.bool_] | None = None,
     ) -> None:
-        """Clear along each beam, then mark each hit (static cells are never cleared)."""
+        """Clear along each beam, then mark each hit (static cells are never cleared);
+        beams flagged in `unmarked` (a moving obstacle's) clear but mark nothing."""
         c, s = math.cos(yaw), math.sin(yaw)
         ox = x + c * sensor_offset[0] - s * sensor_offset[1]
         oy = y + s * sensor_offset[0] + c * sensor_offset[1]
@@ -219,6 +221,8 @@ class Costmap:
             marks[rows[keep], cols[keep]] = False
         # mark
         m = hit & (r <= self.cfg.mark_max_range)
+        if unmarked is not None:
+            m &= ~unmarked
         hx = ox + np.cos(angles[m]) * r[m]
         hy = oy + np.sin(angles[m]) * r[m]
         cols = np.floor((hx - self.origin[0]) / res).astype(int)

@@ -4,14 +4,16 @@ Every twist (v, w) of a grid over the action box, plus the command itself, is ro
 as an arc over `horizon` seconds; at each `step` its LiDAR is checked against the scan's
 static points and against the tracked moving obstacles' points moved on at their
 velocities. A twist's time to collision is the first time its LiDAR comes within
-`stop_distance` of any of them. The command passes when that time is at least `min_ttc`;
-otherwise the admissible twist (time to collision >= `min_ttc`) closest to the command
-is sent, and when there is none, the twist that stays clear longest. A bare stop is no
+`stop_distance` of a still point, or within `stop_distance + moving_margin +
+moving_margin_rate * t` of a moving one (its velocity is an estimate). The command
+passes when that time is at least `min_ttc` for still points and `min_ttc_moving` for
+moving ones; otherwise the admissible twist closest to the command is sent, and when there
+is none, the twist that stays clear longest (relative to those times). A bare stop is no
 refuge here: a stopped robot gets hit by what moves, so stopping is just one candidate.
 
 Two cases a plain approach check gets wrong (Nav2 collision_monitor issues 3171, 4355):
 - pure rotation moves the LiDAR, which sits behind the centre; the roll-out moves it too;
-- a robot already inside `stop_distance` may not be frozen: a twist is then admissible
+- a robot already inside that distance may not be frozen: a twist is then admissible
   while it gets no closer than it already is, so it can turn and drive away.
 """
 
@@ -34,10 +36,14 @@ class Decision(IntEnum):
 
 @dataclass
 class SafetyConfig:
-    horizon: float = 2.0  # [s] how far each twist is rolled out
+    horizon: float = 2.5  # [s] how far each twist is rolled out
     step: float = 0.1  # [s] between checks along the roll-out
-    min_ttc: float = 1.0  # [s] the least time to collision a twist may have
-    stop_distance: float = 0.25  # [m] from the LiDAR: the 0.2 m collision rule plus a margin
+    min_ttc: float = 1.0  # [s] the least time to collision with a still point a twist may have
+    min_ttc_moving: float = 2.0  # [s] the same with a moving obstacle: the robot cannot back
+    # away, so it must leave a mover's path while it still has room to turn
+    stop_distance: float = 0.22  # [m] from the LiDAR to a still point: the 0.2 m rule + 2 cm
+    moving_margin: float = 0.05  # [m] more for a moving obstacle's points ...
+    moving_margin_rate: float = 0.05  # [m/s] ... growing along the roll-out (velocity error)
     linear_samples: int = 11  # grid over [min_linear, max_linear]
     angular_samples: int = 17  # grid over [-max_angular, max_angular]
     min_linear: float = 0.0  # [m/s] below 0 allows reversing
@@ -85,29 +91,40 @@ class CollisionMonitor:
 
     def time_to_collision(
         self, v: np.ndarray, w: np.ndarray, static: np.ndarray, moving: list[MovingPoints]
-    ) -> tuple[np.ndarray, float]:
-        """Per twist: the first time along its roll-out that breaks the clearance rule
-        (inf when none); and the clearance now."""
+    ) -> tuple[np.ndarray, np.ndarray, float]:
+        """Per twist: the first time along its roll-out that breaks the clearance rule for
+        still points, and for moving ones (inf when none); and the clearance now."""
         cfg = self.cfg
         paths = lidar_paths(v, w, self.times)  # (C, H, 2)
         reach = cfg.max_linear * cfg.horizon + cfg.stop_distance + 0.1
-        clear = np.full(paths.shape[:2], np.inf)
+        still = np.full(paths.shape[:2], np.inf)
         if len(static):
             near = static[np.hypot(static[:, 0], static[:, 1]) < reach]
             if len(near):
                 d = np.linalg.norm(paths[:, :, None, :] - near[None, None], axis=-1)
-                clear = np.minimum(clear, d.min(axis=2))
+                still = d.min(axis=2)
+        moved = np.full(paths.shape[:2], np.inf)
         for m in moving:
             vel = np.asarray(m.velocity, float)
             ahead = m.points[None] + self.times[:, None, None] * vel  # (H, M, 2)
             d = np.linalg.norm(paths[:, :, None, :] - ahead[None], axis=-1)
-            clear = np.minimum(clear, d.min(axis=2))
-        now = float(clear[0, 0])
-        limit = cfg.stop_distance if now >= cfg.stop_distance else now - 1e-3
-        bad = clear[:, 1:] < limit
-        first = np.where(bad.any(axis=1), bad.argmax(axis=1) + 1, -1)
-        ttc = np.where(first < 0, np.inf, self.times[np.maximum(first, 0)])
-        return ttc, now
+            moved = np.minimum(moved, d.min(axis=2))
+        need_still = np.full(len(self.times), cfg.stop_distance)
+        need_moved = cfg.stop_distance + cfg.moving_margin + cfg.moving_margin_rate * self.times
+        ttcs = []
+        for clear, need in ((still, need_still), (moved, need_moved)):
+            now = clear[0, 0]
+            if now < need[0]:  # already too close: admissible while it gets no closer
+                need = np.full_like(need, now - 1e-3)
+            bad = clear[:, 1:] < need[1:]
+            first = np.where(bad.any(axis=1), bad.argmax(axis=1) + 1, -1)
+            ttcs.append(np.where(first < 0, np.inf, self.times[np.maximum(first, 0)]))
+        return ttcs[0], ttcs[1], float(min(still[0, 0], moved[0, 0]))
+
+    def margin(self, ttc_still: np.ndarray, ttc_moved: np.ndarray) -> np.ndarray:
+        """How far each twist is from breaking its least times to collision: >= 1 admissible."""
+        cfg = self.cfg
+        return np.minimum(ttc_still / cfg.min_ttc, ttc_moved / cfg.min_ttc_moving)
 
     def filter(
         self, v_cmd: float, w_cmd: float, static: np.ndarray, moving: list[MovingPoints]
@@ -115,19 +132,21 @@ class CollisionMonitor:
         """The twist to send instead of (v_cmd, w_cmd); `static` (N, 2) scan points in the
         robot frame, `moving` the tracked obstacles."""
         cfg = self.cfg
-        ttc, now = self.time_to_collision(np.array([v_cmd]), np.array([w_cmd]), static, moving)
-        if ttc[0] >= cfg.min_ttc:
-            return Verdict(v_cmd, w_cmd, Decision.PASS, float(ttc[0]), float(ttc[0]), now)
+        ts, tm, now = self.time_to_collision(np.array([v_cmd]), np.array([w_cmd]), static, moving)
+        ttc = float(min(ts[0], tm[0]))
+        if self.margin(ts, tm)[0] >= 1.0:
+            return Verdict(v_cmd, w_cmd, Decision.PASS, ttc, ttc, now)
         vs = np.union1d(self.grid_v, [min(max(v_cmd, cfg.min_linear), cfg.max_linear)])
         ws = np.union1d(self.grid_w, [w_cmd])
         gv, gw = (a.ravel() for a in np.meshgrid(vs, ws, indexing="ij"))
-        ttcs, _ = self.time_to_collision(gv, gw, static, moving)
+        ts, tm, _ = self.time_to_collision(gv, gw, static, moving)
+        margin = self.margin(ts, tm)
         cost = ((gv - v_cmd) / cfg.max_linear) ** 2 + ((gw - w_cmd) / cfg.max_angular) ** 2
-        ok = ttcs >= cfg.min_ttc
+        ok = margin >= 1.0
         if ok.any():
             k = int(np.argmin(np.where(ok, cost, np.inf)))
         else:  # nothing stays clear long enough: the longest clear, then the closest
-            k = int(np.lexsort((cost, -np.minimum(ttcs, cfg.horizon)))[0])
+            k = int(np.lexsort((cost, -margin))[0])
         v, w = float(gv[k]), float(gw[k])
         if v == 0.0 and w == 0.0:
             decision = Decision.STOPPED
@@ -135,7 +154,7 @@ class CollisionMonitor:
             decision = Decision.SLOWED
         else:
             decision = Decision.STEERED
-        return Verdict(v, w, decision, float(ttc[0]), float(ttcs[k]), now)
+        return Verdict(v, w, decision, ttc, float(min(ts[k], tm[k])), now)
 
 
 def split_scan(
