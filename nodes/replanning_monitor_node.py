@@ -54,8 +54,9 @@ PARAMS: dict[str, tuple[object, str]] = {
     "replan_interval": (1.0, "least sim time [s] between two re-plans (a new goal waits not)"),
     "costmap_period": (0.5, "sim time [s] between /global_costmap updates"),
     "track_moving": (
-        True,
-        "follow small scan clusters from scan to scan and leave those that move unmarked",
+        False,
+        "follow small scan clusters from scan to scan and leave those that move unmarked "
+        "(off: alone it routes through the cylinders' ring; see NOTES.md)",
     ),
 }
 

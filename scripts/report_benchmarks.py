@@ -95,8 +95,11 @@ def rows() -> list[tuple[str, str, str, str]]:
         iv = ev["summary"]["intervals"]
         s, c = iv["success"], iv["collision"]
         commit = ev["versions"].get("hybridnav_commit", "")[:10]
+        safety = ev.get("safety", "off")  # summaries before the collision monitor: off
+        approach = ev.get("goal_approach", 0.0)
         out.append((
-            f"{Path(ev['policy']).stem} + {ev['planner']}, {ev['scenarios']} fixed scenarios "
+            f"{Path(ev['policy']).stem} + {ev['planner']}, safety {safety}, goal approach "
+            f"{f'{approach:g} m' if approach else 'off'}; {ev['scenarios']} fixed scenarios "
             f"(seed {ev['scenario_seed']}) of {Path(ev['world']).stem}",
             f"{s['rate']:.0%} success [{s['low']:.0%}, {s['high']:.0%}], "
             f"{c['rate']:.0%} collision [{c['low']:.0%}, {c['high']:.0%}]",
