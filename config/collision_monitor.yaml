@@ -8,4 +8,6 @@ collision_monitor:
                           # as a collision (the simulator's collision rule is 0.2 m)
     moving_margin: 0.05   # [m] more for a tracked moving obstacle ...
     moving_margin_rate: 0.05  # [m/s] ... growing along the roll-out
+    stuck_steps: 10       # stops in a row after which the robot counts as stuck ...
+    recovery_distance: 0.205  # ... and may come this close [m] to still points until it moves
     min_linear: 0.0       # slowest linear speed it may send [m/s]; the simulator clamps v >= 0

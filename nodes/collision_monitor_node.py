@@ -47,6 +47,11 @@ PARAMS: dict[str, tuple[object, str]] = {
         DEFAULTS.moving_margin_rate,
         "growth [m/s] of that margin along the roll-out (the velocity is an estimate)",
     ),
+    "stuck_steps": (DEFAULTS.stuck_steps, "stops in a row after which the robot counts as stuck"),
+    "recovery_distance": (
+        DEFAULTS.recovery_distance,
+        "clearance [m] to still points a stuck robot may come within until it moves again",
+    ),
     "min_linear": (DEFAULTS.min_linear, "slowest linear speed [m/s] it may send (< 0: reverse)"),
 }
 
@@ -63,6 +68,8 @@ class CollisionMonitorNode(Node):
             moving_margin=float(p["moving_margin"]),
             moving_margin_rate=float(p["moving_margin_rate"]),
             min_linear=float(p["min_linear"]),
+            stuck_steps=int(p["stuck_steps"]),
+            recovery_distance=float(p["recovery_distance"]),
         )
         self.layer = SafetyLayer(cfg)
         self.odom: dict[int, Odometry] = {}

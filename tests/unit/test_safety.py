@@ -173,3 +173,21 @@ def test_with_the_layer_it_does_not_and_the_interventions_are_counted():
     assert least >= 0.2
     changed = sum(n for d, n in layer.counts.items() if d != Decision.PASS)
     assert changed > 0 and layer.counts[Decision.PASS] > changed
+
+
+def test_a_robot_wedged_just_outside_the_stop_distance_is_let_go_after_a_while():
+    # as recorded in a fixed-scenario timeout: a box corner 0.226 m from the LiDAR, 72 deg
+    # to the left, and the policy asking again and again for a hard right turn at full
+    # speed, whose arc first swings the LiDAR a centimetre closer
+    lx, ly = lidar_at(Pose2(0, 0, 0))
+    a = math.radians(72)
+    shapes = scene(circles=[(lx + 0.326 * math.cos(a), ly + 0.326 * math.sin(a), 0.1)])
+    layer = SafetyLayer()
+    layer.observe(0.0, (0, 0, 0), scan(shapes, Pose2(0, 0, 0)), INC)
+    decisions = [layer.check(0.5, -2.0).decision for _ in range(12)]
+    assert decisions[:10] == [Decision.STOPPED] * 10
+    assert decisions[10] == Decision.PASS  # stuck: still points may come within 0.205 m
+    p = Pose2(0, 0, 0)
+    for _ in range(10):  # and that arc stays outside the 0.2 m rule
+        p = integrate_arc(p, 0.5, -2.0, 0.1)
+        assert clearance(shapes, p) > 0.2

@@ -14,7 +14,11 @@ refuge here: a stopped robot gets hit by what moves, so stopping is just one can
 Two cases a plain approach check gets wrong (Nav2 collision_monitor issues 3171, 4355):
 - pure rotation moves the LiDAR, which sits behind the centre; the roll-out moves it too;
 - a robot already inside that distance may not be frozen: a twist is then admissible
-  while it gets no closer than it already is, so it can turn and drive away.
+  while it gets no closer than it already is, so it can turn and drive away;
+- a robot just outside it can be: turning swings the LiDAR a few centimetres closer, so
+  every twist but a stop is refused while the policy keeps asking for one. After
+  `stuck_steps` stops in a row still points may come within `recovery_distance` (just
+  outside the 0.2 m rule) until it moves again.
 """
 
 from __future__ import annotations
@@ -44,6 +48,8 @@ class SafetyConfig:
     stop_distance: float = 0.22  # [m] from the LiDAR to a still point: the 0.2 m rule + 2 cm
     moving_margin: float = 0.05  # [m] more for a moving obstacle's points ...
     moving_margin_rate: float = 0.05  # [m/s] ... growing along the roll-out (velocity error)
+    stuck_steps: int = 10  # commands stopped in a row after which the robot counts as stuck ...
+    recovery_distance: float = 0.205  # [m] ... and still points may come this close instead
     linear_samples: int = 11  # grid over [min_linear, max_linear]
     angular_samples: int = 17  # grid over [-max_angular, max_angular]
     min_linear: float = 0.0  # [m/s] below 0 allows reversing
@@ -88,6 +94,7 @@ class CollisionMonitor:
         self.times = np.arange(n + 1) * cfg.step
         self.grid_v = np.linspace(cfg.min_linear, cfg.max_linear, cfg.linear_samples)
         self.grid_w = np.linspace(-cfg.max_angular, cfg.max_angular, cfg.angular_samples)
+        self.stopped = 0  # commands in a row it stopped
 
     def time_to_collision(
         self, v: np.ndarray, w: np.ndarray, static: np.ndarray, moving: list[MovingPoints]
@@ -109,7 +116,8 @@ class CollisionMonitor:
             ahead = m.points[None] + self.times[:, None, None] * vel  # (H, M, 2)
             d = np.linalg.norm(paths[:, :, None, :] - ahead[None], axis=-1)
             moved = np.minimum(moved, d.min(axis=2))
-        need_still = np.full(len(self.times), cfg.stop_distance)
+        stuck = self.stopped >= cfg.stuck_steps
+        need_still = np.full(len(self.times), cfg.recovery_distance if stuck else cfg.stop_distance)
         need_moved = cfg.stop_distance + cfg.moving_margin + cfg.moving_margin_rate * self.times
         ttcs = []
         for clear, need in ((still, need_still), (moved, need_moved)):
@@ -135,6 +143,7 @@ class CollisionMonitor:
         ts, tm, now = self.time_to_collision(np.array([v_cmd]), np.array([w_cmd]), static, moving)
         ttc = float(min(ts[0], tm[0]))
         if self.margin(ts, tm)[0] >= 1.0:
+            self.stopped = 0
             return Verdict(v_cmd, w_cmd, Decision.PASS, ttc, ttc, now)
         vs = np.union1d(self.grid_v, [min(max(v_cmd, cfg.min_linear), cfg.max_linear)])
         ws = np.union1d(self.grid_w, [w_cmd])
@@ -154,6 +163,7 @@ class CollisionMonitor:
             decision = Decision.SLOWED
         else:
             decision = Decision.STEERED
+        self.stopped = self.stopped + 1 if decision == Decision.STOPPED else 0
         return Verdict(v, w, decision, ttc, float(min(ts[k], tm[k])), now)
 
 

@@ -1,0 +1,13 @@
+# One row per lever tried for issue 12, in the order tried; `file` is an evaluate summary in
+# this directory (or in results/), `lever` says what differs from the row before it.
+# scripts/report_ablation.py writes README.md here from this list.
+- file: ../eval_td3_rrt_default_seed1000.json
+  lever: "before issue 12: the shipped policy, no safety layer, no goal approach"
+- file: eval_td3_rrt_default_approach_seed1000.json
+  lever: "+ goal approach (the last 0.5 m by a go-to-goal law), no collision monitor"
+- file: eval_td3_rrt_default_monitor_seed1000.json
+  lever: "+ collision monitor, no goal approach"
+- file: ../eval_td3_rrt_default_monitor_approach_seed1000.json
+  lever: "collision monitor + goal approach: the default of `navigate` and `make demo`"
+- file: eval_td3_rrt_default_monitor_approach_trackmoving_seed1000.json
+  lever: "+ the re-planning monitor leaves tracked movers out of the costmap (track_moving)"
