@@ -7,6 +7,8 @@ side by side, rounds interleaved so both see the same machine):
   the recorder: control steps per second, CPU ms per control step of every process after
   the first episode (start-up excluded; sampled from /proc), plan calls, failed plan calls
   and their wall time, the controller's scan -> cmd_vel latency, and bag bytes per step;
+  all without the collision monitor (the baseline's five nodes), and for this checkout once
+  more with it (`--safety monitor`, what a plain `navigate` runs);
 - hybrid training (TD3+RRT, default preset, one update per step): steps per second;
 - the simulator node alone, stepped by an outside client with rclpy's defaults
   (SingleThreadedExecutor, subscribed to /scan, /odom and /clock).
@@ -108,7 +110,9 @@ class CpuSampler:
         return out
 
 
-def navigate(tree: Path, episodes: int, record: bool, seed: int) -> dict:
+def navigate(tree: Path, episodes: int, record: bool, seed: int, safety: str = "off") -> dict:
+    """One `navigate` run in `tree`; the collision monitor (`--safety`, where the tree has
+    it) is off unless asked for, so that old and new trees run the same five nodes."""
     with tempfile.TemporaryDirectory() as tmp:
         summary = Path(tmp) / "summary.json"
         cmd = [
@@ -119,6 +123,10 @@ def navigate(tree: Path, episodes: int, record: bool, seed: int) -> dict:
         ]  # fmt: skip
         if record:
             cmd += ["--record", str(Path(tmp) / "bag")]
+        if "--safety" in (tree / "scripts/launch.py").read_text():
+            cmd += ["--safety", safety]
+        elif safety != "off":
+            raise ValueError(f"{tree}: this launch.py has no collision monitor")
         proc = subprocess.Popen(
             cmd, cwd=tree, env=tree_env(tree), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
             text=True,
@@ -276,12 +284,16 @@ def run(args: argparse.Namespace) -> int:
     trees = {"current": REPO} | ({"baseline": args.baseline.resolve()} if args.baseline else {})
     load_before = os.getloadavg()
     res: dict[str, dict] = {name: {"navigate": [], "navigate_no_record": []} for name in trees}
+    res["current"]["navigate_monitor"] = []
     for k in range(args.rounds):
         for name, tree in trees.items():
-            for record, key in ((True, "navigate"), (False, "navigate_no_record")):
-                r = navigate(tree, args.episodes, record, seed=0)
+            runs = [(True, "navigate", "off"), (False, "navigate_no_record", "off")]
+            if name == "current":  # what a plain `navigate` runs: with the collision monitor
+                runs.append((True, "navigate_monitor", "monitor"))
+            for record, key, safety in runs:
+                r = navigate(tree, args.episodes, record, seed=0, safety=safety)
                 res[name][key].append(r)
-                print(f"round {k} {name} record={record}: {r['steps_per_s']:.0f} steps/s, "
+                print(f"round {k} {name} {key}: {r['steps_per_s']:.0f} steps/s, "
                       f"{r['cpu_ms_per_step_total']:.1f} CPU ms/step", flush=True)  # fmt: skip
     for name, tree in trees.items():
         rate = sim_outside_client(tree, args.sim_steps)
@@ -291,14 +303,16 @@ def run(args: argparse.Namespace) -> int:
             res[name]["train_hybrid"] = bench_ros("rrt", args.train_steps, 1000, tree)
             print(f"{name}: hybrid training {res[name]['train_hybrid']}", flush=True)
     for r in res.values():
-        for key in ("navigate", "navigate_no_record"):
+        for key in ("navigate", "navigate_no_record", "navigate_monitor"):
+            if key not in r:
+                continue
             runs = r[key]
             r[key + "_median"] = {
                 m: statistics.median(x[m] for x in runs)
                 for m in ("steps_per_s", "cpu_ms_per_step_total", "failed_plan_wall_s",
                           "control_latency_median_ms", "plan_calls", "plan_calls_failed")
             } | ({"bag_bytes_per_step": statistics.median(x["bag_bytes_per_step"] for x in runs)}
-                 if key == "navigate" else {})  # fmt: skip
+                 if key != "navigate_no_record" else {})  # fmt: skip
     baseline_commit = None
     if args.baseline:
         git = ["git", "rev-parse", "HEAD"]

@@ -45,9 +45,23 @@ def rows() -> list[tuple[str, str, str, str]]:
             vs = f" (baseline {chain['baseline_commit'][:10]}: {b['steps_per_s']:.0f})"
         src = f"bench_chain ({when(chain)})"
         out += [
-            ("navigate, all nodes + recorder, lockstep",
-             f"{nav['steps_per_s']:.0f} steps/s{vs}", "200 (stretch 300)", src),
+            (
+                "navigate, all nodes + recorder, lockstep",
+                f"{nav['steps_per_s']:.0f} steps/s{vs}",
+                "200 (stretch 300)",
+                src,
+            ),
             ("navigate without the recorder", f"{nav_nr['steps_per_s']:.0f} steps/s", "", src),
+        ]
+        mon = cur.get("navigate_monitor_median")
+        if mon:
+            out.append((
+                "navigate as by default: + the collision monitor, recorder",
+                f"{mon['steps_per_s']:.0f} steps/s, "
+                f"{mon['cpu_ms_per_step_total']:.1f} CPU ms a step",
+                "", src,
+            ))  # fmt: skip
+        out += [
             ("CPU of all processes per control step",
              f"{nav['cpu_ms_per_step_total']:.1f} ms"
              + (f" (baseline {base['navigate_median']['cpu_ms_per_step_total']:.1f})"

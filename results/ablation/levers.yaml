@@ -7,7 +7,9 @@
   lever: "+ goal approach (the last 0.5 m by a go-to-goal law), no collision monitor"
 - file: eval_td3_rrt_default_monitor_seed1000.json
   lever: "+ collision monitor, no goal approach"
-- file: ../eval_td3_rrt_default_monitor_approach_seed1000.json
-  lever: "collision monitor + goal approach: the default of `navigate` and `make demo`"
 - file: eval_td3_rrt_default_monitor_approach_trackmoving_seed1000.json
-  lever: "+ the re-planning monitor leaves tracked movers out of the costmap (track_moving)"
+  lever: "collision monitor + goal approach + the re-planning monitor leaves tracked movers out of the costmap (track_moving)"
+- file: eval_td3_rrt_default_monitor_approach_nostuck_seed1000.json
+  lever: "collision monitor + goal approach (track_moving off again)"
+- file: ../eval_td3_rrt_default_monitor_approach_seed1000.json
+  lever: "+ a stuck robot may come within 0.205 m of still points: the default of `navigate` and `make demo`"
