@@ -169,10 +169,11 @@ def cmd_navigate(args: argparse.Namespace) -> int:
     hybrid = args.planner != "none"
     lookahead = float(policy.meta.get("preset", {}).get("lookahead", 1.5))
     run_dir = Path(args.summary).parent if args.summary else Path("runs/navigate")
+    log_dir = Path(args.log_dir) if args.log_dir else run_dir / "logs"
     # in lockstep every message carries its stamp and the simulator waits for each command:
     # only realtime needs /clock in the nodes (and the controller's stale-input watchdog)
     sim_time = {"use_sim_time": bool(args.realtime)}
-    with domain_group(run_dir / "logs", args.domain_id) as group:
+    with domain_group(log_dir, args.domain_id) as group:
         mode = "realtime" if args.realtime else "lockstep"
         group.start(
             "simulator",
@@ -519,6 +520,9 @@ def build_parser() -> argparse.ArgumentParser:
     nav.add_argument("--realtime", action="store_true")
     nav.add_argument("--safety", **SAFETY)
     nav.add_argument("--goal-approach", **GOAL_APPROACH)
+    nav.add_argument(
+        "--log-dir", metavar="DIR", help="the nodes' logs (default: logs/ beside --summary)"
+    )
     nav.add_argument("--record", metavar="DIR")
     nav.add_argument("--summary", metavar="FILE")
     nav.add_argument(

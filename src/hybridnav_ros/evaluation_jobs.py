@@ -63,8 +63,17 @@ def run_shards(
     try:
         for s in shards:
             s.log.parent.mkdir(parents=True, exist_ok=True)
-            cmd = [*navigate_cmd, "--first-episode", str(s.first), "--episodes", str(s.count),
-                   "--summary", str(s.summary)]  # fmt: skip
+            cmd = [
+                *navigate_cmd,
+                "--first-episode",
+                str(s.first),
+                "--episodes",
+                str(s.count),
+                "--summary",
+                str(s.summary),
+                "--log-dir",
+                str(s.summary.with_suffix(".logs")),
+            ]  # fmt: skip (its own)
             s.proc = subprocess.Popen(
                 cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, bufsize=1
             )
