@@ -1,6 +1,11 @@
 #!/usr/bin/env python3
 """PyBullet TurtleBot3 Burger simulator: /scan, /odom, /tf, /clock, /map, /sim/reset.
 
+With `publish_obstacles` it also publishes the ground truth of what moves and appears on
+/sim/obstacles (visualization_msgs/MarkerArray, `hybridnav_ros.obstacle_markers`): with
+every step while anything moves, else when a box appears. For bags, plots and the live
+view only; no navigation node subscribes to it.
+
 Modes: `lockstep` (each /cmd_vel advances exactly one control period, then the
 new /clock, /odom, /tf and /scan go out stamped with the new time) and
 `realtime` (a wall-clock timer steps with the latest command at
@@ -24,6 +29,7 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import LaserScan
 from tf2_msgs.msg import TFMessage
+from visualization_msgs.msg import MarkerArray
 
 from hybridnav.evaluation.failure_analysis import FailureReport, Trace, analyse
 from hybridnav.sim.episode import EpisodeEngine, SimConfig, StepResult, sanitize_command
@@ -35,6 +41,7 @@ from hybridnav.world.scenario import SpawnError, episode_seed
 from hybridnav.world.world_file import WorldError, load_world
 from hybridnav_ros.conversions import grid_message, to_time, transform, yaw_quaternion
 from hybridnav_ros.node_main import run_node
+from hybridnav_ros.obstacle_markers import obstacle_markers
 from hybridnav_ros.parameters import declare_parameters
 
 PARAMS: dict[str, tuple[object, str]] = {
@@ -58,6 +65,10 @@ PARAMS: dict[str, tuple[object, str]] = {
     "publish_goal": (
         True,
         "publish each episode's goal on /goal_pose (latched) for the planner chain",
+    ),
+    "publish_obstacles": (
+        True,
+        "publish moving obstacles and appeared boxes on /sim/obstacles (ground truth)",
     ),
 }
 
@@ -115,6 +126,9 @@ class SimulatorNode(Node):
         self.pub_map = self.create_publisher(OccupancyGrid, "/map", latched)
         self.pub_result = self.create_publisher(EpisodeResult, "/navigation/result", 10)
         self.pub_goal = self.create_publisher(PoseStamped, "/goal_pose", latched)
+        self.publish_obstacles = bool(p["publish_obstacles"])
+        self.pub_obstacles = self.create_publisher(MarkerArray, "/sim/obstacles", 10)
+        self.boxes_shown = -1  # appeared boxes in the last /sim/obstacles
         self.create_subscription(Twist, "/cmd_vel", self.on_cmd_vel, 10)
         self.create_subscription(SubGoal, "/subgoal", self.on_subgoal, 10)
         self.create_service(ResetEpisode, "/sim/reset", self.on_reset)
@@ -204,6 +218,15 @@ class SimulatorNode(Node):
         scan.header.stamp = stamp
         scan.ranges = array("f", r.ranges.astype("float32").tobytes())
         self.pub_scan.publish(scan)
+        if self.publish_obstacles:
+            self.publish_obstacle_markers(r, stamp)
+
+    def publish_obstacle_markers(self, r: StepResult, stamp) -> None:
+        e = self.engine
+        first = r.step == 0
+        if first or self.world.moving_obstacles or len(e.appeared_at) != self.boxes_shown:
+            self.pub_obstacles.publish(obstacle_markers(e.scene, e.appeared_at, r.t, stamp, first))
+            self.boxes_shown = len(e.appeared_at)
 
     def start_episode(self, r: StepResult) -> None:
         """The episode's goal on /goal_pose (so the planning chain can plan), then its first

@@ -38,6 +38,7 @@ TOPICS: list[tuple[str, str, bool]] = [
     ("/cmd_vel_nav", "geometry_msgs/msg/Twist", False),
     ("/safety/state", "hybridnav_msgs/msg/SafetyState", False),
     ("/safety/stats", "hybridnav_msgs/msg/SafetyStats", False),
+    ("/sim/obstacles", "visualization_msgs/msg/MarkerArray", False),
     ("/goal_pose", "geometry_msgs/msg/PoseStamped", True),
     ("/global_costmap", "nav_msgs/msg/OccupancyGrid", True),
     ("/global_plan", "nav_msgs/msg/Path", True),

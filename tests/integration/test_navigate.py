@@ -64,12 +64,20 @@ def test_navigate_records_every_topic_and_summarises(tmp_path: Path) -> None:
     steps = sum(r["steps"] for r in summary["episodes"])
     for topic in ("/scan", "/odom", "/tf", "/tf_static", "/clock", "/map", "/cmd_vel",
                   "/goal_pose", "/global_costmap", "/global_plan", "/subgoal",
-                  "/navigation/result"):  # fmt: skip
+                  "/navigation/result", "/sim/obstacles", "/cmd_vel_nav",
+                  "/safety/state", "/safety/stats"):  # fmt: skip
         assert counts[topic] > 0, f"{topic} missing from the bag"
     assert counts["/navigation/result"] == 2
     assert counts["/cmd_vel"] >= steps  # one command per step (plus any watchdog stop)
     assert counts["/odom"] >= steps + 2  # each step, plus each episode's first observation
     assert abs(counts["/scan"] - counts["/odom"]) <= 1  # the recorder may stop between the two
+    assert counts["/sim/obstacles"] >= 2  # static_4x4: nothing moves, one array per episode
+    png = tmp_path / "run.png"
+    script = str(REPO / "scripts/plot_bag.py")
+    plot = subprocess.run([sys.executable, script, str(tmp_path / "bag"), "-o", str(png),
+                           "--per-episode"], capture_output=True, text=True)  # fmt: skip
+    assert plot.returncode == 0, plot.stderr
+    assert png.stat().st_size > 0 and (tmp_path / "run_ep1.png").stat().st_size > 0
 
 
 def start_until_first_episode(tmp: Path) -> tuple[subprocess.Popen, dict[str, int]]:
@@ -181,3 +189,39 @@ def test_domain_id_is_chosen_and_printed(tmp_path: Path) -> None:
     bad = subprocess.run(navigate(tmp_path / "x", 1, "--domain-id", "500"), capture_output=True,
                          text=True, timeout=60)  # fmt: skip
     assert bad.returncode == 2 and "--domain-id 500" in bad.stderr
+
+
+def test_only_the_recorder_reads_the_ground_truth_obstacles(tmp_path: Path) -> None:
+    """/sim/obstacles is for bags and views: no navigation node may subscribe to it."""
+    import rclpy
+    from rclpy.context import Context
+
+    from hybridnav_ros.process_group import lease_domain_id
+    from hybridnav_ros.waiting import spin_until
+
+    lease = lease_domain_id()
+    domain = lease.domain_id
+    lease.release()
+    cmd = navigate(tmp_path, 50, "--domain-id", str(domain))
+    cmd[cmd.index(str(REPO / "worlds/static_4x4.yaml"))] = str(REPO / "worlds/dynamic_8x8.yaml")
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+    ctx = Context()
+    rclpy.init(context=ctx, domain_id=domain)
+    node = rclpy.create_node("graph_check", context=ctx)
+    names = {"simulator", "planner", "subgoal_manager", "replanning_monitor", "td3_controller",
+             "collision_monitor", "recorder"}  # fmt: skip
+    try:
+        spin_until(node, lambda: names <= set(node.get_node_names()), 60, what=str(names))
+
+        def readers() -> set[str]:
+            return {i.node_name for i in node.get_subscriptions_info_by_topic("/sim/obstacles")}
+
+        spin_until(node, lambda: "recorder" in readers(), 20, what="the recorder's subscription")
+        writers = {i.node_name for i in node.get_publishers_info_by_topic("/sim/obstacles")}
+        assert readers() == {"recorder"} and writers == {"simulator"}
+    finally:
+        node.destroy_node()
+        ctx.try_shutdown()
+        proc.send_signal(signal.SIGINT)
+        proc.communicate(timeout=60)
