@@ -24,10 +24,12 @@ def main() -> int:
     lines = [
         "# Issue 12 ablation: what each lever did",
         "",
-        "Every row: the same 100 fixed scenarios of `dynamic_8x8` (scenario seed 1000), the",
-        "deterministic policy `models/td3_rrt_default.pt` (50k static + 120k dynamic steps, 81",
-        "min of training), through ROS in lockstep with the RRT chain; rates with Wilson 95%",
-        "intervals. Written by `scripts/report_ablation.py` from `levers.yaml`.",
+        "Every row: the same 100 fixed scenarios of `dynamic_8x8` (scenario seed 1000), a",
+        "deterministic policy (`models/td3_rrt_default.pt`, 50k static + 120k dynamic steps and",
+        "81 min of training, unless the row says otherwise), through ROS in lockstep with the",
+        "RRT chain; rates with Wilson 95% intervals. Evaluation wall times had a training run",
+        "beside them on this 2-core machine (except the first row's). Written by",
+        "`scripts/report_ablation.py` from `levers.yaml`.",
         "",
         "| lever | success | collision | timeout | collisions (moving / other) | "
         "commands changed | re-plans / episode | eval wall | file (commit) |",

@@ -13,3 +13,5 @@
   lever: "collision monitor + goal approach (track_moving off again)"
 - file: ../eval_td3_rrt_default_monitor_approach_seed1000.json
   lever: "+ a stuck robot may come within 0.205 m of still points: the default of `navigate` and `make demo`"
+- file: eval_td3_rrt_motion_proximity_100k_seed1000.json
+  lever: "levers 2 + 3, the learned controller alone: preset motion_proximity (3 scans 0.3 s apart, proximity cost) at 50k static + 100k dynamic steps (models/in_training/td3_rrt_motion_proximity/checkpoint_100k.pt, evaluated from a byte-identical copy in /tmp); no monitor, no goal approach; compare with the first row (120k steps)"
