@@ -117,7 +117,8 @@ def rows() -> list[tuple[str, str, str, str]]:
             f"(seed {ev['scenario_seed']}) of {Path(ev['world']).stem}",
             f"{s['rate']:.0%} success [{s['low']:.0%}, {s['high']:.0%}], "
             f"{c['rate']:.0%} collision [{c['low']:.0%}, {c['high']:.0%}]",
-            "95% / 3%", f"{path.name} ({commit})",
+            "95% / 3%" if Path(ev["world"]).stem == "dynamic_8x8" else "85% success (held out)",
+            f"{path.name} ({commit})",
         ))  # fmt: skip
     return out
 
