@@ -46,7 +46,7 @@ class Track:
     vy: float = 0.0
     hits: int = 1
     seen: float = 0.0  # sim time of the last scan that had it [s]
-    history: deque = field(default_factory=deque)
+    history: deque = field(default_factory=deque)  # (t, x, y) of the last `window` scans
 
     @property
     def speed(self) -> float:
@@ -176,8 +176,8 @@ class ObstacleTracker:
                 if d < best_d:
                     best, best_d = tr, d
             if best is None:
-                best = Track(self._next, float(cx), float(cy), size / 2, seen=t)
-                best.history = deque(maxlen=cfg.window)
+                history = deque(maxlen=cfg.window)
+                best = Track(self._next, float(cx), float(cy), size / 2, seen=t, history=history)
                 self._next += 1
                 self.tracks.append(best)
             else:

@@ -96,6 +96,10 @@ class CollisionMonitor:
         self.grid_w = np.linspace(-cfg.max_angular, cfg.max_angular, cfg.angular_samples)
         self.stopped = 0  # commands in a row it stopped
 
+    def reset(self) -> None:
+        """A new episode: not stuck."""
+        self.stopped = 0
+
     def time_to_collision(
         self, v: np.ndarray, w: np.ndarray, static: np.ndarray, moving: list[MovingPoints]
     ) -> tuple[np.ndarray, np.ndarray, float]:
@@ -104,18 +108,29 @@ class CollisionMonitor:
         cfg = self.cfg
         paths = lidar_paths(v, w, self.times)  # (C, H, 2)
         reach = cfg.max_linear * cfg.horizon + cfg.stop_distance + 0.1
+        # squared distances as |p|^2 + |q|^2 - 2 p.q: one matrix product instead of a
+        # (C, H, points, 2) array of differences, 5-10x faster for the full grid
+        p2 = np.einsum("chk,chk->ch", paths, paths)
         still = np.full(paths.shape[:2], np.inf)
         if len(static):
             near = static[np.hypot(static[:, 0], static[:, 1]) < reach]
             if len(near):
-                d = np.linalg.norm(paths[:, :, None, :] - near[None, None], axis=-1)
-                still = d.min(axis=2)
+                d2 = (
+                    p2.reshape(-1, 1)
+                    + np.einsum("pk,pk->p", near, near)
+                    - 2.0 * (paths.reshape(-1, 2) @ near.T)
+                )
+                still = np.sqrt(np.maximum(d2.min(axis=1), 0.0)).reshape(paths.shape[:2])
         moved = np.full(paths.shape[:2], np.inf)
         for m in moving:
             vel = np.asarray(m.velocity, float)
             ahead = m.points[None] + self.times[:, None, None] * vel  # (H, M, 2)
-            d = np.linalg.norm(paths[:, :, None, :] - ahead[None], axis=-1)
-            moved = np.minimum(moved, d.min(axis=2))
+            d2 = (
+                p2[:, :, None]
+                + np.einsum("hmk,hmk->hm", ahead, ahead)[None]
+                - 2.0 * np.einsum("chk,hmk->chm", paths, ahead)
+            )
+            moved = np.minimum(moved, np.sqrt(np.maximum(d2.min(axis=2), 0.0)))
         stuck = self.stopped >= cfg.stuck_steps
         need_still = np.full(len(self.times), cfg.recovery_distance if stuck else cfg.stop_distance)
         need_moved = cfg.stop_distance + cfg.moving_margin + cfg.moving_margin_rate * self.times

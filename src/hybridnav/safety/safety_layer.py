@@ -40,7 +40,7 @@ class SafetyLayer:
         self.tracker.reset()
         self.static, self.moving = np.zeros((0, 2)), []
         self.counts = Counter()
-        self.monitor.stopped = 0
+        self.monitor.reset()
 
     def observe(
         self, t: float, pose: tuple[float, float, float], ranges, angle_increment: float
