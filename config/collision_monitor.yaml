@@ -10,4 +10,5 @@ collision_monitor:
     moving_margin_rate: 0.05  # [m/s] ... growing along the roll-out
     stuck_steps: 10       # stops in a row after which the robot counts as stuck ...
     recovery_distance: 0.205  # ... and may come this close [m] to still points until it moves
-    min_linear: 0.0       # slowest linear speed it may send [m/s]; the simulator clamps v >= 0
+    min_linear: 0.0       # slowest linear speed it may send [m/s]; below 0 it may back up
+                          # (launch.py --reverse V sets -V here and in the simulator)

@@ -10,6 +10,8 @@ simulator:
     lidar_noise_std: 0.0             # Gaussian range noise sigma [m]; LDS-01 is about 0.01
     lidar_beams: 360                 # samples over 360 deg
     lidar_backend: analytic          # analytic (numpy) or pybullet (rayTestBatch)
+    min_linear: 0.0                  # slowest /cmd_vel linear speed [m/s]: 0 is the design's
+                                     # v >= 0; launch.py --reverse V sets -V (a slow reverse)
     drive: kinematic                 # kinematic (exact arcs) or bullet (PyBullet wheels)
     wheel_accel_limit: 0.0           # wheel-rim acceleration limit [m/s^2]; 0 disables it
     map_resolution: 0.05             # /map cell size [m]

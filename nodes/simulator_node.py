@@ -55,6 +55,10 @@ PARAMS: dict[str, tuple[object, str]] = {
     "lidar_beams": (360, "LiDAR samples over 360 deg"),
     "lidar_backend": ("analytic", "analytic (numpy, default) or pybullet (rayTestBatch)"),
     "drive": ("kinematic", "kinematic (exact arcs) or bullet (PyBullet wheels, validation)"),
+    "min_linear": (
+        0.0,
+        "slowest linear speed [m/s] of /cmd_vel: 0 is the design's v >= 0; -0.1 a slow reverse",
+    ),
     "wheel_accel_limit": (0.0, "wheel-rim acceleration limit [m/s^2]; 0 disables it"),
     "map_resolution": (0.05, "/map cell size [m]"),
     "cmd_timeout": (0.5, "realtime mode: a command older than this [s] becomes zero"),
@@ -104,6 +108,7 @@ class SimulatorNode(Node):
             lidar=LidarSpec(beams=int(p["lidar_beams"]), noise_std=float(p["lidar_noise_std"])),
             lidar_backend=p["lidar_backend"],
             drive=p["drive"],
+            min_linear=float(p["min_linear"]),
             wheel_accel_limit=accel if accel > 0 else None,
         )
         self.engine = EpisodeEngine(self.world, self.cfg)
@@ -282,7 +287,7 @@ class SimulatorNode(Node):
 
     # -- callbacks -------------------------------------------------------------------------
     def on_cmd_vel(self, msg: Twist) -> None:
-        v, w, problem = sanitize_command(msg.linear.x, msg.angular.z)
+        v, w, problem = sanitize_command(msg.linear.x, msg.angular.z, self.cfg.min_linear)
         if problem is not None:
             self.warn_throttled("cmd", f"/cmd_vel: {problem}")
         self.cmd, self.cmd_wall = (v, w), time.monotonic()

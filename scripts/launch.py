@@ -32,6 +32,24 @@ GOAL_APPROACH = {
     "help": "within M metres of the final goal a go-to-goal law replaces the policy "
     "(hybridnav.task.goal_approach; default 0.5); 0: the policy alone",
 }
+
+
+def reverse_speed(text: str) -> float:
+    """--reverse V: a speed in [0, 0.5] m/s."""
+    v = float(text)
+    if not 0.0 <= v <= 0.5:
+        raise argparse.ArgumentTypeError(f"expected a speed in [0, 0.5] m/s, got {text}")
+    return v
+
+
+REVERSE = {
+    "type": reverse_speed,
+    "default": 0.0,
+    "metavar": "V",
+    "help": "let the collision monitor back the robot up at up to V m/s (the simulator's "
+    "/cmd_vel box then starts at -V; the policy itself never reverses); default 0: v >= 0 "
+    "as in the design",
+}
 sys.path.insert(0, str(REPO / "src"))
 
 
@@ -178,8 +196,8 @@ def cmd_navigate(args: argparse.Namespace) -> int:
         group.start(
             "simulator",
             REPO / "nodes/simulator_node.py",
-            ros_args({"world": args.world, "seed": args.seed, "mode": mode},
-                     REPO / "config/simulator.yaml"),
+            ros_args({"world": args.world, "seed": args.seed, "mode": mode,
+                      "min_linear": -args.reverse or 0.0}, REPO / "config/simulator.yaml"),
         )  # fmt: skip
         if hybrid:
             group.start(
@@ -208,7 +226,10 @@ def cmd_navigate(args: argparse.Namespace) -> int:
             group.start(
                 "collision_monitor",
                 REPO / "nodes/collision_monitor_node.py",
-                ros_args(sim_time, REPO / "config/collision_monitor.yaml"),
+                ros_args(
+                    {**sim_time, "min_linear": -args.reverse or 0.0},
+                    REPO / "config/collision_monitor.yaml",
+                ),
             )
         recorder = None
         if args.record:
@@ -307,6 +328,7 @@ def cmd_navigate(args: argparse.Namespace) -> int:
                     "planner": args.planner,
                     "safety": args.safety,
                     "goal_approach": args.goal_approach,
+                    "reverse": args.reverse,
                     "mode": "realtime" if args.realtime else "lockstep",
                     "episodes": records,
                     "summary": summary,
@@ -332,7 +354,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     out.mkdir(parents=True, exist_ok=True)
     cmd = [sys.executable, str(Path(__file__).resolve()), "navigate", "--world", args.world,
            "--policy", args.policy, "--planner", args.planner, "--safety", args.safety,
-           "--goal-approach", str(args.goal_approach),
+           "--goal-approach", str(args.goal_approach), "--reverse", str(args.reverse),
            "--seed", str(args.scenario_seed)]  # fmt: skip
     logs = out / "shards"
     shards = [
@@ -364,6 +386,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
             "planner": args.planner,
             "safety": args.safety,
             "goal_approach": args.goal_approach,
+            "reverse": args.reverse,
             "scenario_seed": args.scenario_seed,
             "scenarios": args.scenarios,
             "jobs": args.jobs,
@@ -520,6 +543,7 @@ def build_parser() -> argparse.ArgumentParser:
     nav.add_argument("--realtime", action="store_true")
     nav.add_argument("--safety", **SAFETY)
     nav.add_argument("--goal-approach", **GOAL_APPROACH)
+    nav.add_argument("--reverse", **REVERSE)
     nav.add_argument(
         "--log-dir", metavar="DIR", help="the nodes' logs (default: logs/ beside --summary)"
     )
@@ -538,6 +562,7 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--planner", choices=["rrt", "astar", "prm", "none"], default="rrt")
     ev.add_argument("--safety", **SAFETY)
     ev.add_argument("--goal-approach", **GOAL_APPROACH)
+    ev.add_argument("--reverse", **REVERSE)
     ev.add_argument("--scenarios", type=int, default=100, help="episodes 0..N-1")
     ev.add_argument("--scenario-seed", type=int, default=1000)
     ev.add_argument("--jobs", type=int, default=1, help="chains run side by side")

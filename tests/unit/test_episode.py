@@ -144,6 +144,7 @@ def test_bad_start_and_goal_are_refused() -> None:
 def test_commands_are_clamped_and_nan_refused() -> None:
     assert sanitize_command(0.7, -3.0)[:2] == (0.5, -2.0)
     assert sanitize_command(-0.1, 0.0)[:2] == (0.0, 0.0)
+    assert sanitize_command(-0.3, 0.0, min_linear=-0.1)[:2] == (-0.1, 0.0)  # --reverse 0.1
     v, w, why = sanitize_command(float("nan"), 0.3)
     assert (v, w) == (0.0, 0.0) and "non-finite" in why
     e = EpisodeEngine(box_world())

@@ -8,7 +8,12 @@ import numpy as np
 import pytest
 
 from hybridnav.planning.obstacle_tracker import ObstacleTracker, cluster_scan
-from hybridnav.safety.collision_monitor import CollisionMonitor, Decision, MovingPoints
+from hybridnav.safety.collision_monitor import (
+    CollisionMonitor,
+    Decision,
+    MovingPoints,
+    SafetyConfig,
+)
 from hybridnav.safety.safety_layer import SafetyLayer
 from hybridnav.sim.drive import Pose2, integrate_arc
 from hybridnav.world.robot import LIDAR_OFFSET_X
@@ -140,6 +145,23 @@ def test_a_stopped_robot_with_a_cylinder_coming_from_the_side_moves_out_of_its_w
     out = verdict(scene(), Pose2(0, 0, 0), 0.0, 0.0, [MovingPoints(pts, (0.0, -0.3))])
     assert clearance(cyl, Pose2(0, 0, 0)) > 0.4  # not too close: about to be
     assert out.decision != Decision.PASS and out.v > 0 and out.ttc_out >= 2.0
+
+
+def test_with_a_reverse_allowed_a_robot_in_a_narrow_corridor_backs_away_from_a_cart():
+    # walls 0.27 m either side: no room to turn out; a cylinder comes head-on at 0.3 m/s
+    shapes = scene(boxes=[wall((-3, 0.32), (3, 0.32)), wall((-3, -0.32), (3, -0.32))])
+    arc = np.linspace(2.3, 4.0, 20)
+    pts = np.column_stack((0.8 + 0.15 * np.cos(arc), 0.15 * np.sin(arc)))
+    cart = [MovingPoints(pts, (-0.3, 0.0))]
+    p = Pose2(0, 0, 0)
+    outs = {}
+    for back in (0.0, 0.2):
+        layer = SafetyLayer(SafetyConfig(min_linear=-back))
+        layer.observe(0.0, (0, 0, 0), scan(shapes, p), INC)
+        layer.moving += cart
+        outs[back] = layer.check(0.3, 0.0)
+    assert outs[0.0].ttc_out < 2.0  # forward only: nothing stays clear of the cart
+    assert outs[0.2].v < 0 and outs[0.2].ttc_out >= 2.0  # backing up does
 
 
 # -- closed loop: a robot driving straight across a cylinder's path ------------------------

@@ -92,7 +92,10 @@ class CollisionMonitor:
         self.cfg = cfg = cfg or SafetyConfig()
         n = round(cfg.horizon / cfg.step)
         self.times = np.arange(n + 1) * cfg.step
-        self.grid_v = np.linspace(cfg.min_linear, cfg.max_linear, cfg.linear_samples)
+        # a stop stays a candidate when the grid reaches below 0
+        self.grid_v = np.union1d(
+            np.linspace(cfg.min_linear, cfg.max_linear, cfg.linear_samples), [0.0]
+        )
         self.grid_w = np.linspace(-cfg.max_angular, cfg.max_angular, cfg.angular_samples)
         self.stopped = 0  # commands in a row it stopped
 

@@ -38,18 +38,23 @@ class SimConfig:
     lidar: LidarSpec = field(default_factory=LidarSpec)
     lidar_backend: Literal["analytic", "pybullet"] = "analytic"
     drive: Literal["kinematic", "bullet"] = "kinematic"
+    # slowest linear speed [m/s]: 0 is the design's action box; below 0 a slow reverse
+    min_linear: float = 0.0
     wheel_accel_limit: float | None = None
     reward: RewardConfig = field(default_factory=RewardConfig)
 
 
-def sanitize_command(v: float, w: float) -> tuple[float, float, str | None]:
-    """Clamp (v, w) to the action box; a non-finite value becomes a zero command.
+def sanitize_command(
+    v: float, w: float, min_linear: float = 0.0
+) -> tuple[float, float, str | None]:
+    """Clamp (v, w) to the action box (v from `min_linear`); a non-finite value becomes a
+    zero command.
 
     Returns the command to apply and a description of what was wrong, if anything.
     """
     if not (math.isfinite(v) and math.isfinite(w)):
         return 0.0, 0.0, f"non-finite command v={v}, w={w}: applying zero velocity"
-    cv = min(max(v, 0.0), MAX_LINEAR)
+    cv = min(max(v, min_linear), MAX_LINEAR)
     cw = min(max(w, -MAX_ANGULAR), MAX_ANGULAR)
     note = None
     if (cv, cw) != (v, w):
@@ -83,6 +88,9 @@ class EpisodeEngine:
 
     def __init__(self, world: World, cfg: SimConfig | None = None) -> None:
         self.world, self.cfg = world, cfg or SimConfig()
+        if not -MAX_LINEAR <= self.cfg.min_linear <= 0.0:
+            raise ValueError(f"min_linear: expected a value in [{-MAX_LINEAR}, 0], got "
+                             f"{self.cfg.min_linear}")  # fmt: skip
         self.scene = Scene.of(world)
         self._bullet = None
         needs_bullet = self.cfg.lidar_backend == "pybullet" or self.cfg.drive == "bullet"
@@ -215,7 +223,7 @@ class EpisodeEngine:
             raise RuntimeError(f"episode already ended ({self.last.outcome.name}); reset() first")
         if not (math.isfinite(v) and math.isfinite(w)):
             raise ValueError(f"non-finite command v={v}, w={w}")
-        v, w, _ = sanitize_command(v, w)
+        v, w, _ = sanitize_command(v, w, self.cfg.min_linear)
         prev, dt = self.last, self.cfg.control_period
         target = subgoal if subgoal is not None else self.scenario.goal
         d_prev = math.hypot(target[0] - prev.pose.x, target[1] - prev.pose.y)
