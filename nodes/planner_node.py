@@ -9,7 +9,6 @@ the reason; the node never dies of a request.
 
 from __future__ import annotations
 
-import hashlib
 import math
 import sys
 
@@ -20,15 +19,12 @@ from nav_msgs.srv import GetPlan
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
 
-from hybridnav.planning.astar_planner import AStarPlanner
 from hybridnav.planning.costmap import Costmap, CostmapConfig
-from hybridnav.planning.ompl_planners import ALGORITHMS, OmplPlanner
 from hybridnav.planning.planner import NoPath, plan_with_escape
+from hybridnav.planning.planner_registry import default_replan_timeout, make_planner, query_seed
 from hybridnav_ros.conversions import costmap_from_msg, grid_from_msg
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import declare_parameters
-
-FAST_REPLAN_TIMEOUT = 0.04  # [s] RRT's p95 on a solvable dynamic_8x8 query is 16 ms
 
 PARAMS: dict[str, tuple[object, str]] = {
     "algorithm": ("rrt", "rrt | rrtconnect | rrtstar | prm | astar"),
@@ -57,34 +53,16 @@ PARAMS: dict[str, tuple[object, str]] = {
 }
 
 
-def query_seed(seed: int, start: tuple[float, float], goal: tuple[float, float]) -> int:
-    """A seed that depends only on `seed` and the query's ends (to the millimetre)."""
-    ends = ",".join(f"{v:.3f}" for v in (*start, *goal))
-    return int.from_bytes(hashlib.sha256(f"{seed}:{ends}".encode()).digest()[:4], "little")
-
-
 class PlannerNode(Node):
     def __init__(self) -> None:
         super().__init__("planner")
         p = declare_parameters(self, PARAMS)
         algo = str(p["algorithm"])
-        if algo == "astar":
-            self.planner = AStarPlanner()
-        elif algo in ALGORITHMS:
-            self.planner = OmplPlanner(
-                algo,
-                waypoint_spacing=float(p["waypoint_spacing"]),
-                reuse_tree=bool(p["reuse_tree"]),
-            )
-        else:
-            raise ValueError(
-                f"parameter algorithm: unknown {algo!r}; one of {[*sorted(ALGORITHMS), 'astar']}"
-            )
+        self.planner = make_planner(algo, float(p["waypoint_spacing"]), bool(p["reuse_tree"]))
         self.timeout = float(p["planning_timeout"])
         self.replan_timeout = float(p["replan_timeout"])
         if self.replan_timeout < 0:
-            fast = algo in ("rrt", "rrtconnect", "rrtstar")
-            self.replan_timeout = FAST_REPLAN_TIMEOUT if fast else self.timeout
+            self.replan_timeout = default_replan_timeout(algo, self.timeout)
         self.last_goal: tuple[float, float] | None = None
         self.seed = int(p["seed"])
         self.inflation = float(p["inflation_radius"])

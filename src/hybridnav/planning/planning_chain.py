@@ -1,0 +1,142 @@
+"""The planner chain in one process: what the re-planning monitor, the planner server and the
+sub-goal manager do over ROS, step by step, for the Gymnasium benchmark.
+
+Per scan: the costmap marks and clears it; a new goal, no plan, the robot off the plan or
+the rest of the plan blocked (at most once per `replan_interval`) asks the planner for a
+route from the robot's position; a failed re-plan keeps the last plan in force, and only a
+goal with no plan at all gets the goal alone as its plan. The sub-goal is the farthest
+waypoint within `lookahead` in line of sight on the costmap. One difference from the ROS
+chain: the sub-goal's line of sight is checked on this scan's costmap, where the sub-goal
+manager sees the monitor's /global_costmap, published every 0.5 s and at each plan.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from hybridnav.planning.costmap import Costmap, CostmapConfig
+from hybridnav.planning.planner import NoPath, Point, plan_with_escape
+from hybridnav.planning.planner_registry import default_replan_timeout, make_planner, query_seed
+from hybridnav.planning.subgoals import ReplanTriggers, SubGoal, SubGoalSelector
+from hybridnav.world.occupancy import Grid
+from hybridnav.world.robot import LIDAR_OFFSET_X
+
+
+@dataclass(frozen=True)
+class ChainConfig:
+    """The defaults of config/planner.yaml and the monitor's and sub-goal manager's parameters."""
+
+    algorithm: str = "rrt"
+    lookahead: float = 1.5  # [m] a preset's `lookahead` (default: 3.0)
+    reached_distance: float = 0.3
+    max_deviation: float = 0.5
+    inflation_radius: float = 0.35
+    mark_max_range: float = 3.0
+    replan_interval: float = 1.0  # [s] of sim time between two re-plans
+    planning_timeout: float = 1.0  # [s] a first query for a goal
+    replan_timeout: float = -1.0  # [s] a re-plan; negative: the algorithm's default
+    waypoint_spacing: float = 0.25
+    escape_distance: float = 0.3
+    seed: int = 0  # the planner is seeded from this and the query's ends (negative: never)
+
+
+@dataclass
+class ChainStats:
+    """One episode's planning account, as /navigation/planning_stats gives it."""
+
+    calls: int = 0
+    failed: int = 0
+    replans: int = 0
+    planning_time: float = 0.0  # [s] of wall time in the planner
+
+
+class PlanningChain:
+    def __init__(self, static: Grid, cfg: ChainConfig | None = None) -> None:
+        self.cfg = cfg = cfg or ChainConfig()
+        self.planner = make_planner(cfg.algorithm, cfg.waypoint_spacing)
+        self.replan_timeout = (
+            cfg.replan_timeout
+            if cfg.replan_timeout >= 0
+            else default_replan_timeout(cfg.algorithm, cfg.planning_timeout)
+        )
+        self.costmap = Costmap(
+            static,
+            CostmapConfig(inflation_radius=cfg.inflation_radius, mark_max_range=cfg.mark_max_range),
+        )
+        self.triggers = ReplanTriggers(
+            max_deviation=cfg.max_deviation,
+            check_radius=cfg.mark_max_range + cfg.inflation_radius + 0.5,
+        )
+        self.selector = SubGoalSelector(lookahead=cfg.lookahead, reached=cfg.reached_distance)
+        self.goal: Point | None = None
+        self.reset((0.0, 0.0))
+
+    def reset(self, goal: Point) -> None:
+        """A new episode: forget its marks and plan; the first step plans for `goal`."""
+        self.costmap.clear_marks()
+        self.goal = goal
+        self.path: list[Point] = []
+        self.progress = 0
+        self.planned = False
+        self.last_request = -math.inf
+        self.stats = ChainStats()
+        self.selector.set_path([])
+
+    def step(
+        self, t: float, pose: tuple[float, float, float], ranges: np.ndarray, angle_increment: float
+    ) -> SubGoal:
+        """The sub-goal for the robot at `pose` (x, y, yaw) with this scan (angle_min 0) at
+        sim time `t`."""
+        x, y, yaw = pose
+        ranges = np.asarray(ranges, float)
+        self.costmap.update_from_scan(
+            x, y, yaw, ranges, 0.0, angle_increment, (LIDAR_OFFSET_X, 0.0)
+        )
+        reason = self.reason_to_plan((x, y), t)
+        if reason is not None:
+            self.plan((x, y), t, first=reason == "new goal")
+        sg = self.selector.select((x, y), self.costmap)
+        assert sg is not None  # a plan (or the goal alone) is always in force after a step
+        return sg
+
+    def reason_to_plan(self, robot: Point, t: float) -> str | None:
+        if not self.planned:
+            return "new goal"
+        if t - self.last_request < self.cfg.replan_interval:
+            return None
+        n = len(self.path)
+        if n:
+            near = min(range(self.progress, n), key=lambda i: math.dist(robot, self.path[i]))
+            self.progress = max(self.progress, near)
+        return self.triggers.check(robot, self.path, self.progress, self.costmap)
+
+    def plan(self, robot: Point, t: float, first: bool) -> None:
+        cfg, goal = self.cfg, self.goal
+        assert goal is not None
+        if first and cfg.seed >= 0 and hasattr(self.planner, "reseed"):
+            self.planner.reseed(query_seed(cfg.seed, robot, goal))
+        timeout = cfg.planning_timeout if first else self.replan_timeout
+        self.planned, self.last_request = True, t
+        t0 = time.perf_counter()
+        try:
+            out = plan_with_escape(self.planner, self.costmap, robot, goal, timeout,
+                                   cfg.escape_distance)  # fmt: skip
+        except Exception as exc:  # as the planner node: a planner bug is a failed query
+            out = NoPath(f"planner error: {exc!r}")
+        self.stats.planning_time += time.perf_counter() - t0
+        self.stats.calls += 1
+        self.stats.replans += not first
+        if not isinstance(out, NoPath):
+            self.set_path(list(out.points))
+            return
+        self.stats.failed += 1
+        if not (self.path and not first):  # no plan at all: head for the goal for now
+            self.set_path([goal])
+
+    def set_path(self, points: list[Point]) -> None:
+        self.path, self.progress = points, 0
+        self.selector.set_path(points)
