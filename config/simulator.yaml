@@ -16,4 +16,5 @@ simulator:
     wheel_accel_limit: 0.0           # wheel-rim acceleration limit [m/s^2]; 0 disables it
     map_resolution: 0.05             # /map cell size [m]
     cmd_timeout: 0.5                 # realtime: a command older than this [s] becomes zero
+    check_episodes: 20               # episodes of the seed drawn at load time: an unplaceable world fails at once
     publish_goal: true               # each episode's goal on /goal_pose (latched), for the planner chain

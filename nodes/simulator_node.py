@@ -37,7 +37,7 @@ from hybridnav.sim.lidar import LidarSpec
 from hybridnav.task.reward import Outcome
 from hybridnav.world.occupancy import rasterize
 from hybridnav.world.robot import LIDAR_HEIGHT, LIDAR_OFFSET_X, WHEEL_RADIUS
-from hybridnav.world.scenario import SpawnError, episode_seed
+from hybridnav.world.scenario import SpawnError, episode_seed, unplaceable_episodes
 from hybridnav.world.world_file import WorldError, load_world
 from hybridnav_ros.conversions import grid_message, to_time, transform, yaw_quaternion
 from hybridnav_ros.node_main import run_node
@@ -65,6 +65,11 @@ PARAMS: dict[str, tuple[object, str]] = {
     "analysis_inflation": (
         0.35,
         "the planner's inflation [m], for the failure analysis of each failed episode",
+    ),
+    "check_episodes": (
+        20,
+        "episodes of the scenario seed drawn at load time: a world whose obstacles cannot be "
+        "placed fails before the first episode, naming the episode and the reason (0: off)",
     ),
     "publish_goal": (
         True,
@@ -112,6 +117,15 @@ class SimulatorNode(Node):
             wheel_accel_limit=accel if accel > 0 else None,
         )
         self.engine = EpisodeEngine(self.world, self.cfg)
+        n = int(p["check_episodes"])
+        bad = unplaceable_episodes(self.world, self.engine.scene, int(p["seed"]), n, True)
+        if bad:
+            self.engine.close()
+            raise SpawnError(
+                f"world {p['world']}: of the first {n} episodes of scenario seed {p['seed']}, "
+                f"some cannot be placed (episode {bad[0].episode}: {bad[0].error}); "
+                "scripts/check_world.py lists them"
+            )
         self.mode = p["mode"]
         self.cmd_timeout = float(p["cmd_timeout"])
         self.publish_goal = bool(p["publish_goal"])

@@ -29,20 +29,15 @@ def check(path: Path, episodes: int, scenario_seed: int) -> dict:
 
     from hybridnav.planning.costmap import Costmap, CostmapConfig
     from hybridnav.world.occupancy import rasterize
-    from hybridnav.world.scenario import SpawnError, episode_seed, sample_scenario
+    from hybridnav.world.scenario import episode_seed, unplaceable_episodes
     from hybridnav.world.scene import Scene
     from hybridnav.world.world_file import load_world
 
     world = load_world(path)
     scene = Scene.of(world)
-    placed, failed = [], []
-    for k in range(episodes):
-        seed = episode_seed(scenario_seed, k)
-        try:
-            sample_scenario(world, scene, seed)
-            placed.append(seed)
-        except SpawnError as exc:
-            failed.append({"episode": k, "seed": seed, "error": str(exc)})
+    failed = [vars(u) for u in unplaceable_episodes(world, scene, scenario_seed, episodes)]
+    bad = {u["episode"] for u in failed}
+    placed = [episode_seed(scenario_seed, k) for k in range(episodes) if k not in bad]
     ratios = detour_ratios(str(path), placed)
     planned = [r for r in ratios if r is not None]
     grid = rasterize(world, scene.fixed, 0.05)

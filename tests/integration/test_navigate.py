@@ -109,6 +109,39 @@ def test_a_dead_child_stops_the_run_and_the_bag_is_readable(tmp_path: Path) -> N
     assert read_bag(tmp_path / "bag")["/scan"] > 0
 
 
+def test_ctrl_c_while_recording_closes_the_bag_and_keeps_the_finished_episodes(
+    tmp_path: Path,
+) -> None:
+    proc, pids = start_until_first_episode(tmp_path)
+    time.sleep(1.0)
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=90)
+    assert proc.returncode == 130, err[-2000:]
+    assert "Ctrl-C: stopping every node" in err
+    for pid in pids.values():
+        with pytest.raises(ProcessLookupError):
+            os.kill(pid, 0)
+    assert f"bag: {tmp_path / 'bag'} (recorder exit code 0)" in out, out[-2000:]
+    assert (tmp_path / "bag" / "metadata.yaml").is_file() and not (
+        tmp_path / "bag.partial"
+    ).exists()
+    counts = read_bag(tmp_path / "bag")
+    done = json.loads((tmp_path / "summary.json").read_text())["episodes"]
+    assert len(done) >= 1 and counts["/navigation/result"] >= len(done)
+    assert counts["/map"] == 1 and counts["/scan"] > done[0]["steps"]
+
+
+def test_an_existing_record_directory_is_refused_before_anything_starts(tmp_path: Path) -> None:
+    (tmp_path / "bag").mkdir()
+    (tmp_path / "bag" / "keep.txt").write_text("an earlier run")
+    run = subprocess.run(navigate(tmp_path, 1), capture_output=True, text=True, timeout=60)
+    assert run.returncode == 2
+    assert f"{tmp_path / 'bag'} exists; choose another --record" in run.stderr
+    assert "nodes: " not in run.stdout  # nothing was started
+    assert [p.name for p in (tmp_path / "bag").iterdir()] == ["keep.txt"]
+    assert (tmp_path / "bag" / "keep.txt").read_text() == "an earlier run"
+
+
 def test_a_recorder_killed_outright_leaves_a_bag_that_is_recovered(tmp_path: Path) -> None:
     """SIGKILL gives the recorder no chance to close its bag: the launcher stops the rest and
     recovers every complete chunk (written at least once a second) into a bag rosbags reads."""
@@ -171,6 +204,7 @@ def test_a_child_that_dies_at_start_up_is_reported_at_once_with_its_log(tmp_path
     assert run.returncode == 1, run.stderr[-2000:]
     assert "node 'simulator' died with exit code 2" in run.stderr
     assert "no valid random obstacle" in run.stderr  # the child's own words, from its log
+    assert "cannot be placed (episode 0:" in run.stderr  # found at load time
     assert time.monotonic() - t0 < 40, "the launcher waited for its connection timeout"
 
 

@@ -155,6 +155,32 @@ def test_malformed_world_exits_2_naming_file_and_key(tmp_path: Path, ros_domain:
     assert str(bad) in proc.stderr and "static_obstacles[0].radius" in proc.stderr
 
 
+def test_a_world_that_cannot_be_placed_fails_at_load_time_naming_the_episode(
+    tmp_path: Path, ros_domain: int
+) -> None:
+    """Episode 0 of the seed places, a later one does not: the simulator says so before its
+    first episode, not when a run reaches it."""
+    from hybridnav.world.scenario import unplaceable_episodes
+    from hybridnav.world.scene import Scene
+    from hybridnav.world.world_file import load_world
+    from tests.unit.synthetic_worlds import crowded_world
+
+    path = crowded_world(tmp_path, count=(0, 6))
+    world = load_world(path)
+    scene = Scene.of(world)
+    seed, first_bad = next((s, bad[0]) for s in range(100)
+                           if (bad := unplaceable_episodes(world, scene, s, 20, first_only=True))
+                           and bad[0].episode > 0)  # fmt: skip
+    proc = subprocess.run(
+        [sys.executable, str(SIM), *ros_args({"world": str(path), "seed": seed})],
+        env=ros_env(ros_domain), capture_output=True, text=True, timeout=60,
+    )  # fmt: skip
+    assert proc.returncode == 2, proc.stderr[-2000:]
+    assert f"cannot be placed (episode {first_bad.episode}: " in proc.stderr, proc.stderr
+    assert "no valid random obstacle crate" in proc.stderr
+    assert str(path) in proc.stderr
+
+
 def test_realtime_mode_advances_the_clock_by_itself(node_procs: ProcessGroup, ros_node) -> None:
     from rosgraph_msgs.msg import Clock
 

@@ -34,13 +34,14 @@ def box_world(static=(), moving=(), random=(), size=(4.0, 4.0), walls=()) -> Wor
     )
 
 
-def crowded_world(directory) -> Path:
+def crowded_world(directory, count: tuple[int, int] = (6, 6)) -> Path:
     """static_4x4 with six 0.5 m boxes to place in a 0.1 m square, 1 m apart: a world whose
-    random obstacles can never be placed. Written to DIRECTORY/crowded.yaml."""
+    random obstacles can never be placed (with `count` (0, 6): only in episodes that draw at
+    most one). Written to DIRECTORY/crowded.yaml."""
     world = yaml.safe_load((REPO / "worlds" / "static_4x4.yaml").read_text())
     world["random_obstacles"] = [{
         "id": "crate", "shape": {"type": "box", "size": [0.5, 0.5], "height": 0.5},
-        "count": [6, 6], "regions": [{"type": "rect", "x": [0.0, 0.1], "y": [0.0, 0.1]}],
+        "count": list(count), "regions": [{"type": "rect", "x": [0.0, 0.1], "y": [0.0, 0.1]}],
         "clearance": 1.0, "appear": {"mode": "episode_start"},
     }]  # fmt: skip
     path = Path(directory) / "crowded.yaml"

@@ -48,3 +48,28 @@ def test_a_malformed_world_names_file_and_key(tmp_path: Path, capsys) -> None:
     assert load_script().main([str(bad)]) == 2
     err = capsys.readouterr().err
     assert "typo.yaml" in err and "arena" in err and "colour" in err
+
+
+def test_unplaceable_episodes_are_exactly_those_whose_draw_fails(tmp_path: Path) -> None:
+    import pytest
+
+    from hybridnav.world.scenario import (
+        SpawnError,
+        episode_seed,
+        sample_scenario,
+        unplaceable_episodes,
+    )
+    from hybridnav.world.scene import Scene
+    from hybridnav.world.world_file import load_world
+
+    world = load_world(crowded_world(tmp_path, count=(0, 6)))
+    scene = Scene.of(world)
+    bad = unplaceable_episodes(world, scene, 3, 30)
+    assert 0 < len(bad) < 30  # count 0 or 1 places, more does not
+    for k in range(30):
+        seed = episode_seed(3, k)
+        if k in {u.episode for u in bad}:
+            with pytest.raises(SpawnError):
+                sample_scenario(world, scene, seed)
+        else:
+            sample_scenario(world, scene, seed)

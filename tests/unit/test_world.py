@@ -23,7 +23,7 @@ def base() -> dict:
     return yaml.safe_load(STATIC.read_text())
 
 
-@pytest.mark.parametrize("name", ["static_4x4", "dynamic_8x8"])
+@pytest.mark.parametrize("name", ["static_4x4", "dynamic_8x8", "warehouse_10x10"])
 def test_shipped_worlds_load(name: str) -> None:
     w = load_world(REPO / "worlds" / f"{name}.yaml")
     assert w.name == name
@@ -103,3 +103,66 @@ def test_degenerate_region_and_wall(tmp_path: Path) -> None:
     d = base()
     d["walls"] = [{"from": [0, 0], "to": [0, 0]}]
     expect_error(tmp_path, d, "walls[0]", "distinct")
+
+
+# -- property: randomly mutated worlds --------------------------------------------------------
+JUNK = [None, "x", "", -1, 0, -0.5, 1e9, float("nan"), float("inf"), [], {}, [1], [1, 2, 3],
+        True, {"type": "ellipse"}, [[0, 0]], "1.5"]  # fmt: skip
+
+
+def paths_of(node, prefix=()):
+    """Every (path, value) below `node`: dict keys and list indices."""
+    yield prefix, node
+    items = (
+        node.items()
+        if isinstance(node, dict)
+        else enumerate(node)
+        if isinstance(node, list)
+        else ()
+    )
+    for k, v in items:
+        yield from paths_of(v, (*prefix, k))
+
+
+def mutate(data, rng) -> object:
+    import copy
+
+    d = copy.deepcopy(data)
+    for _ in range(rng.integers(1, 4)):
+        spots = [p for p, _ in paths_of(d) if p]
+        path = spots[rng.integers(len(spots))]
+        parent = d
+        for k in path[:-1]:
+            parent = parent[k]
+        key, op = path[-1], rng.integers(4)
+        if op == 0:  # drop it
+            del parent[key]
+        elif op == 1:  # junk in its place
+            parent[key] = copy.deepcopy(JUNK[rng.integers(len(JUNK))])
+        elif op == 2 and isinstance(parent, dict):  # an unknown key beside it
+            parent[f"{key}_typo"] = parent[key]
+        elif (
+            op == 3 and isinstance(parent[key], (int, float)) and not isinstance(parent[key], bool)
+        ):
+            parent[key] = parent[key] * float(rng.choice([-1.0, 0.0, 100.0, 1e-9]))
+        if not d:
+            break
+    return d
+
+
+@pytest.mark.parametrize("name", ["static_4x4", "dynamic_8x8", "warehouse_10x10"])
+def test_randomly_mutated_worlds_load_or_name_the_file_and_key(tmp_path: Path, name: str) -> None:
+    import numpy as np
+
+    data = yaml.safe_load((REPO / "worlds" / f"{name}.yaml").read_text())
+    rng = np.random.default_rng(12345)
+    failed = 0
+    for i in range(200):
+        p = tmp_path / f"m{i}.yaml"
+        p.write_text(yaml.safe_dump(mutate(data, rng)))
+        try:
+            load_world(p)
+        except WorldError as e:  # anything else is a traceback a user would see
+            failed += 1
+            assert str(p) in str(e) and e.key, f"{p}: {e} (key {e.key!r})"
+    assert failed > 100  # most mutations break something: the test really probes the loader

@@ -146,3 +146,28 @@ def sample_scenario(
             boxes.append(RandomBox(f"{ro.id}_{k}", is_circle, row, ro.shape.height, t))
             placed = ShapeSet.concat(placed, boxes[-1].shapes())
     return Scenario(int(seed), (sx, sy, syaw), (gx, gy), boxes)
+
+
+@dataclass
+class Unplaceable:
+    episode: int
+    seed: int
+    error: str
+
+
+def unplaceable_episodes(
+    world: World, scene: Scene, scenario_seed: int, episodes: int, first_only: bool = False
+) -> list[Unplaceable]:
+    """The episodes 0..episodes-1 of a scenario seed whose scenario cannot be drawn, with the
+    reason (only the first with `first_only`: a failed draw costs 0.5 s): what
+    `check_world.py` reports and the simulator checks before its first episode."""
+    out: list[Unplaceable] = []
+    for k in range(episodes):
+        seed = episode_seed(scenario_seed, k)
+        try:
+            sample_scenario(world, scene, seed)
+        except SpawnError as exc:
+            out.append(Unplaceable(k, seed, str(exc)))
+            if first_only:
+                break
+    return out
