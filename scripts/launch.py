@@ -44,11 +44,11 @@ def reverse_speed(text: str) -> float:
 
 REVERSE = {
     "type": reverse_speed,
-    "default": 0.0,
+    "default": 0.1,
     "metavar": "V",
     "help": "let the collision monitor back the robot up at up to V m/s (the simulator's "
-    "/cmd_vel box then starts at -V; the policy itself never reverses); default 0: v >= 0 "
-    "as in the design",
+    "/cmd_vel box then starts at -V; the policy itself never reverses); default 0.1; 0: "
+    "v >= 0 as in design section 4",
 }
 sys.path.insert(0, str(REPO / "src"))
 
@@ -231,6 +231,14 @@ def cmd_navigate(args: argparse.Namespace) -> int:
                     REPO / "config/collision_monitor.yaml",
                 ),
             )
+        if args.foxglove is not None:
+            group.start(
+                "foxglove_bridge",
+                REPO / "nodes/foxglove_bridge_node.py",
+                ros_args({"port": args.foxglove, "use_sim_time": True}),
+            )
+            print(f"live view: Foxglove, Open connection, ws://127.0.0.1:{args.foxglove}, "
+                  f"layout {REPO / 'config/foxglove_layout.json'}", flush=True)  # fmt: skip
         recorder = None
         if args.record:
             recorder = group.start(
@@ -489,7 +497,7 @@ def final_evaluation(
     ev_args = argparse.Namespace(
         world=world, policy=str(out / "checkpoint.pt"), planner=planner, scenarios=episodes,
         scenario_seed=scenario_seed, jobs=args.eval_jobs, out=str(ev_dir),
-        safety="off", goal_approach=0.0,  # the learned controller alone: what training made
+        safety="off", goal_approach=0.0, reverse=0.0,  # the learned controller alone
     )  # fmt: skip
     rc = cmd_evaluate(ev_args)
     if rc != 0:
@@ -547,6 +555,11 @@ def build_parser() -> argparse.ArgumentParser:
     nav.add_argument(
         "--log-dir", metavar="DIR", help="the nodes' logs (default: logs/ beside --summary)"
     )
+    nav.add_argument(
+        "--foxglove", nargs="?", type=int, const=8765, metavar="PORT",
+        help="stream the run live over the Foxglove WebSocket protocol on 127.0.0.1:PORT "
+        "(default 8765); add --realtime to watch at 1x",
+    )  # fmt: skip
     nav.add_argument("--record", metavar="DIR")
     nav.add_argument("--summary", metavar="FILE")
     nav.add_argument(

@@ -111,13 +111,17 @@ def rows() -> list[tuple[str, str, str, str]]:
         commit = ev["versions"].get("hybridnav_commit", "")[:10]
         safety = ev.get("safety", "off")  # summaries before the collision monitor: off
         approach = ev.get("goal_approach", 0.0)
+        reverse = ev.get("reverse", 0.0)  # summaries before --reverse: none
+        world = Path(ev["world"]).stem
+        target = "92% / 5% (the controller alone)" if safety == "off" else "95% / 3%"
         out.append((
-            f"{Path(ev['policy']).stem} + {ev['planner']}, safety {safety}, goal approach "
+            f"{Path(ev['policy']).stem} + {ev['planner']}, safety {safety}"
+            f"{f', reverse {reverse:g} m/s' if reverse else ''}, goal approach "
             f"{f'{approach:g} m' if approach else 'off'}; {ev['scenarios']} fixed scenarios "
-            f"(seed {ev['scenario_seed']}) of {Path(ev['world']).stem}",
+            f"(seed {ev['scenario_seed']}) of {world}",
             f"{s['rate']:.0%} success [{s['low']:.0%}, {s['high']:.0%}], "
             f"{c['rate']:.0%} collision [{c['low']:.0%}, {c['high']:.0%}]",
-            "95% / 3%" if Path(ev["world"]).stem == "dynamic_8x8" else "85% success (held out)",
+            target if world == "dynamic_8x8" else "85% success (held out)",
             f"{path.name} ({commit})",
         ))  # fmt: skip
     return out
