@@ -9,7 +9,7 @@ MSG_SOURCES := $(shell find msgs -type f)
 # Quiet OMPL/DDS and keep every run on loopback.
 export ROS_AUTOMATIC_DISCOVERY_RANGE := LOCALHOST
 
-.PHONY: setup test unit integration lint demo bench clean
+.PHONY: setup test unit integration lint demo bench reproduce reproduce-quick clean
 
 setup: $(MSGS_STAMP)
 
@@ -48,6 +48,12 @@ demo: setup
 bench: setup
 	@for b in scripts/bench_*.py; do echo "== $$b"; $(VPY) $$b || exit 1; done
 	$(VPY) scripts/report_benchmarks.py
+
+# the paper's Tables 1-3 and Figures 5-9 (scripts/reproduce.py; resumable: run it again)
+reproduce: setup
+	$(VPY) scripts/reproduce.py $(REPRODUCE_ARGS)
+reproduce-quick: setup
+	$(VPY) scripts/reproduce.py --quick $(REPRODUCE_ARGS)
 
 clean:
 	rm -rf build $(VENV)

@@ -197,7 +197,7 @@ class ReplanningMonitorNode(Node):
             t = stamp_ns(msg.header.stamp) * 1e-9
             self.tracker.update(t, origin, ranges, msg.angle_increment)
             unmarked = np.zeros(len(ranges), bool)
-            for beams in self.tracker.moving_beams().values():
+            for _, beams in self.tracker.moving_beams():
                 unmarked[beams] = True
         self.costmap.update_from_scan(
             x, y, yaw, ranges, msg.angle_min, msg.angle_increment, (LIDAR_OFFSET_X, 0.0), unmarked

@@ -41,3 +41,20 @@ def test_a_bad_parameter_value_exits_2_naming_it(
     assert run.returncode == 2, run.stderr[-2000:]
     assert text in run.stderr
     assert "Traceback" not in run.stderr
+
+
+def test_a_second_recorder_on_an_existing_bag_exits_2_and_leaves_it_alone(
+    ros_domain: int, tmp_path: Path
+) -> None:
+    bag = tmp_path / "bag"
+    bag.mkdir()
+    (bag / "bag_0.mcap").write_bytes(b"an earlier run's bytes")
+    run = subprocess.run(
+        [sys.executable, str(REPO / "nodes/recorder_node.py"), *ros_args({"output": str(bag)})],
+        env=ros_env(ros_domain), capture_output=True, text=True, timeout=60,
+    )  # fmt: skip
+    assert run.returncode == 2, run.stderr[-2000:]
+    assert f"{bag}: a bag is already there" in run.stderr
+    assert [p.name for p in bag.iterdir()] == ["bag_0.mcap"]
+    assert (bag / "bag_0.mcap").read_bytes() == b"an earlier run's bytes"
+    assert not (tmp_path / "bag.partial").exists()

@@ -65,9 +65,11 @@ def test_tracker_estimates_a_crossing_cylinders_velocity_and_calls_a_wall_static
     for k in range(12):  # the robot drives at 0.2 m/s; the cylinder crosses at 0.3 m/s
         t = 0.1 * k
         shapes = scene(circles=[(1.5, 1.0 - 0.3 * t, 0.15)], boxes=[wall((3.0, -3), (3.0, 3))])
-        moving = tracker.update(t, (*lidar_at(p), p.yaw), scan(shapes, p), INC)
+        tracker.update(t, (*lidar_at(p), p.yaw), scan(shapes, p), INC)
         p = integrate_arc(p, 0.2, 0.0, 0.1)
+    moving = tracker.moving()
     assert len(moving) == 1
+    assert [tr for tr, _beams in tracker.moving_beams()] == moving
     tr = moving[0]
     assert tr.vx == pytest.approx(0.0, abs=0.05) and tr.vy == pytest.approx(-0.3, abs=0.05)
 

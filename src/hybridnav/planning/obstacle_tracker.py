@@ -42,11 +42,11 @@ class Track:
     x: float  # centroid, odometry frame [m]
     y: float
     radius: float  # half the cluster's extent [m]
+    history: deque  # (t, x, y) of the last `window` scans (a deque with that maxlen)
     vx: float = 0.0
     vy: float = 0.0
     hits: int = 1
     seen: float = 0.0  # sim time of the last scan that had it [s]
-    history: deque = field(default_factory=deque)  # (t, x, y) of the last `window` scans
 
     @property
     def speed(self) -> float:
@@ -154,8 +154,8 @@ class ObstacleTracker:
 
     def update(
         self, t: float, origin: tuple[float, float, float], ranges, angle_increment: float
-    ) -> list[Track]:
-        """Take the scan of sim time `t` from the LiDAR pose `origin`; return the moving tracks."""
+    ) -> None:
+        """Take the scan of sim time `t` from the LiDAR pose `origin`."""
         cfg = self.cfg
         self.clusters = cluster_scan(origin, ranges, angle_increment, cfg.gap)
         self.tracks = [tr for tr in self.tracks if t - tr.seen <= cfg.max_age]
@@ -177,7 +177,7 @@ class ObstacleTracker:
                     best, best_d = tr, d
             if best is None:
                 history = deque(maxlen=cfg.window)
-                best = Track(self._next, float(cx), float(cy), size / 2, seen=t, history=history)
+                best = Track(self._next, float(cx), float(cy), size / 2, history, seen=t)
                 self._next += 1
                 self.tracks.append(best)
             else:
@@ -187,7 +187,6 @@ class ObstacleTracker:
             best.history.append((t, best.x, best.y))
             self._fit(best)
             self.cluster_track.append(best.ident)
-        return self.moving()
 
     def _fit(self, tr: Track) -> None:
         if len(tr.history) < 3:
@@ -207,11 +206,11 @@ class ObstacleTracker:
     def moving(self) -> list[Track]:
         return [tr for tr in self.tracks if self.is_moving(tr)]
 
-    def moving_beams(self) -> dict[int, np.ndarray]:
-        """For each moving track seen in the last scan: the indices of its beams."""
-        ids = {tr.ident for tr in self.moving()}
-        out: dict[int, np.ndarray] = {}
-        for k, ident in enumerate(self.cluster_track):
-            if ident in ids:
-                out[ident] = np.flatnonzero(self.clusters.beam_cluster == k)
-        return out
+    def moving_beams(self) -> list[tuple[Track, np.ndarray]]:
+        """Each moving track seen in the last scan, with the indices of its beams."""
+        movers = {tr.ident: tr for tr in self.moving()}
+        return [
+            (movers[ident], np.flatnonzero(self.clusters.beam_cluster == k))
+            for k, ident in enumerate(self.cluster_track)
+            if ident in movers
+        ]

@@ -50,14 +50,14 @@ class SafetyLayer:
         c, s = math.cos(yaw), math.sin(yaw)
         origin = (x + LIDAR_OFFSET_X * c, y + LIDAR_OFFSET_X * s, yaw)
         self.tracker.update(t, origin, ranges, angle_increment)
-        beams = self.tracker.moving_beams()
-        self.static, points = split_scan(ranges, angle_increment, beams)
-        by_id = {tr.ident: tr for tr in self.tracker.tracks}
+        movers = self.tracker.moving_beams()
+        self.static, points = split_scan(
+            ranges, angle_increment, {tr.ident: beams for tr, beams in movers}
+        )
         self.moving = []
-        for ident, pts in points.items():
-            tr = by_id[ident]  # odometry-frame velocity into the robot frame
+        for tr, _ in movers:  # odometry-frame velocity into the robot frame
             vel = (c * tr.vx + s * tr.vy, -s * tr.vx + c * tr.vy)
-            self.moving.append(MovingPoints(pts, vel))
+            self.moving.append(MovingPoints(points[tr.ident], vel))
 
     def check(self, v: float, w: float) -> Verdict:
         verdict = self.monitor.filter(v, w, self.static, self.moving)

@@ -1,0 +1,404 @@
+#!/usr/bin/env python3
+"""Reproduce the paper's evaluation: train, evaluate, and write Tables 1-3 and Figures 5-9.
+
+    python scripts/reproduce.py --seeds 3 --jobs 1          # the campaign (paper preset, 300k)
+    python scripts/reproduce.py --quick                     # 30k steps, 2 seeds, 20 scenarios
+                                                            # (runs/ and results/paper_quick)
+
+Runs (each its own `launch.py` chain on its own ROS domain, one torch thread): TD3+RRT with
+transfer, TD3, DDPG and SAC alone, and TD3+RRT without transfer (Figure 8), `--seeds` each,
+with the `paper` preset; each trained run's final evaluation on the fixed scenarios (the
+learned controller alone); then the TD3+RRT controllers with A* and PRM (Table 3), and one
+fixed scenario recorded for TD3+RRT, TD3 and SAC (Figure 9). Everything goes under `--runs`;
+the tables, figures and `campaign.json` (budgets, seeds, wall time per job) under `--out`.
+Resumable: a finished job is never run again, a killed training resumes from its last
+checkpoint with the same command. `--jobs N` runs N jobs side by side; `--ray ADDRESS` (or
+`local`) sends them to a Ray cluster instead (`pip install -e '.[cluster]'`; the runs
+directory must be shared by the cluster's machines).
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import itertools
+import json
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import yaml
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "src"))
+LAUNCH = [sys.executable, str(REPO / "scripts/launch.py")]
+WORLD = str(REPO / "worlds/dynamic_8x8.yaml")
+FIG9_COLOURS = {"td3_rrt": "red", "td3": "gold", "sac": "green"}
+
+
+@dataclass(frozen=True)
+class Config:
+    name: str
+    algorithm: str
+    planner: str  # rrt | none
+    transfer: bool
+
+
+CONFIGS = [
+    Config("td3_rrt", "td3", "rrt", True),
+    Config("td3", "td3", "none", False),
+    Config("ddpg", "ddpg", "none", False),
+    Config("sac", "sac", "none", False),
+    Config("td3_rrt_scratch", "td3", "rrt", False),
+]
+
+
+@dataclass
+class Job:
+    name: str
+    cmd: list[str]
+    done: Path  # exists (and is complete) once the job has finished
+    log: Path
+    steps: int = 0  # training steps, for the per-run rate
+    needs: list[str] = field(default_factory=list)
+
+    def finished(self) -> bool:
+        if not self.done.exists():
+            return False
+        if self.done.name == "final_eval.json":  # a training: finished at its full budget
+            return json.loads(self.done.read_text()).get("global_step", -1) >= self.steps
+        return True
+
+
+def derived_preset(base: str, steps: int, transfer_steps: int, scenarios: int, runs: Path) -> Path:
+    """The base preset with the campaign's transfer budget and final-evaluation size (and, for
+    tiny test budgets, fewer random steps before learning)."""
+    data = yaml.safe_load((REPO / "config/presets" / f"{base}.yaml").read_text())
+    data.setdefault("transfer", {})["steps"] = transfer_steps
+    tr = data.setdefault("training", {})
+    tr["final_eval_episodes"] = scenarios
+    tr["learning_starts"] = min(int(tr.get("learning_starts", 5000)), max(steps // 4, 100))
+    tr["eval_every"] = min(int(tr.get("eval_every", 25_000)), max(steps // 4, 100))
+    tr["eval_episodes"] = min(int(tr.get("eval_episodes", 20)), scenarios)
+    tr["checkpoint_every"] = min(int(tr.get("checkpoint_every", 10_000)), max(steps // 4, 100))
+    path = runs / "presets" / f"{base}_{steps}_steps_{transfer_steps}_transfer.yaml"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    return path
+
+
+def campaign(args: argparse.Namespace, runs: Path) -> list[Job]:
+    preset = derived_preset(args.preset, args.steps, args.transfer_steps, args.scenarios, runs)
+    jobs = []
+    for seed in range(args.seeds):
+        for c in CONFIGS:
+            out = runs / f"{c.name}_seed{seed}"
+            cmd = [*LAUNCH, "train", "--algorithm", c.algorithm, "--planner", c.planner,
+                   "--world", WORLD, "--steps", str(args.steps), "--preset", str(preset),
+                   "--seed", str(seed), "--out", str(out), "--final-eval", str(args.scenarios),
+                   "--eval-jobs", "1", *(["--transfer"] if c.transfer else [])]  # fmt: skip
+            log = runs / "logs" / f"{out.name}.log"
+            jobs.append(Job(out.name, cmd, out / "final_eval.json", log, args.steps))
+        trained = runs / f"td3_rrt_seed{seed}"
+        for planner in ("astar", "prm"):  # Table 3; its RRT row is the training's own evaluation
+            out = runs / f"table3_{planner}_seed{seed}"
+            cmd = [*LAUNCH, "evaluate", "--world", WORLD,
+                   "--policy", str(trained / "checkpoint.pt"), "--planner", planner,
+                   "--safety", "off", "--goal-approach", "0", "--reverse", "0",
+                   "--scenarios", str(args.scenarios), "--scenario-seed", "1000", "--jobs", "1",
+                   "--out", str(out)]  # fmt: skip
+            jobs.append(Job(out.name, cmd, out / "summary.json", runs / "logs" / f"{out.name}.log",
+                            needs=[trained.name]))  # fmt: skip
+    for name in FIG9_COLOURS:  # Figure 9: one fixed scenario, seed 0's policies
+        trained = runs / f"{name}_seed0"
+        bag = runs / "fig9" / f"{name}_bag"
+        planner = "rrt" if name == "td3_rrt" else "none"
+        cmd = [*LAUNCH, "navigate", "--world", WORLD, "--policy", str(trained / "checkpoint.pt"),
+               "--planner", planner, "--safety", "off", "--goal-approach", "0", "--reverse", "0",
+               "--episodes", "1", "--seed", "1000", "--first-episode", str(args.fig9_episode),
+               "--record", str(bag), "--summary", str(runs / "fig9" / f"{name}.json")]  # fmt: skip
+        jobs.append(Job(f"fig9_{name}", cmd, runs / "fig9" / f"{name}.json",
+                        runs / "logs" / f"fig9_{name}.log", needs=[trained.name]))  # fmt: skip
+    return jobs
+
+
+def run_jobs(jobs: list[Job], args: argparse.Namespace, record: dict) -> list[str]:
+    """Run the unfinished jobs, those another job needs first; the names of the failed ones."""
+    from tqdm import tqdm
+
+    from hybridnav_ros.campaign_jobs import run_command
+
+    todo = [j for j in jobs if not j.finished()]
+    skipped = [j.name for j in jobs if j.finished()]
+    print(f"reproduce: {len(jobs)} jobs, {len(skipped)} finished before, {len(todo)} to run",
+          flush=True)  # fmt: skip
+    failed: list[str] = []
+    bar = tqdm(total=len(todo), unit="job", desc="reproduce")
+    done_names = set(skipped)
+
+    def note(job: Job, rc: int, wall: float) -> None:
+        record["jobs"][job.name] = {  # a training's wall includes its transfer stage and evaluation
+            "exit_code": rc, "wall_s": round(wall, 1), "steps": job.steps,
+            "steps_per_wall_s": round(job.steps / wall, 1) if job.steps else None,
+        }  # fmt: skip
+        (failed.append(job.name) if rc != 0 or not job.finished() else done_names.add(job.name))
+        bar.update()
+        bar.set_postfix_str(f"{job.name}: {'ok' if job.name in done_names else f'exit {rc}'}")
+
+    for phase in (0, 1):  # trainings first, then what needs their policies
+        batch = [j for j in todo if bool(j.needs) == bool(phase)]
+        if phase:
+            blocked = [j for j in batch if not set(j.needs) <= done_names]
+            for j in blocked:
+                failed.append(j.name)
+                bar.update()
+            batch = [j for j in batch if j not in blocked]
+        if args.ray:
+            run_on_ray(batch, args, note)
+        else:
+            with ThreadPoolExecutor(max_workers=args.jobs) as pool:
+                futures = {pool.submit(run_command, j.cmd, str(j.log), str(REPO)): j for j in batch}
+                for fut, j in futures.items():
+                    note(j, *fut.result())
+    bar.close()
+    return failed
+
+
+def run_on_ray(batch: list[Job], args: argparse.Namespace, note) -> None:
+    try:
+        import ray
+    except ImportError:
+        raise SystemExit("reproduce.py: --ray needs ray: pip install -e '.[cluster]'") from None
+    from hybridnav_ros.campaign_jobs import run_command
+
+    if not ray.is_initialized():
+        if args.ray == "local":  # a one-machine cluster, on loopback only
+            ray.init(num_cpus=args.jobs * args.cpus_per_job, include_dashboard=False,
+                     log_to_driver=False, _node_ip_address="127.0.0.1")  # fmt: skip
+        else:
+            ray.init(address=args.ray, log_to_driver=False)
+    remote = ray.remote(num_cpus=args.cpus_per_job)(run_command)
+    refs = {remote.remote(j.cmd, str(j.log), str(REPO)): j for j in batch}
+    pending = list(refs)
+    while pending:
+        ready, pending = ray.wait(pending, num_returns=1)
+        note(refs[ready[0]], *ray.get(ready[0]))
+
+
+# -- the outputs ------------------------------------------------------------------------------
+def load_summaries(runs: Path, seeds: int) -> tuple[dict, dict]:
+    def read(path: Path) -> dict | None:
+        return json.loads(path.read_text()) if path.exists() else None
+
+    table2, table3 = {}, {"astar": [], "rrt": [], "prm": []}
+    for c in CONFIGS:
+        found = [read(runs / f"{c.name}_seed{k}" / "final_eval" / "summary.json")
+                 for k in range(seeds)]  # fmt: skip
+        table2[c.name] = [s for s in found if s]
+    table3["rrt"] = table2["td3_rrt"]
+    for planner in ("astar", "prm"):
+        found = [read(runs / f"table3_{planner}_seed{k}" / "summary.json") for k in range(seeds)]
+        table3[planner] = [s for s in found if s]
+    return table2, table3
+
+
+def binned(run: Path, steps: int, bins: int, what: str) -> list[float]:
+    """One value per step bin of a run: mean episode return, collision share, or mean Q."""
+    import csv
+
+    import numpy as np
+
+    edges = np.linspace(0, steps, bins + 1)
+    name = "train.csv" if what == "q" else "episodes.csv"
+    with open(run / name, newline="") as f:
+        rows = list(csv.DictReader(f))
+    out = []
+    for lo, hi in itertools.pairwise(edges):
+        sel = [r for r in rows if lo < int(r["global_step"]) <= hi]
+        if what == "return":
+            vals = [float(r["return"]) for r in sel]
+        elif what == "collision":
+            vals = [float(r["outcome"] == "COLLISION") for r in sel]
+        else:
+            vals = [float(r["q"]) for r in sel if r["q"] not in ("", "nan")]
+        out.append(float(np.mean(vals)) if vals else float("nan"))
+    return out
+
+
+def curve_figure(runs: Path, names: list[str], seeds: int, steps: int, what: str, title: str,
+                 ylabel: str, png: Path) -> None:  # fmt: skip
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    from hybridnav.evaluation.paper_tables import NAMES
+
+    bins = 30
+    x = (np.arange(bins) + 0.5) * steps / bins
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for name in names:
+        dirs = [runs / f"{name}_seed{k}" for k in range(seeds)]
+        ys = np.array([binned(d, steps, bins, what) for d in dirs if (d / "episodes.csv").exists()])
+        if not len(ys):
+            continue
+        with np.errstate(all="ignore"):
+            m, s = np.nanmean(ys, axis=0), np.nanstd(ys, axis=0)
+        (line,) = ax.plot(x, m, label=f"{NAMES[name]} ({len(ys)} seeds)")
+        ax.fill_between(x, m - s, m + s, color=line.get_color(), alpha=0.2)
+    ax.set_xlabel("training steps in dynamic_8x8")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+
+
+def trajectories_figure(runs: Path, episode: int, png: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    spec = importlib.util.spec_from_file_location("plot_bag", REPO / "scripts/plot_bag.py")
+    plot_bag = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(plot_bag)
+    from hybridnav.evaluation.paper_tables import NAMES
+
+    fig, ax = plt.subplots(figsize=(6, 6))
+    drawn_map = False
+    for name, colour in FIG9_COLOURS.items():
+        bag = runs / "fig9" / f"{name}_bag"
+        if not bag.exists():
+            continue
+        data = plot_bag.read_bag(bag)
+        m = data["map"]
+        if m is not None and not drawn_map:
+            grid = np.asarray(m.data, np.int16).reshape(m.info.height, m.info.width)
+            ox, oy, r = m.info.origin.position.x, m.info.origin.position.y, m.info.resolution
+            ax.imshow(grid >= 50, origin="lower", cmap="Greys", alpha=0.6,
+                      extent=(ox, ox + m.info.width * r, oy, oy + m.info.height * r))  # fmt: skip
+            drawn_map = True
+        xy = np.array([(x, y) for _t, x, y in data["odom"]])
+        outcome = json.loads((runs / "fig9" / f"{name}.json").read_text())["episodes"][0]["outcome"]
+        ax.plot(xy[:, 0], xy[:, 1], color=colour, lw=2, label=f"{NAMES[name]}: {outcome.lower()}")
+        if data["goals"]:
+            ax.add_patch(plt.Circle(data["goals"][0], 0.2, color="red", fill=False, lw=2))
+        ax.plot(*xy[0], "ko")
+    ax.set_aspect("equal")
+    ax.set_title(f"episode {episode} of scenario seed 1000 (dynamic_8x8)")
+    ax.legend(loc="upper right", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+
+
+def write_outputs(args: argparse.Namespace, runs: Path, out: Path, record: dict) -> None:
+    from hybridnav.evaluation.paper_tables import steps_text, table1, table2, table3
+    from hybridnav.records.atomic_write import write_json_atomic, write_text_atomic
+
+    out.mkdir(parents=True, exist_ok=True)
+    t2, t3 = load_summaries(runs, args.seeds)
+    dirs = {c.name: [runs / f"{c.name}_seed{k}" for k in range(args.seeds)
+                     if (runs / f"{c.name}_seed{k}" / "episodes.csv").exists()]
+            for c in CONFIGS}  # fmt: skip
+    window = min(50_000, args.steps // 2)
+    text = "\n".join([
+        "# The paper's tables, from our runs",
+        "",
+        f"Written by `scripts/reproduce.py {' '.join(sys.argv[1:])}` from the runs in `{runs}`: "
+        f"preset `{args.preset}`, {args.steps} dynamic_8x8 steps, TD3+RRT after "
+        f"{args.transfer_steps} "
+        f"static_4x4 steps, seeds 0..{args.seeds - 1}, {args.scenarios} fixed scenarios (seed "
+        "1000), the learned controller alone (no collision monitor, no goal approach). Across "
+        "seeds: mean ± std [95% t-interval]. Numbers under `paper:` are the paper's.",
+        "",
+        f"## Table 1: convergence over the last {steps_text(window)} training steps",
+        "",
+        table1(dirs, window),
+        "",
+        "## Table 2: overall comparison",
+        "",
+        table2({k: v for k, v in t2.items() if k != "td3_rrt_scratch"}),
+        "",
+        "## Table 3: global planner with the same TD3+RRT controller",
+        "",
+        table3(t3),
+        "",
+    ])  # fmt: skip
+    write_text_atomic(out / "tables.md", text)
+    four = ["td3_rrt", "td3", "ddpg", "sac"]
+    curve_figure(runs, four, args.seeds, args.steps, "return", "Figure 5: episode return",
+                 "return (mean ± std over seeds)", out / "fig5_reward.png")  # fmt: skip
+    curve_figure(runs, four, args.seeds, args.steps, "collision", "Figure 6: collision rate",
+                 "share of episodes ending in a collision", out / "fig6_collision.png")  # fmt: skip
+    curve_figure(runs, four, args.seeds, args.steps, "q", "Figure 7: value estimate",
+                 "mean Q of the sampled batches", out / "fig7_value.png")  # fmt: skip
+    curve_figure(runs, ["td3_rrt", "td3_rrt_scratch"], args.seeds, args.steps, "return",
+                 "Figure 8: with and without transfer", "return (mean ± std over seeds)",
+                 out / "fig8_transfer.png")  # fmt: skip
+    trajectories_figure(runs, args.fig9_episode, out / "fig9_trajectories.png")
+    write_json_atomic(out / "campaign.json", record)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument(
+        "--quick", action="store_true",
+        help="30k steps, 10k transfer steps, 2 seeds, 20 scenarios (unless given)",
+    )  # fmt: skip
+    ap.add_argument("--seeds", type=int, help="seeds 0..N-1 (default 3; --quick 2)")
+    ap.add_argument("--steps", type=int, help="dynamic_8x8 steps per run (default 300000)")
+    ap.add_argument("--transfer-steps", type=int, help="static_4x4 steps first (default 50000)")
+    ap.add_argument("--scenarios", type=int, help="fixed scenarios per evaluation (default 100)")
+    ap.add_argument("--preset", default="paper", help="training preset (config/presets)")
+    ap.add_argument("--fig9-episode", type=int, default=0, help="Figure 9's fixed scenario")
+    ap.add_argument("--jobs", type=int, default=1, help="jobs side by side (each about 2 cores)")
+    ap.add_argument("--ray", metavar="ADDRESS", help="run the jobs on Ray: an address or local")
+    ap.add_argument("--cpus-per-job", type=int, default=2, help="CPUs each Ray task claims")
+    ap.add_argument("--runs", help="where the runs go (runs/paper; --quick: runs/paper_quick)")
+    ap.add_argument("--out", help="tables and figures (results/paper; --quick: .../paper_quick)")
+    args = ap.parse_args(argv)
+    quick = {"seeds": 2, "steps": 30_000, "transfer_steps": 10_000, "scenarios": 20}
+    full = {"seeds": 3, "steps": 300_000, "transfer_steps": 50_000, "scenarios": 100}
+    for k, v in (quick if args.quick else full).items():
+        if getattr(args, k) is None:
+            setattr(args, k, v)
+    tag = "paper_quick" if args.quick else "paper"
+    runs = Path(args.runs or REPO / "runs" / tag).resolve()
+    out = Path(args.out or REPO / "results" / tag).resolve()
+    runs.mkdir(parents=True, exist_ok=True)
+
+    from hybridnav.records.provenance import measurement_context
+
+    jobs = campaign(args, runs)
+    record_path = runs / "campaign.json"
+    record = json.loads(record_path.read_text()) if record_path.exists() else {"jobs": {}}
+    record.update({"context": measurement_context(), "seeds": args.seeds, "steps": args.steps,
+                   "transfer_steps": args.transfer_steps, "scenarios": args.scenarios,
+                   "preset": args.preset, "jobs_side_by_side": args.jobs,
+                   "backend": f"ray {args.ray}" if args.ray else "process pool"})  # fmt: skip
+    t0 = time.monotonic()
+    try:
+        failed = run_jobs(jobs, args, record)
+    except KeyboardInterrupt:
+        sys.stderr.write("reproduce.py: Ctrl-C: the runs stop and save; rerun to resume\n")
+        return 130
+    finally:
+        record.setdefault("wall_s_by_call", []).append(round(time.monotonic() - t0, 1))
+        record_path.write_text(json.dumps(record, indent=1))
+    if failed:
+        sys.stderr.write(f"reproduce.py: {len(failed)} job(s) did not finish: {failed}; their "
+                         f"logs are in {runs / 'logs'}; rerun to resume\n")  # fmt: skip
+    write_outputs(args, runs, out, record)
+    print(f"reproduce: tables and figures in {out}")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

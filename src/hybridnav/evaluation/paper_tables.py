@@ -1,0 +1,191 @@
+"""The paper's Tables 1-3 from a campaign's runs: statistics across seeds and the tables as
+Markdown, each of our rows beside the paper's numbers.
+
+Across seeds a metric is given as mean, standard deviation and the 95% interval of the mean
+(Student's t, n - 1 degrees of freedom); Table 2's p-values are Welch's t-test against TD3
+alone (design section 7). Table 1 reads each run's `episodes.csv`: the final reward is the
+mean return of the episodes that ended in the last `window` steps, the reward variance their
+standard deviation, and the value-estimate error the mean of (Q(s0, pi(s0)) - discounted
+return)^2 over them. The paper gives no unit or normalisation for its MSE (0.002 .. 0.033),
+so ours, in the reward's own units, is not comparable in size, only in order.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from scipy import stats
+
+# The paper's numbers (paper section 5): Table 1 reward "variance" is final reward +- std.
+PAPER_TABLE1 = {
+    "td3_rrt": ("1800 ± 45", "0.002"),
+    "td3": ("1600 ± 70", "0.008"),
+    "ddpg": ("980 ± 65", "0.021"),
+    "sac": ("570 ± 80", "0.033"),
+}
+PAPER_TABLE2 = {  # success %, path length m, computation time s/episode
+    "td3_rrt": ("92 ± 3", "5.3", "1.8 ± 0.2"),
+    "td3": ("81 ± 5", "5.9", "1.3 ± 0.1"),
+    "ddpg": ("68 ± 4", "6.8", "1.1 ± 0.1"),
+    "sac": ("49 ± 6", "7.4", "1.0 ± 0.1"),
+}
+PAPER_TABLE2_P = ("0.008", "0.012", "0.016")
+PAPER_TABLE3 = {  # path length m, planning time s, success %, smoothness
+    "astar": ("4.8", "0.3", "76", "0.42"),
+    "rrt": ("5.1", "0.5", "92", "0.18"),
+    "prm": ("4.6", "0.8", "68", "0.35"),
+}
+NAMES = {
+    "td3_rrt": "TD3+RRT", "td3": "TD3", "ddpg": "DDPG", "sac": "SAC",
+    "td3_rrt_scratch": "TD3+RRT, no transfer", "astar": "A*", "rrt": "RRT", "prm": "PRM",
+}  # fmt: skip
+
+
+@dataclass
+class SeedStats:
+    mean: float
+    std: float
+    low: float
+    high: float
+    n: int
+
+    def text(self, fmt: str = ".2f", scale: float = 1.0) -> str:
+        if self.n == 0:
+            return "n/a"
+        m, s = self.mean * scale, self.std * scale
+        if self.n == 1:
+            return f"{m:{fmt}} (1 seed)"
+        return f"{m:{fmt}} ± {s:{fmt}} [{self.low * scale:{fmt}}, {self.high * scale:{fmt}}]"
+
+
+def seed_stats(values: list[float]) -> SeedStats:
+    """Mean, sample std and the t-interval of the mean of one value per seed."""
+    v = np.asarray([x for x in values if x is not None and math.isfinite(x)], float)
+    n = len(v)
+    if n == 0:
+        return SeedStats(math.nan, math.nan, math.nan, math.nan, 0)
+    mean = float(v.mean())
+    if n == 1:
+        return SeedStats(mean, math.nan, math.nan, math.nan, 1)
+    std = float(v.std(ddof=1))
+    half = float(stats.t.ppf(0.975, n - 1)) * std / math.sqrt(n)
+    return SeedStats(mean, std, mean - half, mean + half, n)
+
+
+def welch_p(a: list[float], b: list[float]) -> float:
+    """Welch's two-sided t-test p-value (nan with fewer than 2 values a side or no spread)."""
+    if len(a) < 2 or len(b) < 2:
+        return math.nan
+    if np.std(a) == 0 and np.std(b) == 0:
+        return 0.0 if np.mean(a) != np.mean(b) else 1.0
+    return float(stats.ttest_ind(a, b, equal_var=False).pvalue)
+
+
+def p_text(p: float) -> str:
+    return "n/a" if not math.isfinite(p) else f"{p:.3f}"
+
+
+@dataclass
+class Convergence:
+    final_reward: float
+    reward_std: float
+    value_mse: float
+    episodes: int
+
+
+def convergence(episodes_csv: Path, window: int = 50_000) -> Convergence:
+    """Table 1's numbers of one run: its episodes ending in the last `window` steps."""
+    with open(episodes_csv, newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        return Convergence(math.nan, math.nan, math.nan, 0)
+    last = int(rows[-1]["global_step"])
+    tail = [r for r in rows if int(r["global_step"]) > last - window]
+    ret = np.array([float(r["return"]) for r in tail])
+    err = np.array([float(r["q_start"]) - float(r["discounted_return"]) for r in tail])
+    return Convergence(float(ret.mean()), float(ret.std()), float(np.mean(err**2)), len(tail))
+
+
+def steps_text(n: int) -> str:
+    return f"{n // 1000}k" if n >= 1000 and n % 1000 == 0 else str(n)
+
+
+def table1(runs: dict[str, list[Path]], window: int) -> str:
+    """`runs`: config name -> its seeds' run directories."""
+    lines = [
+        f"| algorithm | final reward (last {steps_text(window)} steps, mean ± std across seeds) | "
+        "reward std within a run | value-estimate MSE | paper: reward | paper: MSE |",
+        "| --- | --- | --- | --- | --- | --- |",
+    ]
+    for name in ("td3_rrt", "td3", "ddpg", "sac"):
+        conv = [convergence(d / "episodes.csv", window) for d in runs.get(name, [])]
+        fr = seed_stats([c.final_reward for c in conv])
+        sd = seed_stats([c.reward_std for c in conv])
+        mse = seed_stats([c.value_mse for c in conv])
+        paper = PAPER_TABLE1[name]
+        lines.append(f"| {NAMES[name]} | {fr.text('.0f')} | {sd.text('.0f')} | "
+                     f"{mse.text('.1f')} | {paper[0]} | {paper[1]} |")  # fmt: skip
+    return "\n".join(lines)
+
+
+def per_seed(summaries: list[dict], key: str) -> list[float]:
+    """One value per seed from evaluate summaries: a rate, or an episode metric's mean."""
+    out = []
+    for s in summaries:
+        summ = s["summary"]
+        if key in ("success", "collision", "timeout"):
+            out.append(summ["intervals"][key]["rate"])
+        else:
+            out.append(summ[key]["mean"])
+    return out
+
+
+TABLE2_METRICS = [  # key, label, format, scale
+    ("success", "success rate (%)", ".0f", 100.0),
+    ("collision", "collision rate (%)", ".0f", 100.0),
+    ("path_length", "path length (m)", ".2f", 1.0),
+    ("computation_time", "computation time (s/episode)", ".2f", 1.0),
+    ("cumulative_reward", "cumulative reward", ".0f", 1.0),
+]
+
+
+def table2(evals: dict[str, list[dict]]) -> str:
+    """`evals`: config name -> its seeds' final evaluate summaries."""
+    names = [n for n in ("td3_rrt", "td3", "ddpg", "sac") if n in evals]
+    head = " | ".join(NAMES[n] for n in names)
+    lines = [f"| metric | {head} | p (TD3+RRT vs TD3, Welch) |",
+             "| --- |" + " --- |" * (len(names) + 1)]  # fmt: skip
+    paper_rows = {"success": 0, "path_length": 1, "computation_time": 2}
+    for key, label, fmt, scale in TABLE2_METRICS:
+        cells = [seed_stats(per_seed(evals[n], key)).text(fmt, scale) for n in names]
+        p = welch_p(per_seed(evals.get("td3_rrt", []), key), per_seed(evals.get("td3", []), key))
+        lines.append(f"| {label} | " + " | ".join(cells) + f" | {p_text(p)} |")
+        if key in paper_rows:
+            i = paper_rows[key]
+            paper = " | ".join(PAPER_TABLE2[n][i] for n in names)
+            lines.append(f"| paper: {label} | {paper} | {PAPER_TABLE2_P[i]} |")
+    return "\n".join(lines)
+
+
+def table3(evals: dict[str, list[dict]]) -> str:
+    """`evals`: planner -> the TD3+RRT controller's evaluate summaries (one per seed)."""
+    lines = [
+        "| planner | path length (m) | planning time (s/episode) | success (%) | smoothness "
+        "(rad/s per step) | paper: path, time, success, smoothness |",
+        "| --- | --- | --- | --- | --- | --- |",
+    ]
+    for planner in ("astar", "rrt", "prm"):
+        runs = evals.get(planner, [])
+        cells = [
+            seed_stats(per_seed(runs, "path_length")).text(".2f"),
+            seed_stats(per_seed(runs, "planning_time_total")).text(".2f"),
+            seed_stats(per_seed(runs, "success")).text(".0f", 100.0),
+            seed_stats(per_seed(runs, "smoothness")).text(".2f"),
+        ]
+        lines.append(f"| {NAMES[planner]} | " + " | ".join(cells) + " | "
+                     + ", ".join(PAPER_TABLE3[planner]) + " |")  # fmt: skip
+    return "\n".join(lines)

@@ -1,0 +1,85 @@
+"""`scripts/reproduce.py`: with tiny budgets it trains every configuration, evaluates, and writes
+every table and figure; a second call runs nothing again; the Ray path (when ray is
+installed) runs jobs to the same files as the process pool."""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import json
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+pytestmark = pytest.mark.integration
+FILES = ["tables.md", "fig5_reward.png", "fig6_collision.png", "fig7_value.png",
+         "fig8_transfer.png", "fig9_trajectories.png", "campaign.json"]  # fmt: skip
+
+
+def load_script():
+    spec = importlib.util.spec_from_file_location("reproduce", REPO / "scripts/reproduce.py")
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules["reproduce"] = mod  # its dataclasses look their module up there
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def row_names(table: str, header: str) -> list[str]:
+    rows = [r for r in table.splitlines() if r.startswith("| ")]
+    return [r.split("|")[1].strip() for r in rows if not r.startswith((header, "| ---"))]
+
+
+def test_tiny_campaign_writes_every_table_and_figure_and_resumes(tmp_path: Path) -> None:
+    cmd = [sys.executable, str(REPO / "scripts/reproduce.py"), "--quick", "--steps", "600",
+           "--transfer-steps", "300", "--seeds", "1", "--scenarios", "1",
+           "--runs", str(tmp_path / "runs"), "--out", str(tmp_path / "out")]  # fmt: skip
+    first = subprocess.run(cmd, capture_output=True, text=True, timeout=1200)
+    assert first.returncode == 0, first.stderr[-3000:]
+    assert "10 jobs, 0 finished before, 10 to run" in first.stdout
+    for name in FILES:
+        assert (tmp_path / "out" / name).stat().st_size > 1000 or name.endswith(".json"), name
+    tables = (tmp_path / "out" / "tables.md").read_text()
+    for table in ("## Table 1", "## Table 2", "## Table 3"):
+        assert table in tables
+    t1 = tables.split("## Table 1")[1].split("## Table 2")[0]
+    assert row_names(t1, "| algorithm") == ["TD3+RRT", "TD3", "DDPG", "SAC"]
+    t2 = tables.split("## Table 2")[1].split("## Table 3")[0]
+    assert "| metric | TD3+RRT | TD3 | DDPG | SAC |" in t2
+    assert re.search(r"\| success rate \(%\) \| \d+ \(1 seed\)", t2)
+    assert "| paper: success rate (%) | 92 ± 3 | 81 ± 5 | 68 ± 4 | 49 ± 6 | 0.008 |" in t2
+    t3 = tables.split("## Table 3")[1]
+    assert row_names(t3, "| planner") == ["A*", "RRT", "PRM"]
+    record = json.loads((tmp_path / "out" / "campaign.json").read_text())
+    assert all(j["exit_code"] == 0 for j in record["jobs"].values()) and len(record["jobs"]) == 10
+    checkpoint = tmp_path / "runs" / "td3_seed0" / "checkpoint.pt"
+    before = checkpoint.stat().st_mtime_ns
+    again = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    assert again.returncode == 0, again.stderr[-3000:]
+    assert "10 jobs, 10 finished before, 0 to run" in again.stdout
+    assert checkpoint.stat().st_mtime_ns == before  # nothing retrained
+    assert (tmp_path / "out" / "tables.md").read_text() == tables
+
+
+def tiny_jobs(mod, where: Path) -> list:
+    write = "import sys, pathlib; pathlib.Path(sys.argv[1]).write_text(sys.argv[2])"
+    return [mod.Job(f"j{k}", [sys.executable, "-c", write, str(where / f"j{k}.txt"), f"job {k}"],
+                    where / f"j{k}.txt", where / f"j{k}.log") for k in range(2)]  # fmt: skip
+
+
+def test_ray_local_runs_jobs_to_the_same_files_as_the_process_pool(tmp_path: Path) -> None:
+    pytest.importorskip("ray", reason="ray is optional: pip install -e '.[cluster]'")
+    mod = load_script()
+    outputs = {}
+    for backend in (None, "local"):
+        where = tmp_path / str(backend)
+        where.mkdir()
+        args = argparse.Namespace(ray=backend, jobs=2, cpus_per_job=1)
+        record: dict = {"jobs": {}}
+        assert mod.run_jobs(tiny_jobs(mod, where), args, record) == []
+        assert sorted(record["jobs"]) == ["j0", "j1"]
+        outputs[backend] = {p.name: p.read_text() for p in where.glob("*.txt")}
+    assert outputs[None] == outputs["local"] == {"j0.txt": "job 0", "j1.txt": "job 1"}
