@@ -12,3 +12,5 @@ collision_monitor:
     recovery_distance: 0.205  # ... and may come this close [m] to still points until it moves
     min_linear: 0.0       # slowest linear speed it may send [m/s]; below 0 it may back up
                           # (launch.py --reverse V sets -V here and in the simulator)
+    turn_back_ttc: 0.0    # > 0: a mover may also turn back (carts at an aisle's end); its
+                          # reversed prediction must stay clear this long [s]; 0: off

@@ -53,6 +53,11 @@ PARAMS: dict[str, tuple[object, str]] = {
         "clearance [m] to still points a stuck robot may come within until it moves again",
     ),
     "min_linear": (DEFAULTS.min_linear, "slowest linear speed [m/s] it may send (< 0: reverse)"),
+    "turn_back_ttc": (
+        DEFAULTS.turn_back_ttc,
+        "> 0: a tracked mover may turn back, and its points moved at minus its velocity must "
+        "stay clear this long [s] too; 0: off",
+    ),
 }
 
 
@@ -70,6 +75,7 @@ class CollisionMonitorNode(Node):
             min_linear=float(p["min_linear"]),
             stuck_steps=int(p["stuck_steps"]),
             recovery_distance=float(p["recovery_distance"]),
+            turn_back_ttc=float(p["turn_back_ttc"]),
         )
         self.layer = SafetyLayer(cfg)
         self.odom: dict[int, Odometry] = {}

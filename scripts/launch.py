@@ -50,7 +50,30 @@ REVERSE = {
     "/cmd_vel box then starts at -V; the policy itself never reverses); default 0.1; 0: "
     "v >= 0 as in design section 4",
 }
+MONITOR_SET = {
+    "action": "append",
+    "default": [],
+    "metavar": "KEY=VALUE",
+    "help": "set a parameter of the collision monitor (config/collision_monitor.yaml), e.g. "
+    "turn_back_ttc=1.0; repeatable",
+}
 sys.path.insert(0, str(REPO / "src"))
+
+
+def monitor_params(pairs: list[str]) -> dict[str, str]:
+    """--monitor-set KEY=VALUE pairs, checked to be numbers (every monitor parameter is one)
+    and passed as written: 1.0 for a float parameter, 10 for an integer one."""
+    out = {}
+    for pair in pairs:
+        key, sep, value = pair.partition("=")
+        try:
+            float(value)
+        except ValueError:
+            sep = ""
+        if not sep or not key:
+            raise SystemExit(f"launch.py: --monitor-set {pair!r}: expected KEY=NUMBER")
+        out[key] = value
+    return out
 
 
 class ChildDiedError(RuntimeError):
@@ -227,7 +250,11 @@ def cmd_navigate(args: argparse.Namespace) -> int:
                 "collision_monitor",
                 REPO / "nodes/collision_monitor_node.py",
                 ros_args(
-                    {**sim_time, "min_linear": -args.reverse or 0.0},
+                    {
+                        **sim_time,
+                        "min_linear": -args.reverse or 0.0,
+                        **monitor_params(args.monitor_set),
+                    },
                     REPO / "config/collision_monitor.yaml",
                 ),
             )
@@ -337,6 +364,7 @@ def cmd_navigate(args: argparse.Namespace) -> int:
                     "safety": args.safety,
                     "goal_approach": args.goal_approach,
                     "reverse": args.reverse,
+                    "monitor_set": monitor_params(args.monitor_set),
                     "mode": "realtime" if args.realtime else "lockstep",
                     "episodes": records,
                     "summary": summary,
@@ -363,6 +391,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     cmd = [sys.executable, str(Path(__file__).resolve()), "navigate", "--world", args.world,
            "--policy", args.policy, "--planner", args.planner, "--safety", args.safety,
            "--goal-approach", str(args.goal_approach), "--reverse", str(args.reverse),
+           *(f"--monitor-set={kv}" for kv in args.monitor_set),
            "--seed", str(args.scenario_seed)]  # fmt: skip
     logs = out / "shards"
     shards = [
@@ -395,6 +424,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
             "safety": args.safety,
             "goal_approach": args.goal_approach,
             "reverse": args.reverse,
+            "monitor_set": monitor_params(args.monitor_set),
             "scenario_seed": args.scenario_seed,
             "scenarios": args.scenarios,
             "jobs": args.jobs,
@@ -497,7 +527,7 @@ def final_evaluation(
     ev_args = argparse.Namespace(
         world=world, policy=str(out / "checkpoint.pt"), planner=planner, scenarios=episodes,
         scenario_seed=scenario_seed, jobs=args.eval_jobs, out=str(ev_dir),
-        safety="off", goal_approach=0.0, reverse=0.0,  # the learned controller alone
+        safety="off", goal_approach=0.0, reverse=0.0, monitor_set=[],  # the controller alone
     )  # fmt: skip
     rc = cmd_evaluate(ev_args)
     if rc != 0:
@@ -552,6 +582,7 @@ def build_parser() -> argparse.ArgumentParser:
     nav.add_argument("--safety", **SAFETY)
     nav.add_argument("--goal-approach", **GOAL_APPROACH)
     nav.add_argument("--reverse", **REVERSE)
+    nav.add_argument("--monitor-set", **MONITOR_SET)
     nav.add_argument(
         "--log-dir", metavar="DIR", help="the nodes' logs (default: logs/ beside --summary)"
     )
@@ -576,6 +607,7 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--safety", **SAFETY)
     ev.add_argument("--goal-approach", **GOAL_APPROACH)
     ev.add_argument("--reverse", **REVERSE)
+    ev.add_argument("--monitor-set", **MONITOR_SET)
     ev.add_argument("--scenarios", type=int, default=100, help="episodes 0..N-1")
     ev.add_argument("--scenario-seed", type=int, default=1000)
     ev.add_argument("--jobs", type=int, default=1, help="chains run side by side")

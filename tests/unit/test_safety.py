@@ -166,6 +166,21 @@ def test_with_a_reverse_allowed_a_robot_in_a_narrow_corridor_backs_away_from_a_c
     assert outs[0.2].v < 0 and outs[0.2].ttc_out >= 2.0  # backing up does
 
 
+def test_following_a_cart_closely_passes_unless_it_may_turn_back():
+    # a cart 0.45 m ahead (surface), driving away at 0.3 m/s; the robot follows at 0.3 m/s
+    arc = np.linspace(2.3, 4.0, 20)
+    pts = np.column_stack((0.6 + 0.15 * np.cos(arc), 0.15 * np.sin(arc)))
+    cart = [MovingPoints(pts, (0.3, 0.0))]
+    outs = {}
+    for turn_back in (0.0, 1.0):
+        layer = SafetyLayer(SafetyConfig(turn_back_ttc=turn_back))
+        layer.observe(0.0, (0, 0, 0), scan(scene(), Pose2(0, 0, 0)), INC)
+        layer.moving += cart
+        outs[turn_back] = layer.check(0.3, 0.0)
+    assert outs[0.0].decision == Decision.PASS  # constant velocity: it stays ahead
+    assert outs[1.0].decision != Decision.PASS and outs[1.0].v < 0.3  # it might come back
+
+
 # -- closed loop: a robot driving straight across a cylinder's path ------------------------
 def drive_across(with_layer: bool) -> tuple[float, SafetyLayer]:
     """The robot drives straight along +x at 0.3 m/s; a cylinder comes from its left and

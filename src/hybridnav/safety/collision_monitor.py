@@ -50,6 +50,9 @@ class SafetyConfig:
     moving_margin_rate: float = 0.05  # [m/s] ... growing along the roll-out (velocity error)
     stuck_steps: int = 10  # commands stopped in a row after which the robot counts as stuck ...
     recovery_distance: float = 0.205  # [m] ... and still points may come this close instead
+    # [s] > 0: a mover may also turn back (carts at the end of an aisle): its points moved at
+    # minus its velocity must stay clear this long too; 0: off (not measured yet)
+    turn_back_ttc: float = 0.0
     linear_samples: int = 11  # grid over [min_linear, max_linear]
     angular_samples: int = 17  # grid over [-max_angular, max_angular]
     min_linear: float = 0.0  # [m/s] below 0 allows reversing
@@ -125,27 +128,44 @@ class CollisionMonitor:
                 )
                 still = np.sqrt(np.maximum(d2.min(axis=1), 0.0)).reshape(paths.shape[:2])
         moved = np.full(paths.shape[:2], np.inf)
+        back = np.full(paths.shape[:2], np.inf)  # each mover turned back (turn_back_ttc)
         for m in moving:
             vel = np.asarray(m.velocity, float)
-            ahead = m.points[None] + self.times[:, None, None] * vel  # (H, M, 2)
-            d2 = (
-                p2[:, :, None]
-                + np.einsum("hmk,hmk->hm", ahead, ahead)[None]
-                - 2.0 * np.einsum("chk,hmk->chm", paths, ahead)
-            )
-            moved = np.minimum(moved, np.sqrt(np.maximum(d2.min(axis=2), 0.0)))
+            moved = np.minimum(moved, self._clearance(paths, p2, m.points, vel))
+            if cfg.turn_back_ttc > 0:
+                back = np.minimum(back, self._clearance(paths, p2, m.points, -vel))
         stuck = self.stopped >= cfg.stuck_steps
         need_still = np.full(len(self.times), cfg.recovery_distance if stuck else cfg.stop_distance)
         need_moved = cfg.stop_distance + cfg.moving_margin + cfg.moving_margin_rate * self.times
-        ttcs = []
-        for clear, need in ((still, need_still), (moved, need_moved)):
-            now = clear[0, 0]
-            if now < need[0]:  # already too close: admissible while it gets no closer
-                need = np.full_like(need, now - 1e-3)
-            bad = clear[:, 1:] < need[1:]
-            first = np.where(bad.any(axis=1), bad.argmax(axis=1) + 1, -1)
-            ttcs.append(np.where(first < 0, np.inf, self.times[np.maximum(first, 0)]))
-        return ttcs[0], ttcs[1], float(min(still[0, 0], moved[0, 0]))
+        ttc_still, ttc_moved, ttc_back = (
+            self._first_breach(clear, need)
+            for clear, need in ((still, need_still), (moved, need_moved), (back, need_moved))
+        )
+        if cfg.turn_back_ttc > 0:  # in units of min_ttc_moving, so margin() takes it as it is
+            ttc_moved = np.minimum(ttc_moved, ttc_back * cfg.min_ttc_moving / cfg.turn_back_ttc)
+        return ttc_still, ttc_moved, float(min(still[0, 0], moved[0, 0]))
+
+    def _clearance(
+        self, paths: np.ndarray, p2: np.ndarray, points: np.ndarray, vel: np.ndarray
+    ) -> np.ndarray:
+        """(C, H) distance from each roll-out's LiDAR to `points` moved on at `vel`."""
+        ahead = points[None] + self.times[:, None, None] * vel  # (H, M, 2)
+        d2 = (
+            p2[:, :, None]
+            + np.einsum("hmk,hmk->hm", ahead, ahead)[None]
+            - 2.0 * np.einsum("chk,hmk->chm", paths, ahead)
+        )
+        return np.sqrt(np.maximum(d2.min(axis=2), 0.0))
+
+    def _first_breach(self, clear: np.ndarray, need: np.ndarray) -> np.ndarray:
+        """Per roll-out: the first time its clearance falls below `need` (inf: never); one
+        already too close is held only to getting no closer."""
+        now = clear[0, 0]
+        if now < need[0]:
+            need = np.full_like(need, now - 1e-3)
+        bad = clear[:, 1:] < need[1:]
+        first = np.where(bad.any(axis=1), bad.argmax(axis=1) + 1, -1)
+        return np.where(first < 0, np.inf, self.times[np.maximum(first, 0)])
 
     def margin(self, ttc_still: np.ndarray, ttc_moved: np.ndarray) -> np.ndarray:
         """How far each twist is from breaking its least times to collision: >= 1 admissible."""
