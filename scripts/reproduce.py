@@ -338,7 +338,8 @@ def write_outputs(args: argparse.Namespace, runs: Path, out: Path, record: dict)
     curve_figure(runs, four, args.seeds, args.steps, "collision", "Figure 6: collision rate",
                  "share of episodes ending in a collision", out / "fig6_collision.png")  # fmt: skip
     curve_figure(runs, four, args.seeds, args.steps, "q", "Figure 7: value estimate",
-                 "mean Q of the sampled batches", out / "fig7_value.png")  # fmt: skip
+                 "mean Q of a sampled batch (every 1000 steps)",
+                 out / "fig7_value.png")  # fmt: skip
     curve_figure(runs, ["td3_rrt", "td3_rrt_scratch"], args.seeds, args.steps, "return",
                  "Figure 8: with and without transfer", "return (mean ± std over seeds)",
                  out / "fig8_transfer.png")  # fmt: skip
