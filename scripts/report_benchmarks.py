@@ -115,7 +115,8 @@ def rows() -> list[tuple[str, str, str, str]]:
         world = Path(ev["world"]).stem
         target = "92% / 5% (the controller alone)" if safety == "off" else "95% / 3%"
         out.append((
-            f"{Path(ev['policy']).stem} + {ev['planner']}, safety {safety}"
+            f"{Path(ev.get('shipped_as', ev['policy']).split()[0]).stem} + {ev['planner']}, "
+            f"safety {safety}"
             f"{f', reverse {reverse:g} m/s' if reverse else ''}, goal approach "
             f"{f'{approach:g} m' if approach else 'off'}; {ev['scenarios']} fixed scenarios "
             f"(seed {ev['scenario_seed']}) of {world}",
