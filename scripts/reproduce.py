@@ -143,7 +143,10 @@ def run_jobs(jobs: list[Job], args: argparse.Namespace, record: dict) -> list[st
             "exit_code": rc, "wall_s": round(wall, 1), "steps": job.steps,
             "steps_per_wall_s": round(job.steps / wall, 1) if job.steps else None,
         }  # fmt: skip
-        (failed.append(job.name) if rc != 0 or not job.finished() else done_names.add(job.name))
+        if rc == 0 and job.finished():
+            done_names.add(job.name)
+        else:
+            failed.append(job.name)
         bar.update()
         bar.set_postfix_str(f"{job.name}: {'ok' if job.name in done_names else f'exit {rc}'}")
 

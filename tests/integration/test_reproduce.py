@@ -5,7 +5,6 @@ installed) runs jobs to the same files as the process pool."""
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import json
 import re
 import subprocess
@@ -14,18 +13,12 @@ from pathlib import Path
 
 import pytest
 
+from tests.script_module import load_script
+
 REPO = Path(__file__).resolve().parents[2]
 pytestmark = pytest.mark.integration
 FILES = ["tables.md", "fig5_reward.png", "fig6_collision.png", "fig7_value.png",
          "fig8_transfer.png", "fig9_trajectories.png", "campaign.json"]  # fmt: skip
-
-
-def load_script():
-    spec = importlib.util.spec_from_file_location("reproduce", REPO / "scripts/reproduce.py")
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules["reproduce"] = mod  # its dataclasses look their module up there
-    spec.loader.exec_module(mod)
-    return mod
 
 
 def row_names(table: str, header: str) -> list[str]:
@@ -72,7 +65,7 @@ def tiny_jobs(mod, where: Path) -> list:
 
 def test_ray_local_runs_jobs_to_the_same_files_as_the_process_pool(tmp_path: Path) -> None:
     pytest.importorskip("ray", reason="ray is optional: pip install -e '.[cluster]'")
-    mod = load_script()
+    mod = load_script("reproduce")
     outputs = {}
     for backend in (None, "local"):
         where = tmp_path / str(backend)

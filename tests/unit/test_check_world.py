@@ -2,28 +2,20 @@
 
 from __future__ import annotations
 
-import importlib.util
 import json
 from pathlib import Path
 
 import yaml
 
+from tests.script_module import load_script
 from tests.unit.synthetic_worlds import crowded_world
 
 REPO = Path(__file__).resolve().parents[2]
 
 
-def load_script():
-    path = REPO / "scripts" / "check_world.py"
-    spec = importlib.util.spec_from_file_location("check_world", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 def test_the_dynamic_world_places_every_scenario_and_needs_detours(tmp_path: Path) -> None:
     out, report = tmp_path / "w.png", tmp_path / "w.json"
-    rc = load_script().main([str(REPO / "worlds/dynamic_8x8.yaml"), "--episodes", "20",
+    rc = load_script("check_world").main([str(REPO / "worlds/dynamic_8x8.yaml"), "--episodes", "20",
                              "-o", str(out), "--json", str(report)])  # fmt: skip
     assert rc == 0 and out.stat().st_size > 20_000
     data = json.loads(report.read_text())
@@ -34,7 +26,9 @@ def test_the_dynamic_world_places_every_scenario_and_needs_detours(tmp_path: Pat
 
 def test_a_world_that_cannot_be_placed_is_reported(tmp_path: Path, capsys) -> None:
     bad = crowded_world(tmp_path)
-    rc = load_script().main([str(bad), "--episodes", "5", "-o", str(tmp_path / "c.png")])
+    rc = load_script("check_world").main(
+        [str(bad), "--episodes", "5", "-o", str(tmp_path / "c.png")]
+    )
     assert rc == 1
     out = capsys.readouterr().out
     assert "0 of 5 scenarios placed" in out and "no valid random obstacle crate#0" in out
@@ -45,7 +39,7 @@ def test_a_malformed_world_names_file_and_key(tmp_path: Path, capsys) -> None:
     world["arena"]["colour"] = "red"
     bad = tmp_path / "typo.yaml"
     bad.write_text(yaml.safe_dump(world))
-    assert load_script().main([str(bad)]) == 2
+    assert load_script("check_world").main([str(bad)]) == 2
     err = capsys.readouterr().err
     assert "typo.yaml" in err and "arena" in err and "colour" in err
 

@@ -3,26 +3,20 @@ shows is one the live view and the bags carry."""
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import re
 from pathlib import Path
 
+from tests.script_module import load_script
+
 REPO = Path(__file__).resolve().parents[2]
-
-
-def load_script():
-    spec = importlib.util.spec_from_file_location(
-        "make_layout", REPO / "scripts/make_foxglove_layout.py"
-    )
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
 
 
 def test_the_committed_layout_is_the_generated_one() -> None:
     text = (REPO / "config/foxglove_layout.json").read_text()
-    assert text == load_script().layout_text(), "rerun scripts/make_foxglove_layout.py"
+    assert text == load_script("make_foxglove_layout").layout_text(), (
+        "rerun scripts/make_foxglove_layout.py"
+    )
 
 
 def test_every_topic_in_the_layout_is_recorded_and_bridged() -> None:

@@ -3,19 +3,11 @@
 from __future__ import annotations
 
 import csv
-import importlib.util
 from pathlib import Path
 
+from tests.script_module import load_script
+
 REPO = Path(__file__).resolve().parents[2]
-
-
-def load_script():
-    spec = importlib.util.spec_from_file_location(
-        "plot_training", REPO / "scripts/plot_training.py"
-    )
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def write(path: Path, rows: list[dict]) -> None:
@@ -40,13 +32,13 @@ def test_a_run_directory_is_drawn(tmp_path: Path) -> None:
          "mean_return": 10.0}
         for s in (1000, 2000, 3000)
     ])  # fmt: skip
-    assert load_script().main([str(run), "--window", "10"]) == 0
+    assert load_script("plot_training").main([str(run), "--window", "10"]) == 0
     png = run / "learning_curves.png"
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 20_000
 
 
 def test_the_shipped_curves_are_drawn_and_a_missing_run_is_named(tmp_path: Path) -> None:
-    script = load_script()
+    script = load_script("plot_training")
     out = tmp_path / "shipped.png"
     assert script.main([str(REPO / "results/learning_curves/td3_rrt_default"), "-o", str(out)]) == 0
     assert out.stat().st_size > 20_000
