@@ -15,5 +15,7 @@
   lever: "+ a stuck robot may come within 0.205 m of still points (the default of session 4)"
 - file: ../eval_td3_rrt_default_monitor_reverse_approach_seed1000.json
   lever: "+ the collision monitor may back up at 0.1 m/s (`--reverse 0.1`; the policy never reverses): the default of `navigate` and `make demo` (unit tests ran beside it, no training)"
+- file: eval_td3_rrt_default_monitor_reverse_approach_turnback1_seed1000.json
+  lever: "default + a tracked mover may turn back (`--monitor-set turn_back_ttc=1.0`: its points moved at minus its velocity must stay clear 1 s too); meant for the warehouse's carts, measured on dynamic_8x8 first, where it costs 3 points of success: not adopted, so not run on the warehouse (one 20 s unit test file ran beside it)"
 - file: eval_td3_rrt_motion_proximity_100k_seed1000.json
   lever: "levers 2 + 3, the learned controller alone: preset motion_proximity (3 scans 0.3 s apart, proximity cost) at 50k static + 100k dynamic steps (models/in_training/td3_rrt_motion_proximity/checkpoint_100k.pt, evaluated from a byte-identical copy in /tmp); no monitor, no goal approach; compare with the first row (120k steps)"
