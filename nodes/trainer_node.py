@@ -39,6 +39,11 @@ PARAMS: dict[str, tuple[object, str]] = {
     "init_from": ("", "transfer: initialise networks and targets from this checkpoint"),
     "world": ("", "the simulator's world file, recorded in the run's metadata"),
     "progress": (True, "show a progress bar"),
+    "safety": (
+        False,
+        "the collision monitor is in the loop: commands go out on /cmd_vel_nav, and "
+        "/safety/state prices each change it makes (reward.intervention_penalty)",
+    ),
     "final_eval": (
         -1,
         "episodes of the final evaluation in this process (-1: the preset's; the launcher "
@@ -68,7 +73,11 @@ class TrainerNode(Node):
             self.agent.init_from(str(self.p["init_from"]))
             self.get_logger().info(f"networks initialised from {self.p['init_from']}")
         self.env = RosNavigationEnv(
-            self, self.preset.observation, self.preset.reward, bool(self.p["use_subgoals"])
+            self,
+            self.preset.observation,
+            self.preset.reward,
+            bool(self.p["use_subgoals"]),
+            safety=bool(self.p["safety"]),
         )
         self.run_cfg = RunConfig(
             total_steps=int(self.p["steps"]),
@@ -93,6 +102,7 @@ class TrainerNode(Node):
             "world": self.p["world"],
             "seed": int(self.p["seed"]),
             "init_from": self.p["init_from"],
+            "safety": "monitor" if self.p["safety"] else "off",
             "commit": git_commit(),
         }
 

@@ -484,6 +484,12 @@ def train_stage(
                 ros_args({"lookahead": preset.lookahead, "wait_for_monitor": True}),
             )
             group.start("replanning_monitor", REPO / "nodes/replanning_monitor_node.py", ros_args())
+        if args.safety == "monitor":  # in the loop, without reverse (the simulator's v >= 0)
+            group.start(
+                "collision_monitor",
+                REPO / "nodes/collision_monitor_node.py",
+                ros_args({}, REPO / "config/collision_monitor.yaml"),
+            )
         params = {
             "algorithm": args.algorithm,
             "preset": args.preset,
@@ -492,6 +498,7 @@ def train_stage(
             "seed": args.seed,
             "out": str(out.resolve()),
             "world": world,
+            "safety": args.safety == "monitor",
         }
         if init_from:
             params["init_from"] = str(Path(init_from).resolve())
@@ -624,6 +631,12 @@ def build_parser() -> argparse.ArgumentParser:
         "--preset", default="default", help="paper | default | quick, or a preset YAML file"
     )
     train.add_argument("--init-from", metavar="CKPT")
+    train.add_argument(
+        "--safety", choices=["off", "monitor"], default="off",
+        help="monitor: train with nodes/collision_monitor_node.py between the agent and the "
+        "simulator (forward only); the preset's reward.intervention_penalty prices each change "
+        "it makes; the final evaluation is still the controller alone (default: off)",
+    )  # fmt: skip
     train.add_argument(
         "--transfer",
         action="store_true",

@@ -26,14 +26,15 @@ class EpisodeEndedError(RuntimeError):
 
 class LockstepClient:
     """`with_scan=False` (a watcher such as the launcher, which only needs to know that the
-    episode moves on): /odom alone marks a new observation, and no scan is delivered to it."""
+    episode moves on): /odom alone marks a new observation, and no scan is delivered to it.
+    `command_topic` "/cmd_vel_nav" sends the commands through the collision monitor."""
 
-    def __init__(self, node: Node, with_scan: bool = True) -> None:
+    def __init__(self, node: Node, with_scan: bool = True, command_topic: str = "/cmd_vel") -> None:
         self.node = node
         self.with_scan = with_scan
         self.executor = make_executor(node.context)
         self.executor.add_node(node)
-        self.pub_cmd = node.create_publisher(Twist, "/cmd_vel", 10)
+        self.pub_cmd = node.create_publisher(Twist, command_topic, 10)
         self.reset_client = node.create_client(ResetEpisode, "/sim/reset")
         self.scan: LaserScan | None = None
         self.odom: Odometry | None = None
@@ -99,7 +100,9 @@ class LockstepClient:
             if alive is not None:
                 alive()
             if time.monotonic() > deadline:
-                raise TimeoutError("simulator not connected (/cmd_vel, /scan, /odom, /sim/reset)")
+                raise TimeoutError(
+                    f"simulator not connected ({self.pub_cmd.topic_name}, /scan, /odom, /sim/reset)"
+                )
             self.executor.spin_once(timeout_sec=0.05)
 
     def reset(

@@ -5,6 +5,11 @@ the new stamp, and in hybrid mode for the /subgoal of that stamp, then builds th
 observation with the same `ObservationBuilder` the controller node uses. The
 reward is computed here from odometry, against the sub-goal that was in force
 during the step (design section 6), with the outcome the simulator reports.
+
+With `safety` the commands go to /cmd_vel_nav and the collision monitor node sends
+what it lets through; its /safety/state for each command says how far it moved it,
+which the reward's `intervention_penalty` prices. The agent's own action is what is
+learned from (the monitor is part of the environment it acts in).
 """
 
 from __future__ import annotations
@@ -13,11 +18,11 @@ import math
 import time
 
 import numpy as np
-from hybridnav_msgs.msg import SubGoal
+from hybridnav_msgs.msg import SafetyState, SubGoal
 from rclpy.node import Node
 
 from hybridnav.learning.training import Step
-from hybridnav.task.actions import to_command
+from hybridnav.task.actions import from_command, to_command
 from hybridnav.task.observation import ObservationBuilder, ObservationSpec, relative_target
 from hybridnav.task.reward import Outcome, RewardConfig, step_reward
 from hybridnav_ros.conversions import quaternion_yaw, stamp_ns
@@ -35,6 +40,7 @@ class RosNavigationEnv:
         reward: RewardConfig,
         use_subgoals: bool,
         timeout: float = 10.0,
+        safety: bool = False,
     ) -> None:
         self.node, self.reward, self.use_subgoals, self.timeout = (
             node,
@@ -42,7 +48,11 @@ class RosNavigationEnv:
             use_subgoals,
             timeout,
         )
-        self.client = LockstepClient(node)
+        self.safety = safety
+        self.client = LockstepClient(node, command_topic="/cmd_vel_nav" if safety else "/cmd_vel")
+        self.states: list[SafetyState] = []
+        if safety:
+            node.create_subscription(SafetyState, "/safety/state", self.states.append, 10)
         self.builder = ObservationBuilder(spec)
         self.subgoals: dict[int, SubGoal] = {}
         node.create_subscription(SubGoal, "/subgoal", self._on_subgoal, 10)
@@ -50,6 +60,7 @@ class RosNavigationEnv:
         self.target = (0.0, 0.0)  # the sub-goal in force for the next step
         self.action = np.zeros(2, np.float32)
         self.pending = -1
+        self.sent_states = 0  # /safety/state messages in before the last command
 
     def _on_subgoal(self, msg: SubGoal) -> None:
         self.subgoals[stamp_ns(msg.header.stamp)] = msg
@@ -123,7 +134,24 @@ class RosNavigationEnv:
     def send(self, action: np.ndarray) -> None:
         self.action = np.asarray(action, np.float32)
         self.prev_pose = self._pose()
+        self.sent_states = len(self.states)
         self.pending = self.client.send(*to_command(self.action))
+
+    def _intervention(self) -> float:
+        """How far the collision monitor moved the command just sent (normalised units)."""
+        if not self.safety:
+            return 0.0
+        spin_until(
+            self.node,
+            lambda: len(self.states) > self.sent_states,
+            self.timeout,
+            self.client.executor,
+            what="the /safety/state of the command sent",
+        )
+        st = self.states[-1]
+        self.states.clear()
+        moved = from_command(st.v_out, st.w_out) - from_command(st.v_in, st.w_in)
+        return float(np.hypot(*moved))
 
     def _settle(self, stamp: int) -> bool:
         """After the observation of `stamp`: True if it ended the episode. The simulator sends
@@ -147,15 +175,16 @@ class RosNavigationEnv:
         px, py, _ = self.prev_pose
         tx, ty = self.target
         d_prev, d_now = math.hypot(tx - px, ty - py), math.hypot(tx - x, ty - y)
+        moved = self._intervention()
         if self._settle(stamp):
             res = self.client.results[-1]
             outcome = OUTCOMES.get(res.outcome, Outcome.ABORTED)
-            r = step_reward(self.reward, outcome, d_prev, d_now)
+            r = step_reward(self.reward, outcome, d_prev, d_now, intervention=moved)
             obs = self._observe(None)  # no sub-goal comes for a terminal step
             info = {"outcome": outcome.name, "path_length": res.path_length, "steps": res.steps}
             terminated = outcome in (Outcome.SUCCESS, Outcome.COLLISION)
             return Step(obs, r, terminated, not terminated, info)
-        r = step_reward(self.reward, Outcome.RUNNING, d_prev, d_now, self._min_range())
+        r = step_reward(self.reward, Outcome.RUNNING, d_prev, d_now, self._min_range(), moved)
         return Step(self._observe(stamp), r, False, False)
 
     def _min_range(self) -> float:

@@ -47,3 +47,34 @@ def test_hybrid_training_through_ros_writes_metrics_and_resumes(tmp_path: Path) 
     with open(out / "train.csv") as f:
         steps = [int(r["global_step"]) for r in csv.DictReader(f)]
     assert steps == list(range(200, 2001, 200))  # no rows lost, none twice
+
+
+def test_training_with_the_collision_monitor_in_the_loop(tmp_path: Path) -> None:
+    """`--safety monitor`: the agent's commands reach the simulator only through the collision
+    monitor node, whose /safety/state for each one prices the change (intervention_penalty);
+    a trainer not wired to it would wait for observations or states that never come."""
+    import torch
+
+    preset = tmp_path / "loop.yaml"
+    text = (REPO / "config/presets/quick.yaml").read_text()
+    preset.write_text(
+        text.replace(
+            "reward: {step_penalty: 1.0}", "reward: {step_penalty: 1.0, intervention_penalty: 5.0}"
+        )
+    )
+    out = tmp_path / "run"
+    cmd = [
+        sys.executable, str(REPO / "scripts/launch.py"), "train", "--algorithm", "td3",
+        "--planner", "rrt", "--world", str(REPO / "worlds/dynamic_8x8.yaml"), "--steps", "600",
+        "--preset", str(preset), "--seed", "3", "--safety", "monitor", "--final-eval", "0",
+        "--out", str(out),
+    ]  # fmt: skip
+    run = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, run.stderr[-3000:]
+    meta = torch.load(out / "checkpoint.pt", weights_only=True)["extra"]["meta"]
+    assert meta["safety"] == "monitor"
+    assert meta["preset"]["reward"]["intervention_penalty"] == 5.0
+    log = (out / "logs" / "collision_monitor.log").read_text()
+    assert "min time to collision" in log
+    with open(out / "episodes.csv") as f:
+        assert list(csv.DictReader(f)), "no episode finished"

@@ -104,6 +104,17 @@ def test_the_proximity_cost_grows_as_the_nearest_range_shrinks_below_its_range()
     assert step_reward(RewardConfig(), Outcome.RUNNING, 2.0, 1.95, min_range=0.3) == far
 
 
+def test_the_intervention_cost_prices_how_far_the_safety_layer_moved_the_action() -> None:
+    cfg = RewardConfig(intervention_penalty=5.0)
+    assert step_reward(cfg, Outcome.RUNNING, 2.0, 1.95) == pytest.approx(15.0)  # untouched
+    assert step_reward(cfg, Outcome.RUNNING, 2.0, 1.95, intervention=0.4) == pytest.approx(13.0)
+    assert step_reward(cfg, Outcome.COLLISION, 2.0, 1.95, intervention=1.0) == -125.0
+    # off by default: the paper's reward whatever the layer did
+    assert step_reward(
+        RewardConfig(), Outcome.RUNNING, 2.0, 1.95, intervention=2.0
+    ) == pytest.approx(15.0)
+
+
 def test_strided_frames_show_the_scan_of_stride_periods_ago() -> None:
     from hybridnav.task.observation import ObservationBuilder, ObservationSpec
 

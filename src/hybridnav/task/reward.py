@@ -29,6 +29,10 @@ class RewardConfig:
     # use gain 0.5 below 1 m); 0 turns it off
     proximity_gain: float = 0.0
     proximity_range: float = 0.0
+    # not in the paper: with the collision monitor in the training loop (`launch.py train
+    # --safety monitor`), a cost per unit of how far it moved the command (the distance in the
+    # normalised [-1, 1]^2 action square), so the policy learns to need it less; 0: none
+    intervention_penalty: float = 0.0
 
 
 def step_reward(
@@ -37,15 +41,19 @@ def step_reward(
     d_prev: float,
     d_now: float,
     min_range: float = float("inf"),
+    intervention: float = 0.0,
 ) -> float:
     """Reward of one step; d_prev and d_now are distances to the *same* sub-goal
     (the one in force during the step), so switching sub-goals is never lost progress;
-    `min_range` is the nearest LiDAR range after the step [m]."""
+    `min_range` is the nearest LiDAR range after the step [m]; `intervention` how far a
+    safety layer moved the step's action (normalised units; priced on every step)."""
+    cost = cfg.intervention_penalty * intervention
     if outcome == Outcome.SUCCESS:
-        return cfg.goal
+        return cfg.goal - cost
     if outcome == Outcome.COLLISION:
-        return cfg.collision
+        return cfg.collision - cost
     if outcome == Outcome.TIMEOUT:
-        return cfg.timeout
+        return cfg.timeout - cost
     near = max(0.0, cfg.proximity_range - min_range) if cfg.proximity_gain else 0.0
-    return cfg.progress_gain * (d_prev - d_now) - cfg.step_penalty - cfg.proximity_gain * near
+    progress = cfg.progress_gain * (d_prev - d_now)
+    return progress - cfg.step_penalty - cfg.proximity_gain * near - cost
