@@ -72,8 +72,8 @@ class ReplanningMonitorNode(Node):
         self.triggers = ReplanTriggers(
             max_deviation=float(p["max_deviation"]),
             check_radius=float(p["mark_max_range"]) + float(p["inflation_radius"]) + 0.5,
+            interval=float(p["replan_interval"]),
         )
-        self.replan_interval = float(p["replan_interval"])
         self.costmap_period = float(p["costmap_period"])
         self.tracker = ObstacleTracker() if bool(p["track_moving"]) else None
         self.costmap: Costmap | None = None
@@ -215,13 +215,10 @@ class ReplanningMonitorNode(Node):
     def reason_to_plan(self, robot: tuple[float, float], now: float) -> str | None:
         if self.planned_goal != (self.goal, self.goal_stamp):
             return "new goal"
-        if now - self.last_request < self.replan_interval:
-            return None
-        n = len(self.path)
-        if n:
-            near = min(range(self.progress, n), key=lambda i: math.dist(robot, self.path[i]))
-            self.progress = max(self.progress, near)
-        return self.triggers.check(robot, self.path, self.progress, self.costmap)
+        reason, self.progress = self.triggers.due(
+            robot, self.path, self.progress, self.costmap, now - self.last_request
+        )
+        return reason
 
     def request_plan(self, odom: Odometry, reason: str, now: float) -> None:
         if not self.client.service_is_ready() or self.costmap is None:

@@ -2,7 +2,7 @@
 """Reproduce the paper's evaluation: train, evaluate, and write Tables 1-3 and Figures 5-9.
 
     python scripts/reproduce.py --seeds 3 --jobs 1          # the campaign (paper preset, 300k)
-    python scripts/reproduce.py --quick                     # 30k steps, 2 seeds, 20 scenarios
+    python scripts/reproduce.py --quick                     # 20k steps, 2 seeds, 20 scenarios
                                                             # (runs/ and results/paper_quick)
 
 Runs (each its own `launch.py` chain on its own ROS domain, one torch thread): TD3+RRT with
@@ -354,7 +354,8 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument(
         "--quick", action="store_true",
-        help="30k steps, 10k transfer steps, 2 seeds, 20 scenarios (unless given)",
+        help="20k steps, 10k transfer steps, 2 seeds, 20 scenarios (unless given); sized for "
+        "the 60 min target with --jobs 2 on 2 cores",
     )  # fmt: skip
     ap.add_argument("--seeds", type=int, help="seeds 0..N-1 (default 3; --quick 2)")
     ap.add_argument("--steps", type=int, help="dynamic_8x8 steps per run (default 300000)")
@@ -368,7 +369,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--runs", help="where the runs go (runs/paper; --quick: runs/paper_quick)")
     ap.add_argument("--out", help="tables and figures (results/paper; --quick: .../paper_quick)")
     args = ap.parse_args(argv)
-    quick = {"seeds": 2, "steps": 30_000, "transfer_steps": 10_000, "scenarios": 20}
+    quick = {"seeds": 2, "steps": 20_000, "transfer_steps": 10_000, "scenarios": 20}
     full = {"seeds": 3, "steps": 300_000, "transfer_steps": 50_000, "scenarios": 100}
     for k, v in (quick if args.quick else full).items():
         if getattr(args, k) is None:

@@ -66,3 +66,14 @@ def test_blocking_is_checked_only_within_the_check_radius() -> None:
     assert ReplanTriggers(check_radius=None).check((0.0, 0.0), PATH, 0, cm) is not None
     assert ReplanTriggers(check_radius=1.0).check((0.0, 0.0), PATH, 0, cm) is None
     assert ReplanTriggers(check_radius=1.0).check((2.0, 0.0), PATH, 8, cm) is not None
+
+
+def test_a_replan_is_due_only_an_interval_after_the_last_and_advances_the_progress() -> None:
+    trig = ReplanTriggers(max_deviation=0.5, interval=1.0)
+    cm = empty_costmap()
+    off_plan = (2.0, 0.7)  # beside waypoint 8, 0.7 m off the path
+    assert trig.due(off_plan, PATH, 2, cm, since_last=0.4) == (None, 2)  # too soon: no change
+    reason, progress = trig.due(off_plan, PATH, 2, cm, since_last=1.0)
+    assert "deviation" in reason and progress == 8  # the nearest waypoint counts as passed
+    assert trig.due((2.0, 0.1), PATH, 8, cm, since_last=5.0) == (None, 8)
+    assert trig.due((0.0, 0.0), PATH, 8, cm, since_last=5.0)[1] == 8  # progress never goes back

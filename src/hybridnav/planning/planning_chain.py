@@ -70,6 +70,7 @@ class PlanningChain:
         self.triggers = ReplanTriggers(
             max_deviation=cfg.max_deviation,
             check_radius=cfg.mark_max_range + cfg.inflation_radius + 0.5,
+            interval=cfg.replan_interval,
         )
         self.selector = SubGoalSelector(lookahead=cfg.lookahead, reached=cfg.reached_distance)
         self.goal: Point | None = None
@@ -106,13 +107,10 @@ class PlanningChain:
     def reason_to_plan(self, robot: Point, t: float) -> str | None:
         if not self.planned:
             return "new goal"
-        if t - self.last_request < self.cfg.replan_interval:
-            return None
-        n = len(self.path)
-        if n:
-            near = min(range(self.progress, n), key=lambda i: math.dist(robot, self.path[i]))
-            self.progress = max(self.progress, near)
-        return self.triggers.check(robot, self.path, self.progress, self.costmap)
+        reason, self.progress = self.triggers.due(
+            robot, self.path, self.progress, self.costmap, t - self.last_request
+        )
+        return reason
 
     def plan(self, robot: Point, t: float, first: bool) -> None:
         cfg, goal = self.cfg, self.goal

@@ -77,6 +77,24 @@ class ReplanTriggers:
     # marks is within its range, so farther segments were checked when they were in reach
     # (None: the whole remaining path)
     check_radius: float | None = None
+    interval: float = 0.0  # least time [s] between two re-plans (`due` waits that long)
+
+    def due(
+        self,
+        robot: Point,
+        path: list[Point],
+        progress: int,
+        costmap: Costmap | None,
+        since_last: float,
+    ) -> tuple[str | None, int]:
+        """The reason to re-plan now (None: not yet `interval` after the last request, or
+        no trigger fires) and the progress along `path`, advanced to the nearest waypoint."""
+        if since_last < self.interval:
+            return None, progress
+        if path:
+            near = min(range(progress, len(path)), key=lambda i: math.dist(robot, path[i]))
+            progress = max(progress, near)
+        return self.check(robot, path, progress, costmap), progress
 
     def check(
         self, robot: Point, path: list[Point], progress: int, costmap: Costmap | None
