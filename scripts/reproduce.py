@@ -36,6 +36,13 @@ sys.path.insert(0, str(REPO / "src"))
 LAUNCH = [sys.executable, str(REPO / "scripts/launch.py")]
 WORLD = str(REPO / "worlds/dynamic_8x8.yaml")
 FIG9_COLOURS = {"td3_rrt": "red", "td3": "gold", "sac": "green"}
+# The extra rows: the shipped `default`-preset TD3+RRT policies (trained outside the campaign,
+# see their cards), evaluated on the campaign's scenarios alone and as `navigate` runs them.
+DEFAULT_POLICIES = ["models/td3_rrt_default.pt", "models/td3_rrt_default_seed1.pt"]
+DEFAULT_FLAGS = {
+    "default_alone": ["--safety", "off", "--goal-approach", "0", "--reverse", "0"],
+    "default_navigate": [],  # launch.py's defaults: collision monitor, reverse 0.1, approach 0.5
+}
 
 
 @dataclass(frozen=True)
@@ -111,6 +118,14 @@ def campaign(args: argparse.Namespace, runs: Path) -> list[Job]:
                    "--out", str(out)]  # fmt: skip
             jobs.append(Job(out.name, cmd, out / "summary.json", runs / "logs" / f"{out.name}.log",
                             needs=[trained.name]))  # fmt: skip
+    for (name, flags), k in itertools.product(DEFAULT_FLAGS.items(), range(args.seeds)):
+        if k >= len(DEFAULT_POLICIES):
+            break
+        out = runs / f"{name}_seed{k}"
+        cmd = [*LAUNCH, "evaluate", "--world", WORLD, "--policy", str(REPO / DEFAULT_POLICIES[k]),
+               "--planner", "rrt", *flags, "--scenarios", str(args.scenarios),
+               "--scenario-seed", "1000", "--jobs", "1", "--out", str(out)]  # fmt: skip
+        jobs.append(Job(out.name, cmd, out / "summary.json", runs / "logs" / f"{out.name}.log"))
     for name in FIG9_COLOURS:  # Figure 9: one fixed scenario, seed 0's policies
         trained = runs / f"{name}_seed0"
         bag = runs / "fig9" / f"{name}_bag"
@@ -191,7 +206,7 @@ def run_on_ray(batch: list[Job], args: argparse.Namespace, note) -> None:
 
 
 # -- the outputs ------------------------------------------------------------------------------
-def load_summaries(runs: Path, seeds: int) -> tuple[dict, dict]:
+def load_summaries(runs: Path, seeds: int) -> tuple[dict, dict, dict]:
     def read(path: Path) -> dict | None:
         return json.loads(path.read_text()) if path.exists() else None
 
@@ -204,7 +219,11 @@ def load_summaries(runs: Path, seeds: int) -> tuple[dict, dict]:
     for planner in ("astar", "prm"):
         found = [read(runs / f"table3_{planner}_seed{k}" / "summary.json") for k in range(seeds)]
         table3[planner] = [s for s in found if s]
-    return table2, table3
+    extra = {"td3_rrt": table2["td3_rrt"]}
+    for name in DEFAULT_FLAGS:
+        found = [read(runs / f"{name}_seed{k}" / "summary.json") for k in range(seeds)]
+        extra[name] = [s for s in found if s]
+    return table2, table3, extra
 
 
 def binned(run: Path, steps: int, bins: int, what: str) -> list[float]:
@@ -302,11 +321,11 @@ def trajectories_figure(runs: Path, episode: int, png: Path) -> None:
 
 
 def write_outputs(args: argparse.Namespace, runs: Path, out: Path, record: dict) -> None:
-    from hybridnav.evaluation.paper_tables import steps_text, table1, table2, table3
+    from hybridnav.evaluation.paper_tables import steps_text, table1, table2, table3, table_default
     from hybridnav.records.atomic_write import write_json_atomic, write_text_atomic
 
     out.mkdir(parents=True, exist_ok=True)
-    t2, t3 = load_summaries(runs, args.seeds)
+    t2, t3, extra = load_summaries(runs, args.seeds)
     dirs = {c.name: [runs / f"{c.name}_seed{k}" for k in range(args.seeds)
                      if (runs / f"{c.name}_seed{k}" / "episodes.csv").exists()]
             for c in CONFIGS}  # fmt: skip
@@ -332,6 +351,15 @@ def write_outputs(args: argparse.Namespace, runs: Path, out: Path, record: dict)
         "## Table 3: global planner with the same TD3+RRT controller",
         "",
         table3(t3),
+        "",
+        "## Extra rows: the `default` preset, what the project recommends",
+        "",
+        "The shipped `default`-preset TD3+RRT policies (`models/td3_rrt_default.pt`, seed 0, and "
+        "`models/td3_rrt_default_seed1.pt`; 50k static_4x4 + 120k dynamic_8x8 steps, trained "
+        "outside this campaign: see their cards in `models/`), on the same scenarios, beside "
+        "this campaign's `paper`-preset TD3+RRT and the paper's.",
+        "",
+        table_default(extra),
         "",
     ])  # fmt: skip
     write_text_atomic(out / "tables.md", text)

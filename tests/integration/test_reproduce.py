@@ -32,7 +32,7 @@ def test_tiny_campaign_writes_every_table_and_figure_and_resumes(tmp_path: Path)
            "--runs", str(tmp_path / "runs"), "--out", str(tmp_path / "out")]  # fmt: skip
     first = subprocess.run(cmd, capture_output=True, text=True, timeout=1200)
     assert first.returncode == 0, first.stderr[-3000:]
-    assert "10 jobs, 0 finished before, 10 to run" in first.stdout
+    assert "12 jobs, 0 finished before, 12 to run" in first.stdout
     for name in FILES:
         assert (tmp_path / "out" / name).stat().st_size > 1000 or name.endswith(".json"), name
     tables = (tmp_path / "out" / "tables.md").read_text()
@@ -44,15 +44,21 @@ def test_tiny_campaign_writes_every_table_and_figure_and_resumes(tmp_path: Path)
     assert "| metric | TD3+RRT | TD3 | DDPG | SAC |" in t2
     assert re.search(r"\| success rate \(%\) \| \d+ \(1 seed\)", t2)
     assert "| paper: success rate (%) | 92 ± 3 | 81 ± 5 | 68 ± 4 | 49 ± 6 | 0.008 |" in t2
-    t3 = tables.split("## Table 3")[1]
+    t3 = tables.split("## Table 3")[1].split("## Extra rows")[0]
     assert row_names(t3, "| planner") == ["A*", "RRT", "PRM"]
+    extra = tables.split("## Extra rows")[1]
+    names = row_names(extra, "| configuration")
+    assert len(names) == 4 and names[-1] == "paper: TD3+RRT"
+    for name in names[:3]:  # each row has its seed's evaluation: one seed, a success rate
+        row = next(r for r in extra.splitlines() if r.startswith(f"| {name} |"))
+        assert re.match(rf"\| {re.escape(name)} \| 1 \| \d+ \(1 seed\)", row), row
     record = json.loads((tmp_path / "out" / "campaign.json").read_text())
-    assert all(j["exit_code"] == 0 for j in record["jobs"].values()) and len(record["jobs"]) == 10
+    assert all(j["exit_code"] == 0 for j in record["jobs"].values()) and len(record["jobs"]) == 12
     checkpoint = tmp_path / "runs" / "td3_seed0" / "checkpoint.pt"
     before = checkpoint.stat().st_mtime_ns
     again = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     assert again.returncode == 0, again.stderr[-3000:]
-    assert "10 jobs, 10 finished before, 0 to run" in again.stdout
+    assert "12 jobs, 12 finished before, 0 to run" in again.stdout
     assert checkpoint.stat().st_mtime_ns == before  # nothing retrained
     assert (tmp_path / "out" / "tables.md").read_text() == tables
 

@@ -189,3 +189,27 @@ def table3(evals: dict[str, list[dict]]) -> str:
         lines.append(f"| {NAMES[planner]} | " + " | ".join(cells) + " | "
                      + ", ".join(PAPER_TABLE3[planner]) + " |")  # fmt: skip
     return "\n".join(lines)
+
+
+DEFAULT_ROWS = {  # extra rows: the project's recommendation beside the paper's method
+    "td3_rrt": "TD3+RRT, `paper` preset (this campaign's runs)",
+    "default_alone": "TD3+RRT, `default` preset: the learned controller alone",
+    "default_navigate": "TD3+RRT, `default` preset + collision monitor, reverse, goal approach "
+    "(what `navigate` runs)",
+}
+
+
+def table_default(evals: dict[str, list[dict]]) -> str:
+    """`evals`: row name (DEFAULT_ROWS) -> its seeds' evaluate summaries."""
+    metrics = [*TABLE2_METRICS[:2], ("timeout", "timeout rate (%)", ".0f", 100.0),
+               *TABLE2_METRICS[2:]]  # fmt: skip
+    lines = ["| configuration | seeds | " + " | ".join(m[1] for m in metrics) + " |",
+             "| --- | --- |" + " --- |" * len(metrics)]  # fmt: skip
+    for name, label in DEFAULT_ROWS.items():
+        runs = evals.get(name, [])
+        cells = [seed_stats(per_seed(runs, key)).text(fmt, scale) for key, _, fmt, scale in metrics]
+        lines.append(f"| {label} | {len(runs)} | " + " | ".join(cells) + " |")
+    success, path, time = PAPER_TABLE2["td3_rrt"]
+    # the paper: 5 seeds, collisions "near 8%" (section 5.2), reward "about 1850 ± 50" (5.1)
+    lines.append(f"| paper: TD3+RRT | 5 | {success} | 8 | n/a | {path} | {time} | 1850 ± 50 |")
+    return "\n".join(lines)
