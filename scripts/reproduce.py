@@ -176,10 +176,17 @@ def run_jobs(jobs: list[Job], args: argparse.Namespace, record: dict) -> list[st
         if args.ray:
             run_on_ray(batch, args, note)
         else:
-            with ThreadPoolExecutor(max_workers=args.jobs) as pool:
-                futures = {pool.submit(run_command, j.cmd, str(j.log), str(REPO)): j for j in batch}
+            pool = ThreadPoolExecutor(max_workers=args.jobs)
+            futures = {pool.submit(run_command, j.cmd, str(j.log), str(REPO)): j for j in batch}
+            try:
                 for fut, j in futures.items():
                     note(j, *fut.result())
+            except KeyboardInterrupt:
+                # a terminal's Ctrl-C reached the running jobs too, and they save; start no
+                # queued one (a plain `with` would run them all before it let go)
+                pool.shutdown(wait=True, cancel_futures=True)
+                raise
+            pool.shutdown()
     bar.close()
     return failed
 

@@ -82,3 +82,28 @@ def test_ray_local_runs_jobs_to_the_same_files_as_the_process_pool(tmp_path: Pat
         assert sorted(record["jobs"]) == ["j0", "j1"]
         outputs[backend] = {p.name: p.read_text() for p in where.glob("*.txt")}
     assert outputs[None] == outputs["local"] == {"j0.txt": "job 0", "j1.txt": "job 1"}
+
+
+def test_ctrl_c_starts_no_queued_job(tmp_path: Path) -> None:
+    """Ctrl-C while the process pool runs: the running job ends (it got the signal too, or, as
+    here, finishes), and none of the queued ones starts."""
+    script = f"""
+import argparse, os, signal, sys, threading
+sys.path.insert(0, {str(REPO)!r})
+from pathlib import Path
+from tests.script_module import load_script
+mod = load_script("reproduce")
+where = Path({str(tmp_path)!r})
+write = "import sys, time, pathlib; time.sleep(1.5); pathlib.Path(sys.argv[1]).write_text('x')"
+jobs = [mod.Job(f"j{{k}}", [sys.executable, "-c", write, str(where / f"j{{k}}.txt")],
+                where / f"j{{k}}.txt", where / f"j{{k}}.log") for k in range(3)]
+threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT)).start()
+try:
+    mod.run_jobs(jobs, argparse.Namespace(ray=None, jobs=1), {{"jobs": {{}}}})
+except KeyboardInterrupt:
+    sys.exit(130)
+"""
+    run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                         timeout=60, cwd=REPO)  # fmt: skip
+    assert run.returncode == 130, run.stderr[-2000:]
+    assert sorted(p.name for p in tmp_path.glob("*.txt")) == ["j0.txt"]
