@@ -118,9 +118,8 @@ def campaign(args: argparse.Namespace, runs: Path) -> list[Job]:
                    "--out", str(out)]  # fmt: skip
             jobs.append(Job(out.name, cmd, out / "summary.json", runs / "logs" / f"{out.name}.log",
                             needs=[trained.name]))  # fmt: skip
-    for (name, flags), k in itertools.product(DEFAULT_FLAGS.items(), range(args.seeds)):
-        if k >= len(DEFAULT_POLICIES):
-            break
+    shipped = range(min(args.seeds, len(DEFAULT_POLICIES)))  # one shipped policy per seed
+    for (name, flags), k in itertools.product(DEFAULT_FLAGS.items(), shipped):
         out = runs / f"{name}_seed{k}"
         cmd = [*LAUNCH, "evaluate", "--world", WORLD, "--policy", str(REPO / DEFAULT_POLICIES[k]),
                "--planner", "rrt", *flags, "--scenarios", str(args.scenarios),

@@ -107,3 +107,18 @@ except KeyboardInterrupt:
                          timeout=60, cwd=REPO)  # fmt: skip
     assert run.returncode == 130, run.stderr[-2000:]
     assert sorted(p.name for p in tmp_path.glob("*.txt")) == ["j0.txt"]
+
+
+def test_the_extra_rows_have_every_shipped_policy_when_seeds_outnumber_them(
+    tmp_path: Path,
+) -> None:
+    """With more seeds than shipped `default` policies, each extra row still gets one
+    evaluation per shipped policy (a `break` once cut the second row out at --seeds 3)."""
+    mod = load_script("reproduce")
+    args = argparse.Namespace(
+        preset="paper", steps=600, transfer_steps=300, scenarios=1, seeds=3, fig9_episode=0
+    )
+    names = {j.name for j in mod.campaign(args, tmp_path)}
+    shipped = len(mod.DEFAULT_POLICIES)
+    for row in mod.DEFAULT_FLAGS:
+        assert {n for n in names if n.startswith(row)} == {f"{row}_seed{k}" for k in range(shipped)}
