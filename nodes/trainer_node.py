@@ -114,6 +114,8 @@ class TrainerNode(Node):
         t0 = time.perf_counter()
         summary = trainer.run()
         summary["wall_s"] = round(time.perf_counter() - t0, 1)
+        if self.p["safety"]:  # steps where the monitor ended the learner's trajectory (SAILR)
+            summary["interventions_ended"] = self.env.interventions_ended
         if summary["interrupted"]:
             return 130
         final = int(self.p["final_eval"])

@@ -9,7 +9,9 @@ during the step (design section 6), with the outcome the simulator reports.
 With `safety` the commands go to /cmd_vel_nav and the collision monitor node sends
 what it lets through; its /safety/state for each command says how far it moved it,
 which the reward's `intervention_penalty` prices. The agent's own action is what is
-learned from (the monitor is part of the environment it acts in).
+learned from (the monitor is part of the environment it acts in). With the reward's
+`intervention_end`, a large enough change ends the learner's trajectory there, priced as
+a collision (SAILR), while the episode goes on under the monitor.
 """
 
 from __future__ import annotations
@@ -24,7 +26,7 @@ from rclpy.node import Node
 from hybridnav.learning.training import Step
 from hybridnav.task.actions import from_command, to_command
 from hybridnav.task.observation import ObservationBuilder, ObservationSpec, relative_target
-from hybridnav.task.reward import Outcome, RewardConfig, step_reward
+from hybridnav.task.reward import Outcome, RewardConfig, ends_at_intervention, step_reward
 from hybridnav_ros.conversions import quaternion_yaw, stamp_ns
 from hybridnav_ros.lockstep import LockstepClient
 from hybridnav_ros.waiting import spin_until
@@ -61,6 +63,7 @@ class RosNavigationEnv:
         self.action = np.zeros(2, np.float32)
         self.pending = -1
         self.sent_states = 0  # /safety/state messages in before the last command
+        self.interventions_ended = 0  # learner trajectories ended by the monitor (SAILR)
 
     def _on_subgoal(self, msg: SubGoal) -> None:
         self.subgoals[stamp_ns(msg.header.stamp)] = msg
@@ -184,6 +187,10 @@ class RosNavigationEnv:
             info = {"outcome": outcome.name, "path_length": res.path_length, "steps": res.steps}
             terminated = outcome in (Outcome.SUCCESS, Outcome.COLLISION)
             return Step(obs, r, terminated, not terminated, info)
+        if ends_at_intervention(self.reward, moved):
+            self.interventions_ended += 1
+            r = self.reward.collision - self.reward.intervention_penalty * moved
+            return Step(self._observe(stamp), r, False, False, absorbing=True)
         r = step_reward(self.reward, Outcome.RUNNING, d_prev, d_now, self._min_range(), moved)
         return Step(self._observe(stamp), r, False, False)
 

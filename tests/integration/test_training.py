@@ -8,6 +8,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 REPO = Path(__file__).resolve().parents[2]
@@ -51,15 +52,17 @@ def test_hybrid_training_through_ros_writes_metrics_and_resumes(tmp_path: Path) 
 
 def test_training_with_the_collision_monitor_in_the_loop(tmp_path: Path) -> None:
     """`--safety monitor`: the agent's commands reach the simulator only through the collision
-    monitor node, whose /safety/state for each one prices the change (intervention_penalty);
-    a trainer not wired to it would wait for observations or states that never come."""
+    monitor node, whose /safety/state for each one prices the change (intervention_penalty)
+    and, past intervention_end, ends the learner's trajectory there (SAILR); a trainer not
+    wired to it would wait for observations or states that never come."""
     import torch
 
     preset = tmp_path / "loop.yaml"
     text = (REPO / "config/presets/quick.yaml").read_text()
     preset.write_text(
         text.replace(
-            "reward: {step_penalty: 1.0}", "reward: {step_penalty: 1.0, intervention_penalty: 5.0}"
+            "reward: {step_penalty: 1.0}",
+            "reward: {step_penalty: 1.0, intervention_penalty: 5.0, intervention_end: 0.25}",
         )
     )
     out = tmp_path / "run"
@@ -78,3 +81,11 @@ def test_training_with_the_collision_monitor_in_the_loop(tmp_path: Path) -> None
     assert "min time to collision" in log
     with open(out / "episodes.csv") as f:
         assert list(csv.DictReader(f)), "no episode finished"
+    # random actions in the dynamic world: the monitor overrules some, and those end the
+    # learner's trajectory (stored terminal) without ending the episode
+    ended = json.loads((out / "progress.json").read_text())["interventions_ended"]
+    with open(out / "episodes.csv") as f:
+        terminal = sum(r["outcome"] in ("SUCCESS", "COLLISION") for r in csv.DictReader(f))
+    with np.load(out / "buffer.npz") as buffer:
+        dones = int(buffer["dones"].sum())
+    assert ended > 0 and dones == terminal + ended, (ended, terminal, dones)

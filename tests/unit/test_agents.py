@@ -186,3 +186,29 @@ def test_training_resumes_exactly(tmp_path: Path) -> None:
     b, _ = TD3.load(tmp_path / "split" / "checkpoint.pt")
     for k, v in a.actor.state_dict().items():
         assert torch.equal(v, b.actor.state_dict()[k])
+
+
+class Overruled(PointGoal):
+    """PointGoal where every 5th step of an episode is overruled by a safety layer: the
+    learner's trajectory ends there (absorbing), the episode goes on."""
+
+    def send(self, action: np.ndarray) -> None:
+        super().send(action)
+        if not self.step.done and self.t % 5 == 0:
+            self.step = Step(self.step.obs, -120.0, False, False, absorbing=True)
+
+
+def test_an_absorbing_step_is_stored_terminal_and_the_episode_goes_on(tmp_path: Path) -> None:
+    env = Overruled()
+    cfg = RunConfig(
+        total_steps=200, learning_starts=10**9, buffer_size=1000, eval_every=10**9,
+        checkpoint_every=10**9, eval_episodes=0, progress=False, seed=2,
+    )  # fmt: skip
+    trainer = Trainer(TD3(2, 2, seed=0), env, cfg, tmp_path)
+    trainer.run()
+    n = trainer.buffer.size
+    rewards, dones = trainer.buffer.rewards[:n, 0], trainer.buffer.dones[:n, 0]
+    assert n == 200
+    assert np.all(dones[rewards == -120.0] == 1.0) and (rewards == -120.0).sum() > 10
+    lengths = [int(r.split(",")[5]) for r in (tmp_path / "episodes.csv").read_text().split()[1:]]
+    assert max(lengths) > 5  # an episode went on past its first absorbing step

@@ -115,6 +115,16 @@ def test_the_intervention_cost_prices_how_far_the_safety_layer_moved_the_action(
     ) == pytest.approx(15.0)
 
 
+def test_a_large_enough_intervention_ends_the_learners_trajectory_only_when_asked() -> None:
+    from hybridnav.task.reward import ends_at_intervention
+
+    cfg = RewardConfig(intervention_end=0.25)
+    assert not ends_at_intervention(cfg, 0.0)
+    assert not ends_at_intervention(cfg, 0.2)
+    assert ends_at_intervention(cfg, 0.25) and ends_at_intervention(cfg, 1.5)
+    assert not ends_at_intervention(RewardConfig(), 2.0)  # off by default
+
+
 def test_strided_frames_show_the_scan_of_stride_periods_ago() -> None:
     from hybridnav.task.observation import ObservationBuilder, ObservationSpec
 

@@ -50,6 +50,9 @@ class Step:
     terminated: bool  # success or collision: no bootstrap
     truncated: bool  # timeout
     info: dict[str, Any] = field(default_factory=dict)  # outcome, path_length on the last step
+    # the learner's trajectory ends here (stored without bootstrap) though the episode goes on:
+    # a safety layer had to overrule the action (`RewardConfig.intervention_end`)
+    absorbing: bool = False
 
     @property
     def done(self) -> bool:
@@ -232,7 +235,7 @@ class Trainer:
                             self.buffer.sample(self.agent.cfg.batch_size, self.agent.rng)
                         )
                     st = self.env.receive()
-                    self.buffer.add(obs, action, st.reward, st.obs, st.terminated)
+                    self.buffer.add(obs, action, st.reward, st.obs, st.terminated or st.absorbing)
                     obs = st.obs
                     disc += cfg.gamma**length * st.reward
                     ret, length = ret + st.reward, length + 1

@@ -33,6 +33,16 @@ class RewardConfig:
     # --safety monitor`), a cost per unit of how far it moved the command (the distance in the
     # normalised [-1, 1]^2 action square), so the policy learns to need it less; 0: none
     intervention_penalty: float = 0.0
+    # not in the paper: SAILR's form (Wagener et al. 2021), with the monitor in the loop: a
+    # change of at least this much (normalised units) ends the learner's trajectory there,
+    # priced as a collision, while the episode goes on under the monitor; 0: off
+    intervention_end: float = 0.0
+
+
+def ends_at_intervention(cfg: RewardConfig, intervention: float) -> bool:
+    """True when the safety layer's change to the step's action ends the learner's trajectory
+    (SAILR: the state-action the layer had to overrule is valued as a collision)."""
+    return cfg.intervention_end > 0.0 and intervention >= cfg.intervention_end
 
 
 def step_reward(
