@@ -212,3 +212,24 @@ def test_an_absorbing_step_is_stored_terminal_and_the_episode_goes_on(tmp_path: 
     assert np.all(dones[rewards == -120.0] == 1.0) and (rewards == -120.0).sum() > 10
     lengths = [int(r.split(",")[5]) for r in (tmp_path / "episodes.csv").read_text().split()[1:]]
     assert max(lengths) > 5  # an episode went on past its first absorbing step
+
+
+class TimesOut(PointGoal):
+    """PointGoal whose goal is never reached: every episode is a 50-step timeout."""
+
+    def send(self, action: np.ndarray) -> None:
+        self.t += 1
+        timeout = self.t >= 50
+        self.step = Step(self.p.astype(np.float32), -0.1, False, timeout)
+        if timeout:
+            self.step.info = {"outcome": "TIMEOUT", "path_length": 0.0}
+
+
+def test_a_budget_that_ends_mid_episode_still_gets_its_last_evaluation(tmp_path: Path) -> None:
+    cfg = RunConfig(
+        total_steps=125, learning_starts=10**9, buffer_size=1000, eval_every=10**9,
+        checkpoint_every=10**9, eval_episodes=1, progress=False, seed=2,
+    )  # fmt: skip
+    Trainer(TD3(2, 2, seed=0), TimesOut(), cfg, tmp_path).run()
+    rows = (tmp_path / "eval.csv").read_text().split()[1:]
+    assert [int(r.split(",")[0]) for r in rows] == [125]

@@ -193,6 +193,18 @@ class Trainer:
         )
 
     # -- the loop --------------------------------------------------------------------------
+    def _evaluate(self, logs: dict[str, CsvLog], bar: Any) -> None:
+        """The periodic evaluation: a row of eval.csv, TensorBoard scalars, a line."""
+        cfg = self.cfg
+        ev = evaluate(self.agent, self.eval_env, cfg.eval_seed, cfg.eval_episodes)
+        logs["eval"].write({"global_step": self.global_step, **ev})
+        for k in ("success", "collision", "mean_return"):
+            self.tb.add_scalar(f"eval/{k}", ev[k], self.global_step)
+        bar.write(
+            f"step {self.global_step}: eval success {ev['success']:.0%}, "
+            f"collision {ev['collision']:.0%} ({cfg.eval_episodes} episodes)"
+        )
+
     def run(self) -> dict:
         from torch.utils.tensorboard import SummaryWriter
         from tqdm import tqdm
@@ -261,6 +273,8 @@ class Trainer:
                         break
                 if not st.done:  # the budget ran out mid-episode; a resume starts a new one
                     self.episode += 1
+                    if cfg.eval_episodes > 0:  # the last periodic evaluation is not skipped
+                        self._evaluate(logs, bar)
                     self.save()
                     break
                 self.recent.append(st.info["outcome"])
@@ -284,14 +298,7 @@ class Trainer:
                 due = self.global_step >= next_eval or self.global_step >= cfg.total_steps
                 if due and cfg.eval_episodes > 0:
                     next_eval += cfg.eval_every
-                    ev = evaluate(self.agent, self.eval_env, cfg.eval_seed, cfg.eval_episodes)
-                    logs["eval"].write({"global_step": self.global_step, **ev})
-                    for k in ("success", "collision", "mean_return"):
-                        self.tb.add_scalar(f"eval/{k}", ev[k], self.global_step)
-                    bar.write(
-                        f"step {self.global_step}: eval success {ev['success']:.0%}, "
-                        f"collision {ev['collision']:.0%} ({cfg.eval_episodes} episodes)"
-                    )
+                    self._evaluate(logs, bar)
                 if self.global_step >= next_ckpt or self.global_step >= cfg.total_steps:
                     next_ckpt += cfg.checkpoint_every
                     self.save()
