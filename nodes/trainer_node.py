@@ -20,10 +20,10 @@ from pathlib import Path
 import rclpy
 from rclpy.node import Node
 
-from hybridnav.learning.agents.algorithms import ALGORITHMS
 from hybridnav.learning.agents.checkpoint import CheckpointError
 from hybridnav.learning.presets import load_preset
-from hybridnav.learning.training import RunConfig, Trainer, evaluate, set_threads
+from hybridnav.learning.run_setup import make_agent, run_config
+from hybridnav.learning.training import Trainer, evaluate, set_threads
 from hybridnav.records.atomic_write import write_json_atomic
 from hybridnav.records.provenance import git_commit
 from hybridnav_ros.parameters import declare_parameters
@@ -56,18 +56,9 @@ class TrainerNode(Node):
     def __init__(self) -> None:
         super().__init__("trainer")
         self.p = declare_parameters(self, PARAMS)
-        algo = str(self.p["algorithm"])
-        if algo not in ALGORITHMS:
-            raise ValueError(f"parameter algorithm: {algo!r} is not one of {sorted(ALGORITHMS)}")
         self.preset = load_preset(str(self.p["preset"]))
-        t = self.preset.training
-        set_threads(t.torch_threads)
-        agent_cls, cfg_cls = ALGORITHMS[algo]
-        try:
-            cfg = cfg_cls(**self.preset.agent.get(algo, {}))
-        except TypeError as e:
-            raise ValueError(f"preset {self.preset.name}: key 'agent.{algo}': {e}") from e
-        self.agent = agent_cls(self.preset.observation.size, 2, cfg, seed=int(self.p["seed"]))
+        set_threads(self.preset.training.torch_threads)
+        self.agent = make_agent(self.preset, str(self.p["algorithm"]), int(self.p["seed"]))
         self.out = Path(str(self.p["out"]))
         if self.p["init_from"] and not (self.out / "checkpoint.pt").exists():
             self.agent.init_from(str(self.p["init_from"]))
@@ -79,19 +70,13 @@ class TrainerNode(Node):
             bool(self.p["use_subgoals"]),
             safety=bool(self.p["safety"]),
         )
-        self.run_cfg = RunConfig(
-            total_steps=int(self.p["steps"]),
-            seed=int(self.p["seed"]),
-            learning_starts=t.learning_starts,
-            buffer_size=t.buffer_size,
-            log_every=t.log_every,
-            checkpoint_every=t.checkpoint_every,
-            eval_every=t.eval_every,
-            eval_episodes=t.eval_episodes,
-            eval_seed=t.eval_seed,
-            gamma=cfg.gamma,
+        self.run_cfg = run_config(
+            self.preset,
+            self.agent,
+            int(self.p["steps"]),
+            int(self.p["seed"]),
             progress=bool(self.p["progress"]),
-            random_warmup=not self.p["init_from"],  # a transferred policy acts from the start
+            transferred=bool(self.p["init_from"]),
         )
 
     def meta(self) -> dict:

@@ -459,12 +459,29 @@ def watch(group, main, others_grace: float = 60.0) -> int:
 def train_stage(
     args: argparse.Namespace, world: str, steps: int, out: Path, init_from: str | None
 ) -> int:
+    """One training stage (through ROS, or `--in-process`), then its final evaluation."""
+    from hybridnav.learning.presets import load_preset
+
+    preset = load_preset(args.preset)
+    out.mkdir(parents=True, exist_ok=True)
+    stage = train_stage_in_process if args.in_process else train_stage_ros
+    rc = stage(args, world, steps, out, init_from)
+    if rc != 0:
+        return rc
+    episodes = preset.training.final_eval_episodes if args.final_eval is None else args.final_eval
+    return final_evaluation(out, world, args.planner, preset.training.eval_seed, episodes, args)
+
+
+def train_stage_ros(
+    args: argparse.Namespace, world: str, steps: int, out: Path, init_from: str | None
+) -> int:
+    """The stage through ROS: the simulator, the planning chain (and the collision monitor)
+    and the trainer node on a private domain."""
     from hybridnav.learning.presets import load_preset
     from hybridnav_ros.process_group import ros_args
 
     preset = load_preset(args.preset)
     hybrid = args.planner != "none"
-    out.mkdir(parents=True, exist_ok=True)
     with domain_group(out / "logs", args.domain_id) as group:
         sim_params = {"world": world, "seed": args.seed}
         group.start(
@@ -506,11 +523,22 @@ def train_stage(
         trainer = group.start(
             "trainer", REPO / "nodes/trainer_node.py", ros_args(params), to_terminal=True
         )
-        rc = watch(group, trainer)
-    if rc != 0:
-        return rc
-    episodes = preset.training.final_eval_episodes if args.final_eval is None else args.final_eval
-    return final_evaluation(out, world, args.planner, preset.training.eval_seed, episodes, args)
+        return watch(group, trainer)
+
+
+def train_stage_in_process(
+    args: argparse.Namespace, world: str, steps: int, out: Path, init_from: str | None
+) -> int:
+    """`--in-process`: the stage in this process on the Gymnasium environment (no nodes)."""
+    from hybridnav.learning.in_process import train_in_process
+
+    print(f"training in process (no ROS nodes): {steps} steps in {world} -> {out}", flush=True)
+    summary = train_in_process(
+        algorithm=args.algorithm, preset=args.preset, world=world,
+        planner=None if args.planner == "none" else args.planner, steps=steps, seed=args.seed,
+        out=out, init_from=str(Path(init_from).resolve()) if init_from else None,
+    )  # fmt: skip
+    return 130 if summary["interrupted"] else 0
 
 
 def final_evaluation(
@@ -556,6 +584,12 @@ def final_evaluation(
 def cmd_train(args: argparse.Namespace) -> int:
     from hybridnav.learning.presets import load_preset
 
+    if args.in_process and args.safety == "monitor":
+        sys.stderr.write(
+            "launch.py train: --in-process runs no collision monitor node; "
+            "use --safety off with it, or train through ROS\n"
+        )
+        return 2
     out = Path(args.out)
     init_from = args.init_from
     if args.transfer:
@@ -636,6 +670,12 @@ def build_parser() -> argparse.ArgumentParser:
         help="monitor: train with nodes/collision_monitor_node.py between the agent and the "
         "simulator (forward only); the preset's reward.intervention_penalty prices each change "
         "it makes; the final evaluation is still the controller alone (default: off)",
+    )  # fmt: skip
+    train.add_argument(
+        "--in-process", action="store_true",
+        help="train in this one process on the Gymnasium environment (the same core, loop "
+        "and run directory, no ROS nodes; about 3x the steps per core); the final evaluation "
+        "still runs through ROS. Not with --safety monitor",
     )  # fmt: skip
     train.add_argument(
         "--transfer",

@@ -89,3 +89,28 @@ def test_training_with_the_collision_monitor_in_the_loop(tmp_path: Path) -> None
     with np.load(out / "buffer.npz") as buffer:
         dones = int(buffer["dones"].sum())
     assert ended > 0 and dones == terminal + ended, (ended, terminal, dones)
+
+
+def test_training_in_process_then_the_final_evaluation_through_ros(tmp_path: Path) -> None:
+    """`train --in-process`: no nodes while training, the same run directory, and the final
+    evaluation by `evaluate` over the real chain."""
+    out = tmp_path / "run"
+    cmd = [
+        sys.executable, str(REPO / "scripts/launch.py"), "train", "--in-process",
+        "--algorithm", "td3", "--planner", "rrt", "--world", str(REPO / "worlds/static_4x4.yaml"),
+        "--steps", "600", "--preset", "quick", "--seed", "3", "--final-eval", "1",
+        "--out", str(out),
+    ]  # fmt: skip
+    run = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, run.stderr[-3000:]
+    assert not (out / "logs" / "trainer.log").exists()  # no trainer node ran
+    final = json.loads((out / "final_eval.json").read_text())
+    assert final["global_step"] == 600 and final["episodes"] == 1
+    summary = json.loads((out / "final_eval" / "summary.json").read_text())
+    assert summary["mode"] and summary["episodes"][0]["outcome"] in (
+        "SUCCESS",
+        "COLLISION",
+        "TIMEOUT",
+    )
+    refused = subprocess.run([*cmd, "--safety", "monitor"], capture_output=True, text=True)
+    assert refused.returncode == 2 and "--in-process runs no collision monitor" in refused.stderr

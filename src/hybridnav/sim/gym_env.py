@@ -91,6 +91,8 @@ class NavigationEnv(gym.Env):
             "episode_seed": self.engine.scenario.seed,
             "outcome": r.outcome.name,
             "subgoal": self.target,
+            "path_length": r.path_length,
+            "steps": r.step,
         }
         if self.chain is not None:  # its wall time is in self.chain.stats, not here (not seeded)
             st = self.chain.stats
@@ -98,11 +100,16 @@ class NavigationEnv(gym.Env):
         return info
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        """`options={"episode_seed": s}` starts exactly the scenario of episode seed `s` (as a
+        training run's episode k is `episode_seed(run seed, k)`), leaving the count alone."""
         super().reset(seed=seed)
         if seed is not None:
             self.scenario_seed, self.episode = seed, 0
-        r = self.engine.reset(episode_seed(self.scenario_seed, self.episode))
-        self.episode += 1
+        if options and "episode_seed" in options:
+            r = self.engine.reset(int(options["episode_seed"]))
+        else:
+            r = self.engine.reset(episode_seed(self.scenario_seed, self.episode))
+            self.episode += 1
         self.builder.reset()
         self.action = np.zeros(2, np.float32)
         if self.chain is not None:
