@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import csv
 from pathlib import Path
 
 import numpy as np
@@ -233,3 +234,26 @@ def test_a_budget_that_ends_mid_episode_still_gets_its_last_evaluation(tmp_path:
     Trainer(TD3(2, 2, seed=0), TimesOut(), cfg, tmp_path).run()
     rows = (tmp_path / "eval.csv").read_text().split()[1:]
     assert [int(r.split(",")[0]) for r in rows] == [125]
+
+
+def test_a_run_resumed_without_its_buffer_refills_it_before_it_learns(tmp_path: Path) -> None:
+    """A committed checkpoint goes on on a new machine without buffer.npz (not committed):
+    no update samples an empty buffer; learning starts again after learning_starts steps."""
+
+    def run(steps: int) -> Trainer:
+        cfg = RunConfig(
+            total_steps=steps, learning_starts=100, buffer_size=1000, eval_every=10**9,
+            checkpoint_every=10**9, eval_episodes=0, progress=False, seed=2, log_every=50,
+        )  # fmt: skip
+        trainer = Trainer(TD3(2, 2, seed=0), PointGoal(), cfg, tmp_path)
+        trainer.run()
+        return trainer
+
+    run(300)
+    (tmp_path / "buffer.npz").unlink()
+    again = run(500)
+    assert again.global_step == 500 and len(again.buffer) == 200
+    with open(tmp_path / "train.csv") as f:
+        rows = {int(r["global_step"]): r for r in csv.DictReader(f)}
+    assert rows[350]["critic_loss"] == "nan"  # refilling: no update yet
+    assert rows[450]["critic_loss"] != "nan"

@@ -242,7 +242,9 @@ class Trainer:
                     else:
                         action = self.agent.act(obs, explore=True)
                     self.env.send(action)
-                    if self.global_step >= cfg.learning_starts:  # overlaps the simulator's step
+                    # overlaps the simulator's step; a run resumed without its buffer (a
+                    # committed checkpoint on a new machine) first refills learning_starts
+                    if len(self.buffer) >= max(cfg.learning_starts, 1):
                         last_info = self.agent.update(
                             self.buffer.sample(self.agent.cfg.batch_size, self.agent.rng)
                         )
