@@ -6,7 +6,9 @@
    interleaved in one process so both see the same machine.
 2. End-to-end ROS training steps per second (one update per step), through
    `scripts/launch.py train` with the default preset's task and agent: TD3 alone and
-   TD3 + RRT (planner, sub-goal manager and monitor as processes).
+   TD3 + RRT (planner, sub-goal manager and monitor as processes); and the same with
+   `--in-process` (one process, no nodes). Each also gives the CPU seconds per step of
+   all its processes together, since through ROS one run spreads over both cores.
 
 Writes results/bench_train.json.
 """
@@ -15,6 +17,7 @@ from __future__ import annotations
 
 import csv
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -99,8 +102,11 @@ def bench_updates(obs_size: int, rounds: int = 20, updates: int = 50) -> dict:
     }
 
 
-def bench_ros(planner: str, steps: int, learning_starts: int, tree: Path = REPO) -> dict:
-    """Steps per second of `launch.py train` in the checkout `tree` (this one by default)."""
+def bench_ros(
+    planner: str, steps: int, learning_starts: int, tree: Path = REPO, in_process: bool = False
+) -> dict:
+    """Steps per second of `launch.py train` in the checkout `tree` (this one by default),
+    through ROS or `--in-process`, and the CPU seconds per step of all its processes."""
     data = yaml.safe_load((tree / "config" / "presets" / "default.yaml").read_text())
     data["training"].update(
         learning_starts=learning_starts,
@@ -118,11 +124,12 @@ def bench_ros(planner: str, steps: int, learning_starts: int, tree: Path = REPO)
             sys.executable, str(tree / "scripts/launch.py"), "train", "--algorithm", "td3",
             "--planner", planner, "--world", str(tree / "worlds/dynamic_8x8.yaml"),
             "--steps", str(steps), "--preset", str(preset), "--out", str(out),
+            *(["--in-process"] if in_process else []),
         ]  # fmt: skip
         env = dict(os.environ, PYTHONPATH=str(tree / "src"))
-        t0 = time.perf_counter()
+        t0, cpu0 = time.perf_counter(), children_cpu()
         run = subprocess.run(cmd, capture_output=True, text=True, timeout=3600, cwd=tree, env=env)
-        wall = time.perf_counter() - t0
+        wall, cpu = time.perf_counter() - t0, children_cpu() - cpu0
         if run.returncode != 0:
             raise RuntimeError(f"training run failed: {run.stderr[-2000:]}")
         with open(out / "train.csv") as f:
@@ -130,13 +137,21 @@ def bench_ros(planner: str, steps: int, learning_starts: int, tree: Path = REPO)
     rates = [float(r["steps_per_s"]) for r in rows]
     return {
         "planner": planner,
+        "backend": "in-process" if in_process else "ros",
         "steps": steps,
         "learning_starts": learning_starts,
         "steps_per_s_with_updates_median": statistics.median(rates),
         "steps_per_s_with_updates_min": min(rates),
         "wall_s_incl_startup": round(wall, 1),
+        "cpu_ms_per_step_incl_startup": round(1000 * cpu / steps, 2),
         "target_steps_per_s": 150,
     }
+
+
+def children_cpu() -> float:
+    """User + system CPU seconds of the finished child processes (and theirs) so far."""
+    ru = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return ru.ru_utime + ru.ru_stime
 
 
 def main() -> int:
@@ -149,9 +164,14 @@ def main() -> int:
     )
     ros = []
     for planner in ("none", "rrt"):
-        r = bench_ros(planner, steps=6000, learning_starts=1000)
-        ros.append(r)
-        print(f"ROS training ({planner}): {r['steps_per_s_with_updates_median']:.0f} steps/s")
+        for in_process in (False, True):  # side by side, one after the other
+            r = bench_ros(planner, steps=6000, learning_starts=1000, in_process=in_process)
+            ros.append(r)
+            print(
+                f"training ({r['backend']}, {planner}): "
+                f"{r['steps_per_s_with_updates_median']:.0f} steps/s, "
+                f"{r['cpu_ms_per_step_incl_startup']:.1f} CPU ms a step"
+            )
     write_json_atomic(
         REPO / "results" / "bench_train.json",
         {**context, "updates": updates, "ros_training": ros},

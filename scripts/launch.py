@@ -674,7 +674,7 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument(
         "--in-process", action="store_true",
         help="train in this one process on the Gymnasium environment (the same core, loop "
-        "and run directory, no ROS nodes; about 3x the steps per core); the final evaluation "
+        "and run directory, no ROS nodes; see bench_train for its speed); the final evaluation "
         "still runs through ROS. Not with --safety monitor",
     )  # fmt: skip
     train.add_argument(

@@ -103,7 +103,10 @@ def rows() -> list[tuple[str, str, str, str]]:
         for r in train["ros_training"]:
             what = "TD3 alone" if r["planner"] == "none" else "TD3+RRT"
             rate = f"{r['steps_per_s_with_updates_median']:.0f} steps/s"
-            out.append((f"ROS training with one update per step, {what}", rate, "160", src))
+            if "cpu_ms_per_step_incl_startup" in r:  # since the in-process rows
+                rate += f", {r['cpu_ms_per_step_incl_startup']:.1f} CPU ms a step"
+            how = "in-process" if r.get("backend") == "in-process" else "ROS"
+            out.append((f"{how} training with one update per step, {what}", rate, "160", src))
     for path in sorted((REPO / "results").glob("eval_*.json")):
         ev = json.loads(path.read_text())
         iv = ev["summary"]["intervals"]

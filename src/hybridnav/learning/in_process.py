@@ -2,9 +2,10 @@
 on the Gymnasium `NavigationEnv` (the same core: episode engine, observation builder, planner
 chain) instead of the simulator and planning nodes over DDS.
 
-Why: through ROS one run keeps both cores busy for about 50 steps/s (five processes and
-their messages per step); here one run takes one core, so two side by side train about three
-times as many steps per hour (`scripts/bench_train.py` measures both). What it leaves out:
+Why: through ROS every step passes through five processes and their messages over DDS;
+here a run is one process that needs neither, so several runs share the cores with less
+overhead, and a run can go on where ROS is not installed (`scripts/bench_train.py`
+measures both ways: steps per second and CPU time per step). What it leaves out:
 the collision monitor in the loop (`--safety monitor` needs the nodes) and the chain's
 timing through DDS (the in-process chain checks the sub-goal on this step's costmap, the
 nodes on the last one published; on the 100 fixed scenarios the shipped policy measured
