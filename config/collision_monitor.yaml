@@ -14,3 +14,5 @@ collision_monitor:
                           # (launch.py --reverse V sets -V here and in the simulator)
     turn_back_ttc: 0.0    # > 0: a mover may also turn back (carts at an aisle's end); its
                           # reversed prediction must stay clear this long [s]; 0: off
+    turn_back_min_recede: -1.0  # ... only a mover moving away from the robot this fast [m/s]
+                          # (the one it follows); -1: every mover

@@ -58,6 +58,11 @@ PARAMS: dict[str, tuple[object, str]] = {
         "> 0: a tracked mover may turn back, and its points moved at minus its velocity must "
         "stay clear this long [s] too; 0: off",
     ),
+    "turn_back_min_recede": (
+        DEFAULTS.turn_back_min_recede,
+        "only a mover moving away from the robot at least this fast [m/s] may turn back (the "
+        "one it follows); -1: every mover",
+    ),
 }
 
 
@@ -76,6 +81,7 @@ class CollisionMonitorNode(Node):
             stuck_steps=int(p["stuck_steps"]),
             recovery_distance=float(p["recovery_distance"]),
             turn_back_ttc=float(p["turn_back_ttc"]),
+            turn_back_min_recede=float(p["turn_back_min_recede"]),
         )
         self.layer = SafetyLayer(cfg)
         self.odom: dict[int, Odometry] = {}

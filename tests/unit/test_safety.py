@@ -13,6 +13,7 @@ from hybridnav.safety.collision_monitor import (
     Decision,
     MovingPoints,
     SafetyConfig,
+    receding,
 )
 from hybridnav.safety.safety_layer import SafetyLayer
 from hybridnav.sim.drive import Pose2, integrate_arc
@@ -179,6 +180,28 @@ def test_following_a_cart_closely_passes_unless_it_may_turn_back():
         outs[turn_back] = layer.check(0.3, 0.0)
     assert outs[0.0].decision == Decision.PASS  # constant velocity: it stays ahead
     assert outs[1.0].decision != Decision.PASS and outs[1.0].v < 0.3  # it might come back
+
+
+def test_only_a_receding_mover_may_turn_back_when_asked():
+    """turn_back_min_recede: the cart ahead that drives away may turn back, and the check
+    keeps its distance from it; one that crosses the robot's path is predicted as it moves."""
+    arc = np.linspace(2.3, 4.0, 20)
+    ahead = np.column_stack((0.6 + 0.15 * np.cos(arc), 0.15 * np.sin(arc)))
+    # the other has just crossed the robot's path ahead, to its left, and drives on
+    away = MovingPoints(ahead, (0.3, 0.0))
+    across = MovingPoints(ahead + np.array([0.0, 0.4]), (0.0, 0.3))
+    assert receding(away) == pytest.approx(0.3, abs=0.01) and receding(across) == 0.0
+
+    def check(cart: MovingPoints, min_recede: float):
+        layer = SafetyLayer(SafetyConfig(turn_back_ttc=1.0, turn_back_min_recede=min_recede))
+        layer.observe(0.0, (0, 0, 0), scan(scene(), Pose2(0, 0, 0)), INC)
+        layer.moving += [cart]
+        return layer.check(0.3, 0.0)
+
+    assert check(away, 0.1).decision != Decision.PASS  # followed: it may come back
+    crossing = {m: check(across, m) for m in (-1.0, 0.1)}
+    assert crossing[-1.0].decision != Decision.PASS  # every mover: coming back, it would block
+    assert crossing[0.1].decision == Decision.PASS  # it goes on to the left, out of the way
 
 
 # -- closed loop: a robot driving straight across a cylinder's path ------------------------

@@ -53,6 +53,10 @@ class SafetyConfig:
     # [s] > 0: a mover may also turn back (carts at the end of an aisle): its points moved at
     # minus its velocity must stay clear this long too; 0: off (not measured yet)
     turn_back_ttc: float = 0.0
+    # [m/s] only a mover that moves away from the robot at least this fast may turn back: the
+    # one it follows (a cart ahead in an aisle), not one crossing or coming at it; -1: every
+    # mover (as first measured)
+    turn_back_min_recede: float = -1.0
     linear_samples: int = 11  # grid over [min_linear, max_linear]
     angular_samples: int = 17  # grid over [-max_angular, max_angular]
     min_linear: float = 0.0  # [m/s] below 0 allows reversing
@@ -76,6 +80,16 @@ class MovingPoints:
 
     points: np.ndarray  # (M, 2)
     velocity: tuple[float, float]
+
+
+def receding(m: MovingPoints) -> float:
+    """How fast [m/s] a mover drives away from the robot, as a cart it follows does: its
+    velocity along the line from the robot to its points' centre, counted when it heads
+    within 45 deg of straight away (0 otherwise: it crosses or comes closer)."""
+    c = m.points.mean(axis=0) if len(m.points) else np.zeros(2)
+    d, speed = float(np.hypot(*c)), float(np.hypot(*m.velocity))
+    along = float(np.dot(m.velocity, c) / d) if d > 1e-9 else 0.0
+    return along if along >= np.cos(np.pi / 4) * speed and along > 0 else 0.0
 
 
 def lidar_paths(v: np.ndarray, w: np.ndarray, times: np.ndarray) -> np.ndarray:
@@ -132,7 +146,7 @@ class CollisionMonitor:
         for m in moving:
             vel = np.asarray(m.velocity, float)
             moved = np.minimum(moved, self._clearance(paths, p2, m.points, vel))
-            if cfg.turn_back_ttc > 0:
+            if cfg.turn_back_ttc > 0 and receding(m) >= cfg.turn_back_min_recede:
                 back = np.minimum(back, self._clearance(paths, p2, m.points, -vel))
         stuck = self.stopped >= cfg.stuck_steps
         need_still = np.full(len(self.times), cfg.recovery_distance if stuck else cfg.stop_distance)
