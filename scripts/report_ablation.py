@@ -24,7 +24,8 @@ def main() -> int:
     lines = [
         "# Issue 12 ablation: what each lever did",
         "",
-        "Every row: the same 100 fixed scenarios of `dynamic_8x8` (scenario seed 1000), a",
+        "Every row: the same 100 fixed scenarios of `dynamic_8x8` (scenario seed 1000; a row",
+        "that names another world ran on that world's), a",
         "deterministic policy (`models/td3_rrt_default.pt`, 50k static + 120k dynamic steps and",
         "81 min of training, unless the row says otherwise), through ROS in lockstep with the",
         "RRT chain; rates with Wilson 95% intervals. Evaluation wall times had a training run",
@@ -50,8 +51,10 @@ def main() -> int:
         safety = s.get("safety")
         changed = f"{safety['changed_share']:.1%}" if safety else "off"
         commit = ev["versions"].get("hybridnav_commit", "")[:10]
+        world = Path(ev["world"]).stem
+        lever = row["lever"] if world == "dynamic_8x8" else f"**{world}**: {row['lever']}"
         lines.append(
-            f"| {row['lever']} | {cell(iv['success'])} | {cell(iv['collision'])} | "
+            f"| {lever} | {cell(iv['success'])} | {cell(iv['collision'])} | "
             f"{cell(iv['timeout'])} | {moving} / {other} | {changed} | "
             f"{s['replans']['mean']:.1f} | {ev['wall_s']:.0f} s ({ev['jobs']} jobs) | "
             f"`{row['file']}` ({commit}) |"
