@@ -16,6 +16,14 @@ REPO = Path(__file__).resolve().parents[1]
 BEGIN, END = "<!-- bench-table: begin -->", "<!-- bench-table: end -->"
 
 
+# the worlds the policies never trained on; warehouse_10x10 was held out until two monitor
+# levers were designed from its failures (2026-12-16), plaza_9x9 since
+HELD_OUT = {
+    "plaza_9x9": "85% success (held out)",
+    "warehouse_10x10": "85% success (no longer held out)",
+}
+
+
 def load(name: str) -> dict:
     path = REPO / "results" / name
     return json.loads(path.read_text()) if path.exists() else {}
@@ -125,7 +133,7 @@ def rows() -> list[tuple[str, str, str, str]]:
             f"(seed {ev['scenario_seed']}) of {world}",
             f"{s['rate']:.0%} success [{s['low']:.0%}, {s['high']:.0%}], "
             f"{c['rate']:.0%} collision [{c['low']:.0%}, {c['high']:.0%}]",
-            target if world == "dynamic_8x8" else "85% success (held out)",
+            target if world == "dynamic_8x8" else HELD_OUT.get(world, "85% success"),
             f"{path.name} ({commit})",
         ))  # fmt: skip
     return out

@@ -1,4 +1,5 @@
-# A held-out world (issue 12): never used for training or for tuning anything. A 10 x 10 m
+# Held out (issue 12) until 2026-12-16: never trained on, but two collision-monitor levers were
+# designed from its failures then, so worlds/plaza_9x9.yaml is the held-out world since. A 10 x 10 m
 # warehouse floor: six shelf blocks in two rows, aisles 1.4 m wide between them and a cross
 # aisle down the middle; two carts (cylinders) patrolling the cross aisle and one aisle;
 # boxes dropped in the middle aisles during the episode. The robot starts on the west

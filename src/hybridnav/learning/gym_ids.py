@@ -2,7 +2,8 @@
 
     hybridnav/Static4x4-v0            hybridnav/Static4x4Hybrid-v0
     hybridnav/Dynamic8x8-v0           hybridnav/Dynamic8x8Hybrid-v0
-    hybridnav/Warehouse10x10-v0       hybridnav/Warehouse10x10Hybrid-v0   (held out: never
+    hybridnav/Warehouse10x10-v0       hybridnav/Warehouse10x10Hybrid-v0   (never trained on)
+    hybridnav/Plaza9x9-v0             hybridnav/Plaza9x9Hybrid-v0         (held out: never
                                                                            train or tune on it)
 
 `...Hybrid` puts the RRT planner chain in front of the policy (`planner="astar"` or
@@ -25,7 +26,12 @@ from hybridnav.sim.episode import SimConfig
 from hybridnav.sim.gym_env import NavigationEnv
 
 WORLDS = Path(__file__).resolve().parents[3] / "worlds"
-IDS = {"Static4x4": "static_4x4", "Dynamic8x8": "dynamic_8x8", "Warehouse10x10": "warehouse_10x10"}
+IDS = {
+    "Static4x4": "static_4x4",
+    "Dynamic8x8": "dynamic_8x8",
+    "Warehouse10x10": "warehouse_10x10",
+    "Plaza9x9": "plaza_9x9",
+}
 
 
 def make_env(
