@@ -105,7 +105,8 @@ def campaign(args: argparse.Namespace, runs: Path) -> list[Job]:
             cmd = [*LAUNCH, "train", "--algorithm", c.algorithm, "--planner", c.planner,
                    "--world", WORLD, "--steps", str(args.steps), "--preset", str(preset),
                    "--seed", str(seed), "--out", str(out), "--final-eval", str(args.scenarios),
-                   "--eval-jobs", "1", *(["--transfer"] if c.transfer else [])]  # fmt: skip
+                   "--eval-jobs", "1", *(["--transfer"] if c.transfer else []),
+                   *(["--in-process"] if getattr(args, "in_process", False) else [])]  # fmt: skip
             log = runs / "logs" / f"{out.name}.log"
             jobs.append(Job(out.name, cmd, out / "final_eval.json", log, args.steps))
         trained = runs / f"td3_rrt_seed{seed}"
@@ -398,6 +399,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--preset", default="paper", help="training preset (config/presets)")
     ap.add_argument("--fig9-episode", type=int, default=0, help="Figure 9's fixed scenario")
     ap.add_argument("--jobs", type=int, default=1, help="jobs side by side (each about 2 cores)")
+    ap.add_argument(
+        "--in-process", action="store_true",
+        help="train with `launch.py train --in-process` (one process per run, no nodes, about a "
+        "third of the CPU a step; see bench_train); evaluations still run through ROS",
+    )  # fmt: skip
     ap.add_argument("--ray", metavar="ADDRESS", help="run the jobs on Ray: an address or local")
     ap.add_argument("--cpus-per-job", type=int, default=2, help="CPUs each Ray task claims")
     ap.add_argument("--runs", help="where the runs go (runs/paper; --quick: runs/paper_quick)")

@@ -122,3 +122,13 @@ def test_the_extra_rows_have_every_shipped_policy_when_seeds_outnumber_them(
     shipped = len(mod.DEFAULT_POLICIES)
     for row in mod.DEFAULT_FLAGS:
         assert {n for n in names if n.startswith(row)} == {f"{row}_seed{k}" for k in range(shipped)}
+
+
+def test_in_process_trains_every_run_in_process_and_evaluates_through_ros(tmp_path: Path) -> None:
+    mod = load_script("reproduce")
+    args = argparse.Namespace(preset="paper", steps=600, transfer_steps=300, scenarios=1, seeds=1,
+                              fig9_episode=0, in_process=True)  # fmt: skip
+    jobs = mod.campaign(args, tmp_path)
+    assert sum(j.cmd[2] == "train" for j in jobs) == 5  # TD3+RRT, TD3, DDPG, SAC, from scratch
+    for job in jobs:
+        assert ("--in-process" in job.cmd) == (job.cmd[2] == "train"), job.name
