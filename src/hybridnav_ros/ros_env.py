@@ -189,7 +189,8 @@ class RosNavigationEnv:
             return Step(obs, r, terminated, not terminated, info)
         if ends_at_intervention(self.reward, moved):
             self.interventions_ended += 1
-            r = self.reward.collision - self.reward.intervention_penalty * moved
+            # valued as the collision the monitor prevented (step_reward's terminal price)
+            r = step_reward(self.reward, Outcome.COLLISION, d_prev, d_now, intervention=moved)
             return Step(self._observe(stamp), r, False, False, absorbing=True)
         r = step_reward(self.reward, Outcome.RUNNING, d_prev, d_now, self._min_range(), moved)
         return Step(self._observe(stamp), r, False, False)
