@@ -12,13 +12,13 @@ simulator (and the planning chain) on a private domain.
 from __future__ import annotations
 
 import json
-import signal
 import sys
 import time
 from pathlib import Path
 
 import rclpy
 from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
 
 from hybridnav.learning.agents.checkpoint import CheckpointError
 from hybridnav.learning.presets import load_preset
@@ -26,6 +26,7 @@ from hybridnav.learning.run_setup import make_agent, run_config
 from hybridnav.learning.training import Trainer, evaluate, set_threads
 from hybridnav.records.atomic_write import write_json_atomic
 from hybridnav.records.provenance import git_commit
+from hybridnav_ros.interrupts import install_interrupt_handlers
 from hybridnav_ros.parameters import declare_parameters
 from hybridnav_ros.ros_env import RosNavigationEnv
 
@@ -121,8 +122,8 @@ class TrainerNode(Node):
 
 
 def main(argv: list[str] | None = None) -> int:
-    rclpy.init(args=argv)
-    signal.signal(signal.SIGTERM, signal.default_int_handler)  # SIGTERM saves like Ctrl-C
+    rclpy.init(args=argv, signal_handler_options=SignalHandlerOptions.NO)
+    install_interrupt_handlers()  # SIGTERM saves like Ctrl-C
     try:
         try:
             node = TrainerNode()

@@ -12,7 +12,6 @@
 from __future__ import annotations
 
 import argparse
-import signal
 import sys
 import time
 from contextlib import contextmanager
@@ -698,8 +697,9 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     # Ctrl-C and SIGTERM stop the children cleanly, also when started in the background
     # (where a shell starts us with SIGINT ignored)
-    signal.signal(signal.SIGINT, signal.default_int_handler)
-    signal.signal(signal.SIGTERM, signal.default_int_handler)
+    from hybridnav_ros.interrupts import install_interrupt_handlers
+
+    install_interrupt_handlers()
     parser = build_parser()
     args = parser.parse_args(argv)
     domain = getattr(args, "domain_id", None)

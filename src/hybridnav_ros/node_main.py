@@ -9,6 +9,7 @@ import rclpy
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
+from hybridnav_ros.interrupts import install_interrupt_handlers
 from hybridnav_ros.waiting import spin
 
 
@@ -21,11 +22,12 @@ def run_node(
     spin_node: Callable[[Node], None] | None = None,
 ) -> int:
     """Exit code 2 with one line naming the problem when `make` raises one of `fatal`.
-    `spin_node` replaces `spin`; it then handles SIGINT and SIGTERM itself (rclpy's
-    handlers are not installed)."""
-    rclpy.init(
-        args=argv, signal_handler_options=None if spin_node is None else SignalHandlerOptions.NO
-    )
+    `spin_node` replaces `spin`; it then handles SIGINT and SIGTERM itself. rclpy's own
+    handlers are never installed: `spin` stops on the KeyboardInterrupt of
+    `install_interrupt_handlers`, raised only between dispatches."""
+    rclpy.init(args=argv, signal_handler_options=SignalHandlerOptions.NO)
+    if spin_node is None:
+        install_interrupt_handlers()
     try:
         node = make()
     except fatal as exc:

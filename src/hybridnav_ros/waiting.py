@@ -7,6 +7,8 @@ default SingleThreadedExecutor at half the CPU. In this rclpy it delivers nothin
 through `rclpy.spin` or `spin()` / `spin_once()` without a timeout (and then ignores
 SIGINT), so it is only ever driven by `spin_once(timeout_sec=...)` loops, as here.
 Its callbacks must be plain functions (no `async def`).
+
+Its `spin_once` holds Ctrl-C until the dispatch is over (see `interrupts`).
 """
 
 from __future__ import annotations
@@ -22,12 +24,34 @@ from rclpy.executors import Executor, ExternalShutdownException
 from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
 
+from hybridnav_ros.interrupts import held
+
 SPIN_PERIOD = 0.1  # [s] the longest a spin loop sleeps before it looks at shutdown again
 
 
-def make_executor(context: Context) -> Executor:
+class SpinExecutor:
+    """The EventsExecutor, with interrupts held while it dispatches."""
+
+    def __init__(self, context: Context) -> None:
+        self.inner: Executor = EventsExecutor(context=context)
+
+    def add_node(self, node: Node) -> None:
+        self.inner.add_node(node)
+
+    def remove_node(self, node: Node) -> None:
+        self.inner.remove_node(node)
+
+    def shutdown(self, timeout_sec: float | None = None) -> None:
+        self.inner.shutdown(timeout_sec=timeout_sec)
+
+    def spin_once(self, timeout_sec: float) -> None:
+        with held():
+            self.inner.spin_once(timeout_sec=timeout_sec)
+
+
+def make_executor(context: Context) -> SpinExecutor:
     """The executor of every node and client here (see the module docstring)."""
-    return EventsExecutor(context=context)
+    return SpinExecutor(context)
 
 
 def spin(node: Node) -> None:
@@ -79,7 +103,7 @@ def spin_until(
     node: Node,
     done: Callable[[], bool],
     timeout: float,
-    executor: Executor | None = None,
+    executor: SpinExecutor | None = None,
     what: str = "condition",
 ) -> None:
     """Spin `node` until `done()` is true; raise TimeoutError naming `what` after `timeout` s."""
@@ -115,7 +139,7 @@ def call_service(
     client: Client,
     request: Any,
     timeout: float = 10.0,
-    executor: Executor | None = None,
+    executor: SpinExecutor | None = None,
 ) -> Any:
     """Call a service and wait for the response, spinning once at a time."""
     srv = client.srv_name

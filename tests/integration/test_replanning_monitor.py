@@ -66,7 +66,7 @@ class Chain:
         spin_until(
             ros_node,
             lambda: (
-                ros_node.count_subscribers("/subgoal") > 0
+                ros_node.count_publishers("/subgoal") > 0
                 and ros_node.count_publishers("/global_costmap") > 0
                 and ros_node.count_subscribers("/goal_pose") >= 2
             ),
@@ -75,16 +75,25 @@ class Chain:
             what="the planning chain",
         )
         # the chain plans when the episode's /goal_pose arrives and answers with the first
-        # /subgoal
-        assert client.reset(1, start=(-1.5, 0.0, 0.0), goal=(1.5, 0.0)).success
-        first_stamp = client.stamp()
-        spin_until(
-            ros_node,
-            lambda: any(stamp_ns(s.header.stamp) == first_stamp for s in self.subgoals),
-            30,
-            client.executor,
-            what="the first /subgoal of the episode",
-        )
+        # /subgoal; a node that matched the simulator's /odom only after that first
+        # observation never answers it, so the reset is repeated, as `RosNavigationEnv.reset`
+        # and the launcher's episodes do (CI once timed out here)
+        for _ in range(3):
+            assert client.reset(1, start=(-1.5, 0.0, 0.0), goal=(1.5, 0.0)).success
+            first_stamp = client.stamp()
+            try:
+                spin_until(
+                    ros_node,
+                    lambda t=first_stamp: any(stamp_ns(s.header.stamp) == t for s in self.subgoals),
+                    10,
+                    client.executor,
+                    what="the first /subgoal of the episode",
+                )
+                break
+            except TimeoutError:
+                continue
+        else:
+            raise TimeoutError("no /subgoal for the episode's first observation in 3 resets")
         spin_until(  # the plan of this episode (one for the simulator's first episode may come)
             ros_node,
             lambda: bool(self.plans) and ends(self.plans[-1]) == ((-1.5, 0.0), (1.5, 0.0)),
