@@ -22,10 +22,9 @@ from rclpy.signals import SignalHandlerOptions
 
 from hybridnav.learning.agents.checkpoint import CheckpointError
 from hybridnav.learning.presets import load_preset
-from hybridnav.learning.run_setup import make_agent, run_config
+from hybridnav.learning.run_setup import make_agent, run_config, run_meta
 from hybridnav.learning.training import Trainer, evaluate, set_threads
 from hybridnav.records.atomic_write import write_json_atomic
-from hybridnav.records.provenance import git_commit
 from hybridnav_ros.interrupts import install_interrupt_handlers
 from hybridnav_ros.parameters import declare_parameters
 from hybridnav_ros.ros_env import RosNavigationEnv
@@ -81,16 +80,9 @@ class TrainerNode(Node):
         )
 
     def meta(self) -> dict:
-        return {
-            "algorithm": self.p["algorithm"],
-            "preset": self.preset.to_dict(),
-            "planner": "subgoals" if self.p["use_subgoals"] else "none",
-            "world": self.p["world"],
-            "seed": int(self.p["seed"]),
-            "init_from": self.p["init_from"],
-            "safety": "monitor" if self.p["safety"] else "off",
-            "commit": git_commit(),
-        }
+        p = self.p
+        return run_meta(self.preset, p["algorithm"], bool(p["use_subgoals"]), p["world"],
+                        p["seed"], p["init_from"], bool(p["safety"]))  # fmt: skip
 
     def train(self) -> int:
         self.env.wait_connected(60)

@@ -296,6 +296,17 @@ def cmd_navigate(args: argparse.Namespace) -> int:
             mon = EpisodeMonitor(node, planning=hybrid, safety=guarded)
             mon.client.wait_connected(60, alive)
             names = {c.name for c in group.children}
+
+            def recording() -> bool:
+                """The recorder's name shows before its subscriptions do (CI once recorded
+                no /odom of a 1 s episode): wait for every one of them."""
+                if recorder is None:
+                    return True
+                from hybridnav_ros.bag import TOPICS
+
+                subs = node.get_subscriber_names_and_types_by_node("recorder", "/")
+                return {t for t, _, _ in TOPICS} <= {t for t, _ in subs}
+
             spin_until(
                 node,
                 lambda: (
@@ -303,6 +314,7 @@ def cmd_navigate(args: argparse.Namespace) -> int:
                     and names <= set(node.get_node_names())
                     and node.count_publishers("/cmd_vel") >= 2  # the controller's and ours
                     and mon.publishers_ready()
+                    and recording()
                 ),
                 60,
                 mon.client.executor,

@@ -313,7 +313,10 @@ def trajectories_figure(runs: Path, episode: int, png: Path) -> None:
             ax.imshow(grid >= 50, origin="lower", cmap="Greys", alpha=0.6,
                       extent=(ox, ox + m.info.width * r, oy, oy + m.info.height * r))  # fmt: skip
             drawn_map = True
-        xy = np.array([(x, y) for _t, x, y in data["odom"]])
+        xy = np.array([(x, y) for _t, x, y in data["odom"]]).reshape(-1, 2)
+        if not len(xy):
+            sys.stderr.write(f"reproduce: Figure 9: {bag} has no /odom; {name} left out\n")
+            continue
         outcome = json.loads((runs / "fig9" / f"{name}.json").read_text())["episodes"][0]["outcome"]
         ax.plot(xy[:, 0], xy[:, 1], color=colour, lw=2, label=f"{NAMES[name]}: {outcome.lower()}")
         if data["goals"]:

@@ -97,6 +97,7 @@ where = Path({str(tmp_path)!r})
 write = "import sys, time, pathlib; time.sleep(1.5); pathlib.Path(sys.argv[1]).write_text('x')"
 jobs = [mod.Job(f"j{{k}}", [sys.executable, "-c", write, str(where / f"j{{k}}.txt")],
                 where / f"j{{k}}.txt", where / f"j{{k}}.log") for k in range(3)]
+signal.signal(signal.SIGINT, signal.default_int_handler)  # also when run in the background
 threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT)).start()
 try:
     mod.run_jobs(jobs, argparse.Namespace(ray=None, jobs=1), {{"jobs": {{}}}})

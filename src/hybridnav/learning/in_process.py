@@ -22,9 +22,8 @@ import numpy as np
 
 from hybridnav.learning.gym_ids import make_env
 from hybridnav.learning.presets import load_preset
-from hybridnav.learning.run_setup import make_agent, run_config
+from hybridnav.learning.run_setup import make_agent, run_config, run_meta
 from hybridnav.learning.training import Step, Trainer, set_threads
-from hybridnav.records.provenance import git_commit
 from hybridnav.sim.gym_env import NavigationEnv
 
 
@@ -75,17 +74,8 @@ def train_in_process(
         agent.init_from(init_from)
     env = InProcessEnv(make_env(world, planner=planner, preset=preset))
     cfg = run_config(p, agent, steps, seed, progress=progress, transferred=bool(init_from))
-    meta = {
-        "algorithm": algorithm,
-        "preset": p.to_dict(),
-        "planner": "subgoals" if planner else "none",
-        "world": str(world),
-        "seed": seed,
-        "init_from": init_from or "",
-        "safety": "off",
-        "backend": f"in-process ({planner or 'no'} planner)",
-        "commit": git_commit(),
-    }
+    meta = run_meta(p, algorithm, bool(planner), world, seed, init_from, safety=False,
+                    backend=f"in-process ({planner or 'no'} planner)")  # fmt: skip
     try:
         return Trainer(agent, env, cfg, out, meta=meta).run()
     finally:

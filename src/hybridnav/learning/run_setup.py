@@ -7,6 +7,7 @@ from hybridnav.learning.agents.algorithms import ALGORITHMS
 from hybridnav.learning.agents.checkpoint import OffPolicyAgent
 from hybridnav.learning.presets import Preset
 from hybridnav.learning.training import RunConfig
+from hybridnav.records.provenance import git_commit
 
 
 def make_agent(preset: Preset, algorithm: str, seed: int) -> OffPolicyAgent:
@@ -42,3 +43,27 @@ def run_config(
         progress=progress,
         random_warmup=not transferred,
     )
+
+
+def run_meta(
+    preset: Preset,
+    algorithm: str,
+    hybrid: bool,
+    world: str,
+    seed: int,
+    init_from: str | None,
+    safety: bool,
+    **extra: str,
+) -> dict:
+    """What the run's checkpoint and meta.json record about how it was trained."""
+    return {
+        "algorithm": algorithm,
+        "preset": preset.to_dict(),
+        "planner": "subgoals" if hybrid else "none",
+        "world": str(world),
+        "seed": int(seed),
+        "init_from": init_from or "",
+        "safety": "monitor" if safety else "off",
+        **extra,
+        "commit": git_commit(),
+    }
