@@ -6,6 +6,13 @@ stamped with that odometry's stamp, so a consumer can match it to the scan of
 the same step. Once a `/goal_pose` is known, only a plan that ends at that goal
 is used: an /odom that arrives before the new episode's plan is held and
 answered when the plan comes, never with the previous episode's plan.
+
+With `mover_horizon` > 0 it also follows the scan's moving clusters (the same
+`ObstacleTracker` as the re-planning and collision monitors, from /scan alone) and
+passes over a waypoint whose segment crosses a mover's path within that horizon
+(`SubGoalSelector`). An /odom is answered with the tracks of the scans before it
+(lockstep publishes a step's /odom just before its /scan, and with `wait_for_monitor`
+the answer waits for the monitor, which has seen that scan).
 """
 
 from __future__ import annotations
@@ -13,16 +20,20 @@ from __future__ import annotations
 import math
 import sys
 
+import numpy as np
 from geometry_msgs.msg import PoseStamped
 from hybridnav_msgs.msg import EpisodeResult, SubGoal
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
+from sensor_msgs.msg import LaserScan
 from std_msgs.msg import Header
 
 from hybridnav.planning.costmap import Costmap, CostmapConfig
+from hybridnav.planning.obstacle_tracker import ObstacleTracker
 from hybridnav.planning.subgoals import SubGoalSelector
 from hybridnav.task.observation import relative_target
+from hybridnav.world.robot import LIDAR_OFFSET_X
 from hybridnav_ros.conversions import costmap_from_msg, grid_from_msg, quaternion_yaw, stamp_ns
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import declare_parameters
@@ -32,6 +43,11 @@ PARAMS: dict[str, tuple[object, str]] = {
     "reached_distance": (0.3, "a waypoint this close [m] counts as passed"),
     "goal_tolerance": (0.05, "a plan ending this close [m] to /goal_pose is a plan for it"),
     "inflation_radius": (0.35, "inflation [m] of /map for line of sight (until /global_costmap)"),
+    "mover_horizon": (
+        0.0,
+        "[s] keep the robot -> sub-goal segment off movers' paths this far ahead (0: off)",
+    ),
+    "mover_clearance": (0.3, "[m] the least distance from a mover's edge along its path"),
     "wait_for_monitor": (
         False,
         "answer an /odom only after the re-planning monitor's tick for it (and the plan it made)",
@@ -46,7 +62,12 @@ class SubGoalManagerNode(Node):
         self.selector = SubGoalSelector(
             lookahead=float(p["lookahead"]),
             reached=float(p["reached_distance"]),
+            mover_horizon=float(p["mover_horizon"]),
+            mover_clearance=float(p["mover_clearance"]),
         )
+        self.tracker = ObstacleTracker() if self.selector.mover_horizon > 0 else None
+        self.pose: tuple[int, float, float, float] | None = None  # stamp, x, y, yaw of /odom
+        self.held_back = self.answered = 0  # this episode's sub-goals, and those held back
         self.tolerance = float(p["goal_tolerance"])
         self.inflation = float(p["inflation_radius"])
         self.frame = "map"
@@ -69,7 +90,19 @@ class SubGoalManagerNode(Node):
         self.create_subscription(Odometry, "/odom", self.on_odom, 10)
         self.create_subscription(EpisodeResult, "/navigation/result", self.on_result, 10)
         self.create_subscription(Header, "/navigation/monitor_tick", self.on_tick, 10)
+        if self.tracker is not None:
+            self.create_subscription(LaserScan, "/scan", self.on_scan, 10)
         self.pub = self.create_publisher(SubGoal, "/subgoal", 10)
+
+    def on_scan(self, msg: LaserScan) -> None:
+        """Track movers from the scan of the newest /odom's stamp (seen from the LiDAR)."""
+        stamp = stamp_ns(msg.header.stamp)
+        if self.tracker is None or self.pose is None or self.pose[0] != stamp:
+            return
+        _, x, y, yaw = self.pose
+        origin = (x + LIDAR_OFFSET_X * math.cos(yaw), y + LIDAR_OFFSET_X * math.sin(yaw), yaw)
+        ranges = np.asarray(msg.ranges, float)
+        self.tracker.update(stamp * 1e-9, origin, ranges, msg.angle_increment)
 
     def on_map(self, msg: OccupancyGrid) -> None:
         if not self.from_costmap:
@@ -98,6 +131,13 @@ class SubGoalManagerNode(Node):
     def on_result(self, msg: EpisodeResult) -> None:
         """Episode over: wait for the next episode's goal and its plan."""
         self.goal, self.plan_end, self.ended_at = None, None, stamp_ns(msg.header.stamp)
+        if self.tracker is not None:
+            self.tracker.reset()
+            self.get_logger().info(
+                f"episode over: {self.held_back} of {self.answered} sub-goals held back short "
+                "of a mover's path"
+            )
+            self.held_back = self.answered = 0
 
     def on_goal(self, msg: PoseStamped) -> None:
         if self.ended_at is not None and stamp_ns(msg.header.stamp) <= self.ended_at:
@@ -119,7 +159,10 @@ class SubGoalManagerNode(Node):
             self.on_odom(self.held)
 
     def on_odom(self, msg: Odometry) -> None:
-        if stamp_ns(msg.header.stamp) < self.goal_stamp:
+        yaw = quaternion_yaw(msg.pose.pose.orientation)
+        stamp = stamp_ns(msg.header.stamp)
+        self.pose = (stamp, msg.pose.pose.position.x, msg.pose.pose.position.y, yaw)
+        if stamp < self.goal_stamp:
             return
         if not self.plan_is_current() or (
             self.wait_for_monitor and self.ticked < stamp_ns(msg.header.stamp)
@@ -128,10 +171,12 @@ class SubGoalManagerNode(Node):
             return
         self.held = None
         x, y = msg.pose.pose.position.x, msg.pose.pose.position.y
-        sg = self.selector.select((x, y), self.costmap)
+        movers = self.tracker.moving() if self.tracker is not None else ()
+        sg = self.selector.select((x, y), self.costmap, movers)
         if sg is None:
             return
-        yaw = quaternion_yaw(msg.pose.pose.orientation)
+        self.answered += 1
+        self.held_back += sg.held_back
         out = SubGoal()
         out.header.stamp, out.header.frame_id = msg.header.stamp, self.frame
         out.target.x, out.target.y = float(sg.target[0]), float(sg.target[1])

@@ -247,7 +247,11 @@ def sim_outside_client(tree: Path, steps: int) -> float:
             )  # fmt: skip
         finally:
             sim.terminate()
-            sim.wait(10)
+            try:
+                sim.wait(10)
+            except subprocess.TimeoutExpired:  # an old baseline may not stop on SIGTERM
+                sim.kill()
+                sim.wait()
         if run.returncode != 0:
             raise RuntimeError(f"outside client failed: {run.stderr[-2000:]}")
         return float(run.stdout.strip().splitlines()[-1])

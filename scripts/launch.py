@@ -56,11 +56,18 @@ MONITOR_SET = {
     "help": "set a parameter of the collision monitor (config/collision_monitor.yaml), e.g. "
     "turn_back_ttc=1.0; repeatable",
 }
+SUBGOAL_SET = {
+    "action": "append",
+    "default": [],
+    "metavar": "KEY=VALUE",
+    "help": "set a parameter of the sub-goal manager (nodes/subgoal_manager_node.py), e.g. "
+    "mover_horizon=2.0; repeatable",
+}
 sys.path.insert(0, str(REPO / "src"))
 
 
-def monitor_params(pairs: list[str]) -> dict[str, str]:
-    """--monitor-set KEY=VALUE pairs, checked to be numbers (every monitor parameter is one)
+def number_params(pairs: list[str], flag: str = "--monitor-set") -> dict[str, str]:
+    """`flag` KEY=VALUE pairs, checked to be numbers (every parameter they may set is one)
     and passed as written: 1.0 for a float parameter, 10 for an integer one."""
     out = {}
     for pair in pairs:
@@ -70,7 +77,7 @@ def monitor_params(pairs: list[str]) -> dict[str, str]:
         except ValueError:
             sep = ""
         if not sep or not key:
-            raise SystemExit(f"launch.py: --monitor-set {pair!r}: expected KEY=NUMBER")
+            raise SystemExit(f"launch.py: {flag} {pair!r}: expected KEY=NUMBER")
         out[key] = value
     return out
 
@@ -230,7 +237,14 @@ def cmd_navigate(args: argparse.Namespace) -> int:
             group.start(
                 "subgoal_manager",
                 REPO / "nodes/subgoal_manager_node.py",
-                ros_args({"lookahead": lookahead, "wait_for_monitor": True, **sim_time}),
+                ros_args(
+                    {
+                        "lookahead": lookahead,
+                        "wait_for_monitor": True,
+                        **sim_time,
+                        **number_params(args.subgoal_set, "--subgoal-set"),
+                    }
+                ),
             )
             group.start(
                 "replanning_monitor", REPO / "nodes/replanning_monitor_node.py", ros_args(sim_time)
@@ -252,7 +266,7 @@ def cmd_navigate(args: argparse.Namespace) -> int:
                     {
                         **sim_time,
                         "min_linear": -args.reverse or 0.0,
-                        **monitor_params(args.monitor_set),
+                        **number_params(args.monitor_set),
                     },
                     REPO / "config/collision_monitor.yaml",
                 ),
@@ -375,7 +389,8 @@ def cmd_navigate(args: argparse.Namespace) -> int:
                     "safety": args.safety,
                     "goal_approach": args.goal_approach,
                     "reverse": args.reverse,
-                    "monitor_set": monitor_params(args.monitor_set),
+                    "monitor_set": number_params(args.monitor_set),
+                    "subgoal_set": number_params(args.subgoal_set, "--subgoal-set"),
                     "mode": "realtime" if args.realtime else "lockstep",
                     "episodes": records,
                     "summary": summary,
@@ -403,6 +418,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
            "--policy", args.policy, "--planner", args.planner, "--safety", args.safety,
            "--goal-approach", str(args.goal_approach), "--reverse", str(args.reverse),
            *(f"--monitor-set={kv}" for kv in args.monitor_set),
+           *(f"--subgoal-set={kv}" for kv in args.subgoal_set),
            "--seed", str(args.scenario_seed)]  # fmt: skip
     logs = out / "shards"
     shards = [
@@ -435,7 +451,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
             "safety": args.safety,
             "goal_approach": args.goal_approach,
             "reverse": args.reverse,
-            "monitor_set": monitor_params(args.monitor_set),
+            "monitor_set": number_params(args.monitor_set),
+            "subgoal_set": number_params(args.subgoal_set, "--subgoal-set"),
             "scenario_seed": args.scenario_seed,
             "scenarios": args.scenarios,
             "jobs": args.jobs,
@@ -574,6 +591,7 @@ def final_evaluation(
         world=world, policy=str(out / "checkpoint.pt"), planner=planner, scenarios=episodes,
         scenario_seed=scenario_seed, jobs=args.eval_jobs, out=str(ev_dir),
         safety="off", goal_approach=0.0, reverse=0.0, monitor_set=[],  # the controller alone
+        subgoal_set=[],
     )  # fmt: skip
     rc = cmd_evaluate(ev_args)
     if rc != 0:
@@ -635,6 +653,7 @@ def build_parser() -> argparse.ArgumentParser:
     nav.add_argument("--goal-approach", **GOAL_APPROACH)
     nav.add_argument("--reverse", **REVERSE)
     nav.add_argument("--monitor-set", **MONITOR_SET)
+    nav.add_argument("--subgoal-set", **SUBGOAL_SET)
     nav.add_argument(
         "--log-dir", metavar="DIR", help="the nodes' logs (default: logs/ beside --summary)"
     )
@@ -660,6 +679,7 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--goal-approach", **GOAL_APPROACH)
     ev.add_argument("--reverse", **REVERSE)
     ev.add_argument("--monitor-set", **MONITOR_SET)
+    ev.add_argument("--subgoal-set", **SUBGOAL_SET)
     ev.add_argument("--scenarios", type=int, default=100, help="episodes 0..N-1")
     ev.add_argument("--scenario-seed", type=int, default=1000)
     ev.add_argument("--jobs", type=int, default=1, help="chains run side by side")

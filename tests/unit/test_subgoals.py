@@ -2,10 +2,14 @@
 
 from __future__ import annotations
 
+from collections import deque
+
 import numpy as np
+import pytest
 
 from hybridnav.planning.costmap import Costmap, CostmapConfig
-from hybridnav.planning.subgoals import ReplanTriggers, SubGoalSelector
+from hybridnav.planning.obstacle_tracker import Track
+from hybridnav.planning.subgoals import ReplanTriggers, SubGoalSelector, segment_distance
 from hybridnav.world.occupancy import OCCUPIED, Grid
 
 PATH = [(float(x), 0.0) for x in np.arange(0.0, 3.01, 0.25)]  # 13 waypoints along +x
@@ -39,6 +43,40 @@ def test_subgoal_needs_line_of_sight() -> None:
     sel.set_path(path)
     sg = sel.select((0.0, 0.0), cm)
     assert sg.index == 1  # (1.0, 0.6) is within reach but behind the obstacle
+
+
+def mover(x: float, y: float, vx: float, vy: float, radius: float = 0.15) -> Track:
+    return Track(0, x, y, radius, deque(), vx=vx, vy=vy, hits=8)
+
+
+def test_segment_distance() -> None:
+    assert segment_distance((0, 0), (2, 0), (1, -1), (1, 1)) == 0.0  # crossing
+    assert segment_distance((0, 0), (2, 0), (3, -1), (3, 1)) == pytest.approx(1.0)
+    assert segment_distance((0, 0), (2, 0), (1, 0.5), (1, 2)) == pytest.approx(0.5)
+
+
+def test_a_subgoal_is_not_placed_across_a_movers_path() -> None:
+    """A mover 1 m to the side, crossing the path at x = 1.2 within the 2 s horizon: the
+    sub-goal stops short of its path (its edge plus the clearance); without the horizon, or
+    for a mover that drives away, the 1.5 m lookahead alone decides."""
+    crossing = [mover(1.2, -1.0, 0.0, 0.5)]
+    away = [mover(1.2, -1.0, 0.0, -0.5)]
+    sel = SubGoalSelector(lookahead=1.5, mover_horizon=2.0, mover_clearance=0.25)
+    sel.set_path(PATH)
+    held = sel.select((0.0, 0.0), movers=crossing)
+    assert held.target == (0.75, 0.0) and held.held_back
+    free = sel.select((0.0, 0.0), movers=away)
+    assert free.target == (1.5, 0.0) and not free.held_back
+    plain = SubGoalSelector(lookahead=1.5)
+    plain.set_path(PATH)
+    assert plain.select((0.0, 0.0), movers=crossing).target == (1.5, 0.0)
+
+
+def test_when_no_subgoal_is_clear_of_movers_line_of_sight_decides() -> None:
+    ahead = [mover(0.3, 0.0, 0.3, 0.0)]  # on the path, just ahead, driving along it
+    sel = SubGoalSelector(lookahead=1.5, mover_horizon=2.0)
+    sel.set_path(PATH)
+    assert sel.select((0.0, 0.0), movers=ahead).target == (1.5, 0.0)
 
 
 def test_replan_triggers() -> None:

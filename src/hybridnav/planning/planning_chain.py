@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from hybridnav.planning.costmap import Costmap, CostmapConfig
+from hybridnav.planning.obstacle_tracker import ObstacleTracker, Track
 from hybridnav.planning.planner import NoPath, Point, plan_with_escape
 from hybridnav.planning.planner_registry import default_replan_timeout, make_planner, query_seed
 from hybridnav.planning.subgoals import ReplanTriggers, SubGoal, SubGoalSelector
@@ -42,6 +43,8 @@ class ChainConfig:
     waypoint_spacing: float = 0.25
     escape_distance: float = 0.3
     seed: int = 0  # the planner is seeded from this and the query's ends (negative: never)
+    mover_horizon: float = 0.0  # [s] the sub-goal manager's (0: movers not tracked)
+    mover_clearance: float = 0.3
 
 
 @dataclass
@@ -72,7 +75,13 @@ class PlanningChain:
             check_radius=cfg.mark_max_range + cfg.inflation_radius + 0.5,
             interval=cfg.replan_interval,
         )
-        self.selector = SubGoalSelector(lookahead=cfg.lookahead, reached=cfg.reached_distance)
+        self.selector = SubGoalSelector(
+            lookahead=cfg.lookahead,
+            reached=cfg.reached_distance,
+            mover_horizon=cfg.mover_horizon,
+            mover_clearance=cfg.mover_clearance,
+        )
+        self.tracker = ObstacleTracker() if cfg.mover_horizon > 0 else None
         self.goal: Point | None = None
         self.reset((0.0, 0.0))
 
@@ -86,6 +95,8 @@ class PlanningChain:
         self.last_request = -math.inf
         self.stats = ChainStats()
         self.selector.set_path([])
+        if self.tracker is not None:
+            self.tracker.reset()
 
     def step(
         self, t: float, pose: tuple[float, float, float], ranges: np.ndarray, angle_increment: float
@@ -100,7 +111,13 @@ class PlanningChain:
         reason = self.reason_to_plan((x, y), t)
         if reason is not None:
             self.plan((x, y), t, first=reason == "new goal")
-        sg = self.selector.select((x, y), self.costmap)
+        movers: list[Track] = []
+        if self.tracker is not None:
+            c, s = math.cos(yaw), math.sin(yaw)
+            self.tracker.update(t, (x + LIDAR_OFFSET_X * c, y + LIDAR_OFFSET_X * s, yaw), ranges,
+                                angle_increment)  # fmt: skip
+            movers = self.tracker.moving()
+        sg = self.selector.select((x, y), self.costmap, movers)
         assert sg is not None  # a plan (or the goal alone) is always in force after a step
         return sg
 

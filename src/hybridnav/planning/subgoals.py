@@ -2,7 +2,11 @@
 
 The sub-goal is the farthest waypoint within `lookahead` of the robot that is in
 line of sight on the costmap; waypoints behind the robot's progress are never
-chosen again; the final goal comes last. Re-plan triggers (paper section 3.5):
+chosen again; the final goal comes last. With a `mover_horizon`, a waypoint is also
+passed over when the segment to it comes within `mover_clearance` of where a tracked
+moving obstacle will be within that horizon (its swept path at constant velocity), so
+the robot is not sent across a mover's way; when no waypoint is clear of every mover,
+the choice by line of sight alone stands. Re-plan triggers (paper section 3.5):
 the robot strays more than `max_deviation` from the path, the remaining path is
 blocked on the costmap, a new goal, or a new episode.
 """
@@ -11,9 +15,11 @@ from __future__ import annotations
 
 import itertools
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from hybridnav.planning.costmap import Costmap
+from hybridnav.planning.obstacle_tracker import Track
 from hybridnav.planning.planner import Point
 
 
@@ -23,6 +29,7 @@ class SubGoal:
     index: int
     count: int
     is_final: bool
+    held_back: bool = False  # a nearer waypoint than line of sight allows: a mover's way
 
 
 def distance_to_polyline(p: Point, points: list[Point]) -> float:
@@ -41,17 +48,34 @@ def distance_to_polyline(p: Point, points: list[Point]) -> float:
     return best
 
 
+def segment_distance(a: Point, b: Point, c: Point, d: Point) -> float:
+    """The least distance between segments ab and cd."""
+
+    def cross(o: Point, p: Point, q: Point) -> float:
+        return (p[0] - o[0]) * (q[1] - o[1]) - (p[1] - o[1]) * (q[0] - o[0])
+
+    d1, d2, d3, d4 = cross(c, d, a), cross(c, d, b), cross(a, b, c), cross(a, b, d)
+    if d1 * d2 < 0 and d3 * d4 < 0:
+        return 0.0  # they cross
+    return min(distance_to_polyline(a, [c, d]), distance_to_polyline(b, [c, d]),
+               distance_to_polyline(c, [a, b]), distance_to_polyline(d, [a, b]))  # fmt: skip
+
+
 @dataclass
 class SubGoalSelector:
     lookahead: float = 1.5
     reached: float = 0.3  # a waypoint this close counts as passed
+    mover_horizon: float = 0.0  # [s] how far ahead movers' paths are kept clear (0: off)
+    mover_clearance: float = 0.3  # [m] from a mover's edge along its swept path
     path: list[Point] = field(default_factory=list)
     progress: int = 0  # index of the first waypoint not yet passed
 
     def set_path(self, points: list[Point]) -> None:
         self.path, self.progress = list(points), 0
 
-    def select(self, robot: Point, costmap: Costmap | None = None) -> SubGoal | None:
+    def select(
+        self, robot: Point, costmap: Costmap | None = None, movers: Sequence[Track] = ()
+    ) -> SubGoal | None:
         if not self.path:
             return None
         n = len(self.path)
@@ -61,13 +85,31 @@ class SubGoalSelector:
         # the nearest waypoint at or after progress also counts as passed
         near = min(range(self.progress, n), key=lambda i: math.dist(robot, self.path[i]))
         self.progress = max(self.progress, near)
-        best = self.progress
+        best = clear = self.progress
+        any_clear = False
         for i in range(self.progress, n):
             if math.dist(robot, self.path[i]) > self.lookahead:
                 break
             if costmap is None or costmap.segment_free(*robot, *self.path[i]):
                 best = i
-        return SubGoal(self.path[best], best, n, best == n - 1)
+                if self.clear_of_movers(robot, self.path[i], movers):
+                    clear, any_clear = i, True
+        held_back = any_clear and clear < best
+        if any_clear:
+            best = clear
+        return SubGoal(self.path[best], best, n, best == n - 1, held_back)
+
+    def clear_of_movers(self, robot: Point, target: Point, movers: Sequence[Track]) -> bool:
+        """The segment robot -> target keeps `mover_clearance` from each mover's swept path
+        over `mover_horizon`."""
+        h = self.mover_horizon
+        if h <= 0:
+            return True
+        return all(
+            segment_distance(robot, target, (m.x, m.y), (m.x + m.vx * h, m.y + m.vy * h))
+            >= m.radius + self.mover_clearance
+            for m in movers
+        )
 
 
 @dataclass
