@@ -99,3 +99,29 @@ def test_stable_baselines3_td3_trains_on_the_hybrid_id() -> None:
     action, _ = model.predict(env.reset(seed=1000)[0], deterministic=True)
     assert env.action_space.contains(action)
     env.close()
+
+
+def test_the_chain_holds_sub_goals_back_from_movers_paths_only_when_asked() -> None:
+    """dynamic_8x8's cylinders cross the route: with a mover horizon the chain's own tracker
+    holds some sub-goals back; without one, none."""
+    from hybridnav.planning.planning_chain import ChainConfig
+    from hybridnav.sim.go_to_goal import go_to_goal
+    from hybridnav.task.actions import from_command
+
+    held = {}
+    for horizon in (0.0, 2.0):
+        env = NavigationEnv("worlds/dynamic_8x8.yaml", planner="rrt",
+                            chain=ChainConfig(mover_horizon=horizon))  # fmt: skip
+        total = 0
+        for seed in range(3):
+            env.reset(seed=seed)
+            for _ in range(400):
+                pose = env.engine.last.pose
+                cmd = go_to_goal(pose.x, pose.y, pose.yaw, *env.target)
+                *_, terminated, truncated, _ = env.step(from_command(*cmd))
+                if terminated or truncated:
+                    break
+            total += env.chain.stats.held_back
+        held[horizon] = total
+        env.close()
+    assert held[0.0] == 0 and held[2.0] > 0, held

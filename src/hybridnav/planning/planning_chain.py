@@ -49,12 +49,14 @@ class ChainConfig:
 
 @dataclass
 class ChainStats:
-    """One episode's planning account, as /navigation/planning_stats gives it."""
+    """One episode's planning account, as /navigation/planning_stats gives it (and, as the
+    sub-goal manager logs it, the sub-goals held back short of a mover's path)."""
 
     calls: int = 0
     failed: int = 0
     replans: int = 0
     planning_time: float = 0.0  # [s] of wall time in the planner
+    held_back: int = 0
 
 
 class PlanningChain:
@@ -119,6 +121,7 @@ class PlanningChain:
             movers = self.tracker.moving()
         sg = self.selector.select((x, y), self.costmap, movers)
         assert sg is not None  # a plan (or the goal alone) is always in force after a step
+        self.stats.held_back += sg.held_back
         return sg
 
     def reason_to_plan(self, robot: Point, t: float) -> str | None:
