@@ -38,7 +38,7 @@ WORLD = str(REPO / "worlds/dynamic_8x8.yaml")
 FIG9_COLOURS = {"td3_rrt": "red", "td3": "gold", "sac": "green"}
 # The extra rows: the shipped `default`-preset TD3+RRT policies (trained outside the campaign,
 # see their cards), evaluated on the campaign's scenarios alone and as `navigate` runs them.
-DEFAULT_POLICIES = ["models/td3_rrt_default_seed0_300k.pt", "models/td3_rrt_default_seed1_300k.pt"]
+DEFAULT_POLICIES = ["models/td3_rrt_default.pt", "models/td3_rrt_default_seed1.pt"]
 DEFAULT_FLAGS = {
     "default_alone": ["--safety", "off", "--goal-approach", "0", "--reverse", "0"],
     "default_navigate": [],  # launch.py's defaults: collision monitor, reverse 0.1, approach 0.5
@@ -364,11 +364,10 @@ def write_outputs(args: argparse.Namespace, runs: Path, out: Path, record: dict)
         "",
         "## Extra rows: the `default` preset, what the project recommends",
         "",
-        "The `default`-preset TD3+RRT policies (`models/td3_rrt_default_seed0_300k.pt`, and "
-        "`models/td3_rrt_default_seed1_300k.pt`, which is the shipped `td3_rrt_default.pt`; "
-        "50k static_4x4 + 300k dynamic_8x8 "
-        "steps, trained outside this campaign: see their cards in `models/`), on the same "
-        "scenarios, beside this campaign's `paper`-preset TD3+RRT and the paper's.",
+        "The shipped `default`-preset TD3+RRT policies (`models/td3_rrt_default.pt`, seed 0, and "
+        "`models/td3_rrt_default_seed1.pt`; 50k static_4x4 + 120k dynamic_8x8 steps, trained "
+        "outside this campaign: see their cards in `models/`), on the same scenarios, beside "
+        "this campaign's `paper`-preset TD3+RRT and the paper's.",
         "",
         table_default(extra),
         "",

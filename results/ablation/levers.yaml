@@ -1,7 +1,7 @@
 # One row per lever tried for issue 12, in the order tried; `file` is an evaluate summary in
 # this directory (or in results/), `lever` says what differs from the row before it.
 # scripts/report_ablation.py writes README.md here from this list.
-- file: eval_td3_rrt_default_120k_seed1000.json
+- file: ../eval_td3_rrt_default_seed1000.json
   lever: "before issue 12: the shipped policy, no safety layer, no goal approach"
 - file: eval_td3_rrt_default_approach_seed1000.json
   lever: "+ goal approach (the last 0.5 m by a go-to-goal law), no collision monitor"
@@ -13,7 +13,7 @@
   lever: "collision monitor + goal approach (track_moving off again)"
 - file: eval_td3_rrt_default_monitor_approach_seed1000.json
   lever: "+ a stuck robot may come within 0.205 m of still points (the default of session 4)"
-- file: eval_td3_rrt_default_120k_monitor_reverse_approach_seed1000.json
+- file: ../eval_td3_rrt_default_monitor_reverse_approach_seed1000.json
   lever: "+ the collision monitor may back up at 0.1 m/s (`--reverse 0.1`; the policy never reverses): the default of `navigate` and `make demo` (unit tests ran beside it, no training)"
 - file: eval_td3_rrt_default_monitor_reverse_approach_turnback1_seed1000.json
   lever: "default + a tracked mover may turn back (`--monitor-set turn_back_ttc=1.0`: its points moved at minus its velocity must stay clear 1 s too); meant for the warehouse's carts, measured on dynamic_8x8 first, where it costs 3 points of success: not adopted, so not run on the warehouse (one 20 s unit test file ran beside it)"
@@ -48,4 +48,8 @@
 - file: ../eval_td3_rrt_default_seed0_300k_seed1000.json
   lever: "the budget, the shipped recipe's other seed: seed 0 (default preset, transfer) trained to the paper's 300k dynamic steps in process (sessions 7 and 8, resumed twice with its replay buffer; 61 min of dynamic-stage training as train.csv counts it), the learned controller alone: 82 / 12 / 6 against seed 1's 83 / 14 / 3 at the same budget, and 62 / 31 / 7 for seed 0 at 120k (the run's own final evaluation, 2 jobs, a campaign training beside it). Shipped as models/td3_rrt_default_seed0_300k.pt"
 - file: ../eval_td3_rrt_default_seed0_300k_monitor_reverse_approach_seed1000.json
-  lever: "the same seed-0 300k policy with what `navigate` runs: 93 / 2 / 5, below seed 1's 98 / 1 / 1 and the 95 / 3 target (5 timeouts: 2 blocked, 2 oscillating, 1 stuck), so seed 1's 300k policy became models/td3_rrt_default.pt (a selection on these scenarios; the mean of the two seeds, 95.5 / 1.5, is what the recipe gets; a campaign training beside it, 1 job)"
+  lever: "the same seed-0 300k policy with what `navigate` runs: 93 / 2 / 5, below seed 1's 98 / 1 / 1 and the 95 / 3 target (5 timeouts: 2 blocked, 2 oscillating, 1 stuck); over its two seeds the 300k recipe gets 95.5 / 1.5 with the default safety, as the 120k recipe did (98 and 94); a campaign training beside it, 1 job"
+- file: ../eval_td3_rrt_default_seed1_300k_monitor_reverse_approach_plaza_9x9_seed1000.json
+  lever: "**other worlds**: seed 1's 300k policy, the better 300k seed with the default safety, on plaza_9x9 (evaluated for making it the shipped default): 85 / 12 / 3 against the 120k default's 98 / 1 / 1 there; 11 of its 12 collisions are episodes the 120k policy got through, 5 of them side contact with the fountain at about 12 s. More training on dynamic_8x8 made the controller better alone there and worse elsewhere (2 jobs, a campaign training beside it)"
+- file: ../eval_td3_rrt_default_seed1_300k_monitor_reverse_approach_warehouse_10x10_seed1000.json
+  lever: "the same on the warehouse: 47 / 38 / 15 against the 120k default's 55 / 25 / 20 (27 of 38 collisions movers from the side). On dynamic_8x8 with the default safety the two tie (98 / 1 / 1), so the 120k policy stays the shipped models/td3_rrt_default.pt, and plaza_9x9, now used for this choice, no longer counts as held out (the 120k default's 98% there was measured before plaza was used for anything) (2 jobs, a campaign training beside it)"
