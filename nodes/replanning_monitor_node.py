@@ -42,7 +42,7 @@ from std_msgs.msg import Float64, Header, UInt32
 from hybridnav.planning.costmap import Costmap, CostmapConfig
 from hybridnav.planning.obstacle_tracker import ObstacleTracker
 from hybridnav.planning.subgoals import ReplanTriggers
-from hybridnav.world.robot import LIDAR_OFFSET_X
+from hybridnav.world.robot import LIDAR_OFFSET_X, lidar_origin
 from hybridnav_ros.conversions import grid_from_msg, grid_message, quaternion_yaw, stamp_ns
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import declare_parameters
@@ -192,10 +192,8 @@ class ReplanningMonitorNode(Node):
         ranges = np.asarray(msg.ranges, float)
         unmarked = None
         if self.tracker is not None:
-            c, s = math.cos(yaw), math.sin(yaw)
-            origin = (x + LIDAR_OFFSET_X * c, y + LIDAR_OFFSET_X * s, yaw)
             t = stamp_ns(msg.header.stamp) * 1e-9
-            self.tracker.update(t, origin, ranges, msg.angle_increment)
+            self.tracker.update(t, (*lidar_origin(x, y, yaw), yaw), ranges, msg.angle_increment)
             unmarked = np.zeros(len(ranges), bool)
             for _, beams in self.tracker.moving_beams():
                 unmarked[beams] = True

@@ -33,7 +33,7 @@ from hybridnav.planning.costmap import Costmap, CostmapConfig
 from hybridnav.planning.obstacle_tracker import ObstacleTracker
 from hybridnav.planning.subgoals import SubGoalSelector
 from hybridnav.task.observation import relative_target
-from hybridnav.world.robot import LIDAR_OFFSET_X
+from hybridnav.world.robot import lidar_origin
 from hybridnav_ros.conversions import costmap_from_msg, grid_from_msg, quaternion_yaw, stamp_ns
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import declare_parameters
@@ -100,8 +100,8 @@ class SubGoalManagerNode(Node):
         if self.tracker is None or self.pose is None or self.pose[0] != stamp:
             return
         _, x, y, yaw = self.pose
-        origin = (x + LIDAR_OFFSET_X * math.cos(yaw), y + LIDAR_OFFSET_X * math.sin(yaw), yaw)
         ranges = np.asarray(msg.ranges, float)
+        origin = (*lidar_origin(x, y, yaw), yaw)
         self.tracker.update(stamp * 1e-9, origin, ranges, msg.angle_increment)
 
     def on_map(self, msg: OccupancyGrid) -> None:

@@ -297,6 +297,7 @@ def cmd_navigate(args: argparse.Namespace) -> int:
         import rclpy
         from rclpy.context import Context
 
+        from hybridnav_ros.bag import TOPICS
         from hybridnav_ros.episode_monitor import EpisodeMonitor
         from hybridnav_ros.waiting import spin_until
 
@@ -310,16 +311,15 @@ def cmd_navigate(args: argparse.Namespace) -> int:
             mon = EpisodeMonitor(node, planning=hybrid, safety=guarded)
             mon.client.wait_connected(60, alive)
             names = {c.name for c in group.children}
+            recorded = {t for t, _, _ in TOPICS}
 
             def recording() -> bool:
                 """The recorder's name shows before its subscriptions do (CI once recorded
                 no /odom of a 1 s episode): wait for every one of them."""
                 if recorder is None:
                     return True
-                from hybridnav_ros.bag import TOPICS
-
                 subs = node.get_subscriber_names_and_types_by_node("recorder", "/")
-                return {t for t, _, _ in TOPICS} <= {t for t, _ in subs}
+                return recorded <= {t for t, _ in subs}
 
             spin_until(
                 node,

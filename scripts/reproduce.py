@@ -106,7 +106,7 @@ def campaign(args: argparse.Namespace, runs: Path) -> list[Job]:
                    "--world", WORLD, "--steps", str(args.steps), "--preset", str(preset),
                    "--seed", str(seed), "--out", str(out), "--final-eval", str(args.scenarios),
                    "--eval-jobs", "1", *(["--transfer"] if c.transfer else []),
-                   *(["--in-process"] if getattr(args, "in_process", False) else [])]  # fmt: skip
+                   *(["--in-process"] if args.in_process else [])]  # fmt: skip
             log = runs / "logs" / f"{out.name}.log"
             jobs.append(Job(out.name, cmd, out / "final_eval.json", log, args.steps))
         trained = runs / f"td3_rrt_seed{seed}"

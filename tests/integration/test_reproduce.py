@@ -117,7 +117,13 @@ def test_the_extra_rows_have_every_shipped_policy_when_seeds_outnumber_them(
     evaluation per shipped policy (a `break` once cut the second row out at --seeds 3)."""
     mod = load_script("reproduce")
     args = argparse.Namespace(
-        preset="paper", steps=600, transfer_steps=300, scenarios=1, seeds=3, fig9_episode=0
+        preset="paper",
+        steps=600,
+        transfer_steps=300,
+        scenarios=1,
+        seeds=3,
+        fig9_episode=0,
+        in_process=False,
     )
     names = {j.name for j in mod.campaign(args, tmp_path)}
     shipped = len(mod.DEFAULT_POLICIES)

@@ -14,8 +14,8 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from hybridnav.sim.lidar import LidarSpec, lidar_origin
-from hybridnav.world.robot import FOOTPRINT_RADIUS, LIDAR_HEIGHT
+from hybridnav.sim.lidar import LidarSpec
+from hybridnav.world.robot import FOOTPRINT_RADIUS, LIDAR_HEIGHT, lidar_origin
 from hybridnav.world.scene import Scene, moving_position, shape_row, shape_set
 from hybridnav.world.shapes import ShapeSet, ray_distances, segment_box, signed_distance
 

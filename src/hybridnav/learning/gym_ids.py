@@ -3,8 +3,7 @@
     hybridnav/Static4x4-v0            hybridnav/Static4x4Hybrid-v0
     hybridnav/Dynamic8x8-v0           hybridnav/Dynamic8x8Hybrid-v0
     hybridnav/Warehouse10x10-v0       hybridnav/Warehouse10x10Hybrid-v0   (never trained on)
-    hybridnav/Plaza9x9-v0             hybridnav/Plaza9x9Hybrid-v0         (held out: never
-                                                                           train or tune on it)
+    hybridnav/Plaza9x9-v0             hybridnav/Plaza9x9Hybrid-v0         (never trained on)
 
 `...Hybrid` puts the RRT planner chain in front of the policy (`planner="astar"` or
 `"prm"` swaps it); the plain ids are the policy alone. Both take a training preset's

@@ -24,7 +24,7 @@ from hybridnav.planning.planner import NoPath, Point, plan_with_escape
 from hybridnav.planning.planner_registry import default_replan_timeout, make_planner, query_seed
 from hybridnav.planning.subgoals import ReplanTriggers, SubGoal, SubGoalSelector
 from hybridnav.world.occupancy import Grid
-from hybridnav.world.robot import LIDAR_OFFSET_X
+from hybridnav.world.robot import LIDAR_OFFSET_X, lidar_origin
 
 
 @dataclass(frozen=True)
@@ -115,9 +115,7 @@ class PlanningChain:
             self.plan((x, y), t, first=reason == "new goal")
         movers: list[Track] = []
         if self.tracker is not None:
-            c, s = math.cos(yaw), math.sin(yaw)
-            self.tracker.update(t, (x + LIDAR_OFFSET_X * c, y + LIDAR_OFFSET_X * s, yaw), ranges,
-                                angle_increment)  # fmt: skip
+            self.tracker.update(t, (*lidar_origin(x, y, yaw), yaw), ranges, angle_increment)
             movers = self.tracker.moving()
         sg = self.selector.select((x, y), self.costmap, movers)
         assert sg is not None  # a plan (or the goal alone) is always in force after a step

@@ -85,17 +85,16 @@ class SubGoalSelector:
         # the nearest waypoint at or after progress also counts as passed
         near = min(range(self.progress, n), key=lambda i: math.dist(robot, self.path[i]))
         self.progress = max(self.progress, near)
-        best = clear = self.progress
-        any_clear = False
+        best, clear = self.progress, None  # clear: the farthest clear of movers' paths too
         for i in range(self.progress, n):
             if math.dist(robot, self.path[i]) > self.lookahead:
                 break
             if costmap is None or costmap.segment_free(*robot, *self.path[i]):
                 best = i
                 if self.clear_of_movers(robot, self.path[i], movers):
-                    clear, any_clear = i, True
-        held_back = any_clear and clear < best
-        if any_clear:
+                    clear = i
+        held_back = clear is not None and clear < best
+        if clear is not None:
             best = clear
         return SubGoal(self.path[best], best, n, best == n - 1, held_back)
 

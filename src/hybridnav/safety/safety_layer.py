@@ -22,7 +22,7 @@ from hybridnav.safety.collision_monitor import (
     Verdict,
     split_scan,
 )
-from hybridnav.world.robot import LIDAR_OFFSET_X
+from hybridnav.world.robot import lidar_origin
 
 
 class SafetyLayer:
@@ -48,8 +48,7 @@ class SafetyLayer:
         """A scan of sim time `t` [s] taken with the robot at `pose` (x, y, yaw; odometry)."""
         x, y, yaw = pose
         c, s = math.cos(yaw), math.sin(yaw)
-        origin = (x + LIDAR_OFFSET_X * c, y + LIDAR_OFFSET_X * s, yaw)
-        self.tracker.update(t, origin, ranges, angle_increment)
+        self.tracker.update(t, (*lidar_origin(x, y, yaw), yaw), ranges, angle_increment)
         movers = self.tracker.moving_beams()
         self.static, points = split_scan(
             ranges, angle_increment, {tr.ident: beams for tr, beams in movers}

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from hybridnav.world.robot import LIDAR_HEIGHT, LIDAR_OFFSET_X
+from hybridnav.world.robot import LIDAR_HEIGHT, lidar_origin
 from hybridnav.world.shapes import F, ShapeSet, ray_distances
 
 
@@ -31,10 +31,6 @@ class LidarSpec:
     def beam_angles(self) -> F:
         """Beam angles in base_scan, counter-clockwise from straight ahead, 0 .. 2pi."""
         return np.arange(self.beams) * self.angle_increment
-
-
-def lidar_origin(x: float, y: float, yaw: float) -> tuple[float, float]:
-    return x + LIDAR_OFFSET_X * math.cos(yaw), y + LIDAR_OFFSET_X * math.sin(yaw)
 
 
 class AnalyticLidar:

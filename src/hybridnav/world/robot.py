@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 URDF = Path(__file__).resolve().parents[3] / "worlds" / "turtlebot3_burger.urdf"
@@ -15,3 +16,8 @@ LIDAR_HEIGHT = 0.182
 MAX_LINEAR = 0.5  # m/s (design section 4)
 MAX_ANGULAR = 2.0  # rad/s
 WHEEL_ACCEL_LIMIT = 1.0  # m/s^2 at the wheel rim, when enabled
+
+
+def lidar_origin(x: float, y: float, yaw: float) -> tuple[float, float]:
+    """Where base_scan is in the world for the robot (base_footprint) at (x, y, yaw)."""
+    return x + LIDAR_OFFSET_X * math.cos(yaw), y + LIDAR_OFFSET_X * math.sin(yaw)
