@@ -30,6 +30,7 @@ IDS = {
     "Dynamic8x8": "dynamic_8x8",
     "Warehouse10x10": "warehouse_10x10",
     "Plaza9x9": "plaza_9x9",
+    "Office10x8": "office_10x8",
 }
 
 
