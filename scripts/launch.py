@@ -82,6 +82,25 @@ def number_params(pairs: list[str], flag: str = "--monitor-set") -> dict[str, st
     return out
 
 
+def world_mix(pairs: list[str]) -> list[tuple[str, float]]:
+    """`--mix WORLD=SHARE` pairs as [(world file, share)], each file checked to exist."""
+    out = []
+    for pair in pairs:
+        world, _, share = pair.rpartition("=")
+        try:
+            value = float(share)
+        except ValueError:
+            world = ""
+        if not world:
+            raise SystemExit(
+                f"launch.py: --mix {pair!r}: expected WORLD_FILE=SHARE (0 < SHARE < 1)"
+            )
+        if not Path(world).is_file():
+            raise SystemExit(f"launch.py: --mix {pair!r}: no world file {world}")
+        out.append((world, value))
+    return out
+
+
 class ChildDiedError(RuntimeError):
     pass
 
@@ -485,15 +504,23 @@ def watch(group, main, others_grace: float = 60.0) -> int:
 
 
 def train_stage(
-    args: argparse.Namespace, world: str, steps: int, out: Path, init_from: str | None
+    args: argparse.Namespace,
+    world: str,
+    steps: int,
+    out: Path,
+    init_from: str | None,
+    mix: list[tuple[str, float]] | None = None,
 ) -> int:
-    """One training stage (through ROS, or `--in-process`), then its final evaluation."""
+    """One training stage (through ROS, or `--in-process`, there with a world `mix`), then
+    its final evaluation (in `world`)."""
     from hybridnav.learning.presets import load_preset
 
     preset = load_preset(args.preset)
     out.mkdir(parents=True, exist_ok=True)
-    stage = train_stage_in_process if args.in_process else train_stage_ros
-    rc = stage(args, world, steps, out, init_from)
+    if args.in_process:
+        rc = train_stage_in_process(args, world, steps, out, init_from, mix)
+    else:
+        rc = train_stage_ros(args, world, steps, out, init_from)
     if rc != 0:
         return rc
     episodes = preset.training.final_eval_episodes if args.final_eval is None else args.final_eval
@@ -555,16 +582,23 @@ def train_stage_ros(
 
 
 def train_stage_in_process(
-    args: argparse.Namespace, world: str, steps: int, out: Path, init_from: str | None
+    args: argparse.Namespace,
+    world: str,
+    steps: int,
+    out: Path,
+    init_from: str | None,
+    mix: list[tuple[str, float]] | None = None,
 ) -> int:
     """`--in-process`: the stage in this process on the Gymnasium environment (no nodes)."""
     from hybridnav.learning.in_process import train_in_process
 
-    print(f"training in process (no ROS nodes): {steps} steps in {world} -> {out}", flush=True)
+    also = "".join(f", {Path(w).stem} {s:.0%}" for w, s in mix or [])
+    print(f"training in process (no ROS nodes): {steps} steps in {world}{also} -> {out}",
+          flush=True)  # fmt: skip
     summary = train_in_process(
         algorithm=args.algorithm, preset=args.preset, world=world,
         planner=None if args.planner == "none" else args.planner, steps=steps, seed=args.seed,
-        out=out, init_from=str(Path(init_from).resolve()) if init_from else None,
+        out=out, init_from=str(Path(init_from).resolve()) if init_from else None, mix=mix,
     )  # fmt: skip
     return 130 if summary["interrupted"] else 0
 
@@ -619,6 +653,12 @@ def cmd_train(args: argparse.Namespace) -> int:
             "use --safety off with it, or train through ROS\n"
         )
         return 2
+    if args.mix and not args.in_process:
+        sys.stderr.write(
+            "launch.py train: --mix needs --in-process (a simulator node runs one world)\n"
+        )
+        return 2
+    mix = world_mix(args.mix)
     out = Path(args.out)
     init_from = args.init_from
     if args.transfer:
@@ -632,7 +672,7 @@ def cmd_train(args: argparse.Namespace) -> int:
                 return rc
         init_from = str(source / "checkpoint.pt")
         print(f"transfer, stage 2: {args.steps} steps in {args.world} -> {out}", flush=True)
-    return train_stage(args, args.world, args.steps, out, init_from)
+    return train_stage(args, args.world, args.steps, out, init_from, mix)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -707,6 +747,12 @@ def build_parser() -> argparse.ArgumentParser:
         help="train in this one process on the Gymnasium environment (the same core, loop "
         "and run directory, no ROS nodes; see bench_train for its speed); the final evaluation "
         "still runs through ROS. Not with --safety monitor",
+    )  # fmt: skip
+    train.add_argument(
+        "--mix", action="append", default=[], metavar="WORLD_FILE=SHARE",
+        help="with --in-process: also train in this world, on that share of the episodes "
+        "(repeatable; --world gets the rest and stays the world of every evaluation; the "
+        "transfer's source stage is not mixed)",
     )  # fmt: skip
     train.add_argument(
         "--transfer",

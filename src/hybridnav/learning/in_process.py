@@ -52,6 +52,37 @@ class InProcessEnv:
         return step
 
 
+class WorldMix:
+    """Episodes drawn from several worlds, so that a policy does not fit one floor plan:
+    episode seed s plays world i with probability `shares[i]`, chosen from s alone, so a
+    resumed run (and any replay of an episode seed) plays the same world again."""
+
+    def __init__(self, envs: list[InProcessEnv], shares: list[float], names: list[str]) -> None:
+        if not (len(envs) == len(shares) == len(names)) or not envs:
+            raise ValueError("WorldMix: one share and one name per world")
+        if any(not 0.0 < w <= 1.0 for w in shares) or abs(sum(shares) - 1.0) > 1e-6:
+            listed = ", ".join(f"{n}={w:g}" for n, w in zip(names, shares, strict=True))
+            raise ValueError(f"world mix {listed}: shares must be in (0, 1] and add up to 1")
+        self.envs, self.names = envs, names
+        self.cumulative = np.cumsum(shares)
+        self.current = envs[0]
+
+    def world_of(self, seed: int) -> int:
+        """The index of the world that episode seed `seed` plays."""
+        u = np.random.default_rng([seed, 11]).random()
+        return int(min(np.searchsorted(self.cumulative, u, side="right"), len(self.envs) - 1))
+
+    def reset(self, seed: int) -> np.ndarray:
+        self.current = self.envs[self.world_of(seed)]
+        return self.current.reset(seed)
+
+    def send(self, action: np.ndarray) -> None:
+        self.current.send(action)
+
+    def receive(self) -> Step:
+        return self.current.receive()
+
+
 def train_in_process(
     *,
     algorithm: str,
@@ -63,20 +94,31 @@ def train_in_process(
     out: Path,
     init_from: str | None = None,
     progress: bool = True,
+    mix: list[tuple[str, float]] | None = None,
 ) -> dict:
     """One training stage (as `nodes/trainer_node.py` runs it) to `steps` total steps in
-    `out`, resumed when `out` holds a checkpoint; the loop's summary (progress.json)."""
+    `out`, resumed when `out` holds a checkpoint; the loop's summary (progress.json).
+
+    `mix` [(world, share), ...] trains on those worlds too, `world` taking the share left
+    over; the periodic evaluations stay on `world` alone."""
     p = load_preset(preset)
     set_threads(p.training.torch_threads)
     agent = make_agent(p, algorithm, seed)
     out.mkdir(parents=True, exist_ok=True)
     if init_from and not (out / "checkpoint.pt").exists():
         agent.init_from(init_from)
-    env = InProcessEnv(make_env(world, planner=planner, preset=preset))
+    mix = list(mix or [])
+    worlds = [world] + [w for w, _ in mix]
+    shares = [1.0 - sum(s for _, s in mix)] + [s for _, s in mix]
+    envs = [InProcessEnv(make_env(w, planner=planner, preset=preset)) for w in worlds]
+    env = WorldMix(envs, shares, [Path(w).stem for w in worlds]) if mix else envs[0]
     cfg = run_config(p, agent, steps, seed, progress=progress, transferred=bool(init_from))
+    extra = {"mix": ", ".join(f"{Path(w).stem}={s:g}" for w, s in zip(worlds, shares, strict=True))}
     meta = run_meta(p, algorithm, bool(planner), world, seed, init_from, safety=False,
-                    backend=f"in-process ({planner or 'no'} planner)")  # fmt: skip
+                    backend=f"in-process ({planner or 'no'} planner)",
+                    **(extra if mix else {}))  # fmt: skip
     try:
-        return Trainer(agent, env, cfg, out, meta=meta).run()
+        return Trainer(agent, env, cfg, out, eval_env=envs[0], meta=meta).run()
     finally:
-        env.env.close()
+        for e in envs:
+            e.env.close()
