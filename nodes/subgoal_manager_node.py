@@ -13,6 +13,10 @@ passes over a waypoint whose segment crosses a mover's path within that horizon
 (`SubGoalSelector`). An /odom is answered with the tracks of the scans before it
 (lockstep publishes a step's /odom just before its /scan, and with `wait_for_monitor`
 the answer waits for the monitor, which has seen that scan).
+
+With `yield_horizon` > 0 a sub-goal also says `wait` while a tracked mover is about to
+cross the plan's next `yield_ahead` metres and the robot's own spot is clear of it
+(`hybridnav.planning.yielding.YieldRule`): the controller then stops until it has passed.
 """
 
 from __future__ import annotations
@@ -32,6 +36,7 @@ from std_msgs.msg import Header
 from hybridnav.planning.costmap import Costmap, CostmapConfig
 from hybridnav.planning.obstacle_tracker import ObstacleTracker
 from hybridnav.planning.subgoals import SubGoalSelector
+from hybridnav.planning.yielding import YieldRule
 from hybridnav.task.observation import relative_target
 from hybridnav.world.robot import lidar_origin
 from hybridnav_ros.conversions import costmap_from_msg, grid_from_msg, quaternion_yaw, stamp_ns
@@ -48,6 +53,13 @@ PARAMS: dict[str, tuple[object, str]] = {
         "[s] keep the robot -> sub-goal segment off movers' paths this far ahead (0: off)",
     ),
     "mover_clearance": (0.3, "[m] the least distance from a mover's edge along its path"),
+    "yield_horizon": (
+        0.0,
+        "[s] wait while a mover's path this far ahead crosses the way ahead (0: never wait)",
+    ),
+    "yield_ahead": (YieldRule.ahead, "[m] of the plan ahead a mover must not be about to cross"),
+    "yield_clearance": (YieldRule.clearance, "[m] from a mover's edge, for the way and the wait"),
+    "yield_max_wait": (YieldRule.max_wait, "[s] the longest wait, then as long without one"),
     "wait_for_monitor": (
         False,
         "answer an /odom only after the re-planning monitor's tick for it (and the plan it made)",
@@ -65,9 +77,17 @@ class SubGoalManagerNode(Node):
             mover_horizon=float(p["mover_horizon"]),
             mover_clearance=float(p["mover_clearance"]),
         )
-        self.tracker = ObstacleTracker() if self.selector.mover_horizon > 0 else None
+        self.yielding = YieldRule(
+            horizon=float(p["yield_horizon"]),
+            ahead=float(p["yield_ahead"]),
+            clearance=float(p["yield_clearance"]),
+            max_wait=float(p["yield_max_wait"]),
+        )
+        tracked = self.selector.mover_horizon > 0 or self.yielding.horizon > 0
+        self.tracker = ObstacleTracker() if tracked else None
         self.pose: tuple[int, float, float, float] | None = None  # stamp, x, y, yaw of /odom
-        self.held_back = self.answered = 0  # this episode's sub-goals, and those held back
+        # this episode's sub-goals, those held back, and those that said wait
+        self.held_back = self.answered = self.waits = 0
         self.tolerance = float(p["goal_tolerance"])
         self.inflation = float(p["inflation_radius"])
         self.frame = "map"
@@ -131,13 +151,14 @@ class SubGoalManagerNode(Node):
     def on_result(self, msg: EpisodeResult) -> None:
         """Episode over: wait for the next episode's goal and its plan."""
         self.goal, self.plan_end, self.ended_at = None, None, stamp_ns(msg.header.stamp)
+        self.yielding.reset()
         if self.tracker is not None:
             self.tracker.reset()
             self.get_logger().info(
                 f"episode over: {self.held_back} of {self.answered} sub-goals held back short "
-                "of a mover's path"
+                f"of a mover's path, {self.waits} said wait"
             )
-            self.held_back = self.answered = 0
+            self.held_back = self.answered = self.waits = 0
 
     def on_goal(self, msg: PoseStamped) -> None:
         if self.ended_at is not None and stamp_ns(msg.header.stamp) <= self.ended_at:
@@ -175,13 +196,17 @@ class SubGoalManagerNode(Node):
         sg = self.selector.select((x, y), self.costmap, movers)
         if sg is None:
             return
+        path, progress = self.selector.path, self.selector.progress
+        wait = self.yielding.should_wait(stamp * 1e-9, (x, y), path, progress, movers)
         self.answered += 1
         self.held_back += sg.held_back
+        self.waits += wait
         out = SubGoal()
         out.header.stamp, out.header.frame_id = msg.header.stamp, self.frame
         out.target.x, out.target.y = float(sg.target[0]), float(sg.target[1])
         out.distance, out.angle = relative_target(x, y, yaw, *sg.target)
         out.index, out.count, out.is_final = sg.index, sg.count, sg.is_final
+        out.wait = wait
         self.pub.publish(out)
 
 

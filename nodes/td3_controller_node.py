@@ -3,7 +3,9 @@
 
 Behind the collision monitor (`cmd_topic` /cmd_vel_nav) the monitor sends the /cmd_vel.
 Within `goal_approach` metres of the final goal a go-to-goal law replaces the policy
-(`hybridnav.task.goal_approach`: the trained policies rock in place there).
+(`hybridnav.task.goal_approach`: the trained policies rock in place there). A sub-goal
+that says `wait` (the sub-goal manager's yielding to a mover) gets a zero twist instead
+of the policy's, outside that radius.
 
 Acts once per observation: when the /scan, /odom and (with `use_subgoals`) the
 /subgoal of one stamp are all in, it builds the observation with the same
@@ -81,6 +83,7 @@ class ControllerNode(Node):
         self.pub_stats = self.create_publisher(ControlStats, "/navigation/control_stats", 10)
         self.episode_latencies: list[float] = []
         self.episode_compute: list[float] = []
+        self.episode_waits = 0
         self.create_subscription(LaserScan, "/scan", self.on_scan, 10)
         self.create_subscription(Odometry, "/odom", self.on_odom, 10)
         self.create_subscription(SubGoal, "/subgoal", self.on_subgoal, 10)
@@ -109,8 +112,9 @@ class ControllerNode(Node):
         stats = ControlStats(header=msg.header, steps=len(lat), compute_total=float(sum(comp)))
         stats.latency_median = float(np.median(lat)) if lat else math.nan
         stats.compute_median = float(np.median(comp)) if comp else math.nan
+        stats.waits = self.episode_waits
         self.pub_stats.publish(stats)
-        self.episode_latencies, self.episode_compute = [], []
+        self.episode_latencies, self.episode_compute, self.episode_waits = [], [], 0
 
     def on_odom(self, msg: Odometry) -> None:
         self.odom[stamp_ns(msg.header.stamp)] = msg
@@ -145,11 +149,12 @@ class ControllerNode(Node):
             return
         o = odom.pose.pose
         x, y, yaw = o.position.x, o.position.y, quaternion_yaw(o.orientation)
+        wait = False
         if self.use_subgoals:
             sg = self.subgoals.get(stamp)
             if sg is None:
                 return
-            target = (sg.target.x, sg.target.y)
+            target, wait = (sg.target.x, sg.target.y), sg.wait
         else:
             target = goal
         d, a = relative_target(x, y, yaw, *target)
@@ -157,8 +162,9 @@ class ControllerNode(Node):
         obs = self.builder.build(
             np.asarray(scan.ranges, float), scan.angle_increment, d, a, to_goal, self.action
         )
-        v, w = to_command(self.policy.act(obs))
+        v, w = (0.0, 0.0) if wait else to_command(self.policy.act(obs))
         v, w = self.approach.command(*to_goal, v, w)
+        self.episode_waits += wait and (v, w) == (0.0, 0.0)
         self.action = from_command(v, w)
         cmd = Twist()
         cmd.linear.x, cmd.angular.z = v, w

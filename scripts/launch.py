@@ -142,6 +142,11 @@ def print_summary(records: list[dict]) -> dict:
     out["failures"] = failure_table([r.get("failure") for r in records])
     print_failures(out["failures"])
     out["safety"] = safety_account(records)
+    waits, steps = sum(r.get("waits", 0) for r in records), sum(r["steps"] for r in records)
+    out["waits"] = {"steps": waits, "share": waits / max(steps, 1)}
+    if waits:
+        print(f"yielding to movers: waited {waits} of {steps} control steps "
+              f"({100 * waits / max(steps, 1):.1f}%)")  # fmt: skip
     return out
 
 

@@ -59,6 +59,7 @@ class EpisodeRecord:
     safety_slowed: int = 0
     safety_steered: int = 0
     safety_stopped: int = 0
+    waits: int = 0  # control steps the robot waited for a mover (/subgoal `wait`)
 
     def as_dict(self) -> dict:
         d = asdict(self)
@@ -195,6 +196,7 @@ class EpisodeMonitor:
             rec.inference_time_total = float(ctrl.compute_total)
             rec.inference_time_median = float(ctrl.compute_median)
             rec.control_latency_median = float(ctrl.latency_median)
+            rec.waits = int(ctrl.waits)
         safe = self.safety_stats.pop(stamp, None)
         if safe is not None:
             rec.safety_commands = int(safe.commands)

@@ -33,7 +33,7 @@ def test_stale_inputs_give_a_zero_twist_and_a_warning(
     from rosgraph_msgs.msg import Clock
     from sensor_msgs.msg import LaserScan
 
-    from hybridnav_ros.waiting import spin_until
+    from hybridnav_ros.waiting import make_executor, spin_until
 
     policy = untrained_policy(tmp_path / "p.pt")
     ctrl = node_procs.start(
@@ -60,20 +60,26 @@ def test_stale_inputs_give_a_zero_twist_and_a_warning(
     o = Odometry()
     o.header.stamp = t1
     o.pose.pose.orientation.w = 1.0
-    odom.publish(o)
     s = LaserScan()
     s.header.stamp = t1
     s.angle_increment = 6.283185307179586 / 360
     s.ranges = [2.0] * 360
-    scan.publish(s)
     # no /subgoal comes: the controller must not act, and once its inputs are 0.5 s old
-    # (sim time) it must publish a zero twist
+    # (sim time) it must publish a zero twist. The same scan and odometry (stamp 1 s) go
+    # out with each tick, as one sent before the controller had matched it would be lost;
+    # one executor spins throughout, so no twist arrives while none listens.
+    ex = make_executor(ros_node.context)
+    ex.add_node(ros_node)
     for tick in range(1, 40):  # sim time 1.1 s, 1.2 s, ...
+        odom.publish(o)
+        scan.publish(s)
         clock.publish(Clock(clock=Time(sec=1 + tick // 10, nanosec=100_000_000 * (tick % 10))))
         with contextlib.suppress(TimeoutError):
-            spin_until(ros_node, lambda: bool(twists), 0.1, what="a zero twist")
+            spin_until(ros_node, lambda: bool(twists), 0.1, ex, what="a zero twist")
         if twists:
             break
+    ex.remove_node(ros_node)
+    ex.shutdown(timeout_sec=0)
     assert twists, "no zero twist for stale inputs"
     assert tick >= 5, "the controller stopped the robot before its inputs were 0.5 s old"
     assert all(t.linear.x == 0.0 and t.angular.z == 0.0 for t in twists)

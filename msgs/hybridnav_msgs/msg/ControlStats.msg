@@ -8,3 +8,5 @@ float64 latency_median
 # The controller's own compute (last input in -> /cmd_vel out) [s]: sum and median.
 float64 compute_total
 float64 compute_median
+# Commands that were a wait the sub-goal manager asked for (/subgoal `wait`).
+uint32 waits

@@ -11,3 +11,6 @@ uint32 index
 uint32 count
 # True when the target is the final navigation goal.
 bool is_final
+# True when the robot should wait where it is: a tracked mover is about to cross the way
+# ahead and waiting here is clear of it (hybridnav.planning.yielding); the controller stops.
+bool wait

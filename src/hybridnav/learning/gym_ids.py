@@ -4,7 +4,7 @@
     hybridnav/Dynamic8x8-v0           hybridnav/Dynamic8x8Hybrid-v0
     hybridnav/Warehouse10x10-v0       hybridnav/Warehouse10x10Hybrid-v0   (never trained on)
     hybridnav/Plaza9x9-v0             hybridnav/Plaza9x9Hybrid-v0         (never trained on)
-    hybridnav/Office10x8-v0           hybridnav/Office10x8Hybrid-v0       (held out: never trained on)
+    hybridnav/Office10x8-v0           hybridnav/Office10x8Hybrid-v0       (never trained on)
 
 `...Hybrid` puts the RRT planner chain in front of the policy (`planner="astar"` or
 `"prm"` swaps it); the plain ids are the policy alone. Both take a training preset's
