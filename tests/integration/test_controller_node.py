@@ -1,4 +1,5 @@
-"""The controller node on its own: it stops the robot when its inputs go stale."""
+"""The controller node on its own: it stops the robot when its inputs go stale, and while
+its sub-goal says wait."""
 
 from __future__ import annotations
 
@@ -85,3 +86,75 @@ def test_stale_inputs_give_a_zero_twist_and_a_warning(
     assert all(t.linear.x == 0.0 and t.angular.z == 0.0 for t in twists)
     spin_until(ros_node, lambda: "stopping the robot" in ctrl.log_tail(), 5, what="the warning")
     assert ctrl.poll() is None
+
+
+def test_a_subgoal_that_says_wait_gets_a_zero_twist_and_is_counted(
+    node_procs: ProcessGroup, ros_node, tmp_path: Path
+) -> None:
+    from builtin_interfaces.msg import Time
+    from geometry_msgs.msg import PoseStamped, Twist
+    from hybridnav_msgs.msg import ControlStats, EpisodeResult, SubGoal
+    from nav_msgs.msg import Odometry
+    from rclpy.qos import DurabilityPolicy, QoSProfile
+    from sensor_msgs.msg import LaserScan
+
+    from hybridnav_ros.waiting import make_executor, spin_until
+
+    policy = untrained_policy(tmp_path / "p.pt")
+    node_procs.start(
+        "td3_controller", REPO / "nodes/td3_controller_node.py",
+        ros_args({"policy": str(policy), "watchdog": False, "goal_approach": 0.0}),
+    )  # fmt: skip
+    latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+    goal = ros_node.create_publisher(PoseStamped, "/goal_pose", latched)
+    odom = ros_node.create_publisher(Odometry, "/odom", 10)
+    scan = ros_node.create_publisher(LaserScan, "/scan", 10)
+    subgoal = ros_node.create_publisher(SubGoal, "/subgoal", 10)
+    result = ros_node.create_publisher(EpisodeResult, "/navigation/result", 10)
+    twists: list[Twist] = []
+    stats: list[ControlStats] = []
+    ros_node.create_subscription(Twist, "/cmd_vel", twists.append, 10)
+    ros_node.create_subscription(ControlStats, "/navigation/control_stats", stats.append, 10)
+    ex = make_executor(ros_node.context)
+    ex.add_node(ros_node)
+    pubs = (goal, odom, scan, subgoal, result)
+    spin_until(ros_node, lambda: all(p.get_subscription_count() > 0 for p in pubs), 30, ex,
+               what="the controller subscribing")  # fmt: skip
+    spin_until(ros_node, lambda: ros_node.count_subscribers("/cmd_vel") >= 1, 30, ex,
+               what="its /cmd_vel")  # fmt: skip
+    g = PoseStamped()
+    g.header.stamp, g.header.frame_id = Time(sec=1), "map"
+    g.pose.position.x = 2.0
+    goal.publish(g)
+
+    def observe(sec: int, wait: bool) -> Twist:
+        t = Time(sec=sec)
+        o = Odometry()
+        o.header.stamp = t
+        o.pose.pose.orientation.w = 1.0
+        sg = SubGoal(target=o.pose.pose.position, distance=1.0, angle=0.3, count=1, wait=wait)
+        sg.header.stamp, sg.target.x = t, 1.0
+        s = LaserScan(angle_increment=6.283185307179586 / 360, ranges=[2.0] * 360)
+        s.header.stamp = t
+        n = len(twists)
+        for _ in range(20):  # again until answered: one sent before the match is lost
+            odom.publish(o)
+            subgoal.publish(sg)
+            scan.publish(s)
+            with contextlib.suppress(TimeoutError):
+                spin_until(ros_node, lambda: len(twists) > n, 0.5, ex, what="a /cmd_vel")
+            if len(twists) > n:
+                return twists[-1]
+        raise TimeoutError(f"no /cmd_vel for the observation at {sec} s")
+
+    waited = observe(2, wait=True)
+    assert (waited.linear.x, waited.angular.z) == (0.0, 0.0)
+    driven = observe(3, wait=False)  # the untrained policy's own command
+    assert (driven.linear.x, driven.angular.z) != (0.0, 0.0)
+    end = EpisodeResult()
+    end.header.stamp = Time(sec=4)
+    result.publish(end)
+    spin_until(ros_node, lambda: bool(stats), 10, ex, what="/navigation/control_stats")
+    assert (stats[-1].steps, stats[-1].waits) == (2, 1)
+    ex.remove_node(ros_node)
+    ex.shutdown(timeout_sec=0)

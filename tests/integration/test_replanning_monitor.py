@@ -3,113 +3,14 @@
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import pytest
 
-from hybridnav_ros.process_group import ProcessGroup, ros_args
+from hybridnav_ros.process_group import ProcessGroup
+from tests.integration.planning_chain import Chain, points
 from tests.integration.scripted_robot import follow_subgoals
 
-REPO = Path(__file__).resolve().parents[2]
 pytestmark = pytest.mark.integration
-
-
-WORLD = REPO / "tests" / "integration" / "worlds" / "box_on_path.yaml"
-
-
-class Chain:
-    """Simulator, planner, sub-goal manager and monitor as processes, on box_on_path, with
-    what they publish collected; the episode from (-1.5, 0) to (1.5, 0) started."""
-
-    def __init__(self, node_procs: ProcessGroup, ros_node, planner_params: dict) -> None:
-        from hybridnav_msgs.msg import PlanningStats, SubGoal
-        from nav_msgs.msg import OccupancyGrid
-        from nav_msgs.msg import Path as PathMsg
-        from rclpy.qos import DurabilityPolicy, QoSProfile
-        from std_msgs.msg import UInt32
-
-        from hybridnav_ros.conversions import stamp_ns
-        from hybridnav_ros.lockstep import LockstepClient
-        from hybridnav_ros.waiting import spin_until
-
-        node_procs.start(
-            "simulator", REPO / "nodes" / "simulator_node.py", ros_args({"world": str(WORLD)})
-        )
-        node_procs.start("planner", REPO / "nodes" / "planner_node.py", ros_args(planner_params))
-        node_procs.start(
-            "subgoal_manager",
-            REPO / "nodes" / "subgoal_manager_node.py",
-            ros_args({"wait_for_monitor": True}),
-        )
-        self.monitor = node_procs.start(
-            "replanning_monitor", REPO / "nodes" / "replanning_monitor_node.py", ros_args({})
-        )
-        latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
-        self.subgoals: list[SubGoal] = []
-        self.plans: list[PathMsg] = []
-        self.replans: list[int] = []
-        self.costmaps: list[OccupancyGrid] = []
-        self.stats: list[PlanningStats] = []
-        ros_node.create_subscription(SubGoal, "/subgoal", self.subgoals.append, 10)
-        ros_node.create_subscription(PathMsg, "/global_plan", self.plans.append, latched)
-        ros_node.create_subscription(
-            UInt32, "/navigation/replans", lambda m: self.replans.append(m.data), 10
-        )
-        ros_node.create_subscription(
-            OccupancyGrid, "/global_costmap", self.costmaps.append, latched
-        )
-        ros_node.create_subscription(
-            PlanningStats, "/navigation/planning_stats", self.stats.append, 10
-        )
-        self.client = client = LockstepClient(ros_node)
-        client.wait_connected(30)
-        spin_until(
-            ros_node,
-            lambda: (
-                ros_node.count_publishers("/subgoal") > 0
-                and ros_node.count_publishers("/global_costmap") > 0
-                and ros_node.count_subscribers("/goal_pose") >= 2
-            ),
-            30,
-            client.executor,
-            what="the planning chain",
-        )
-        # the chain plans when the episode's /goal_pose arrives and answers with the first
-        # /subgoal; a node that matched the simulator's /odom only after that first
-        # observation never answers it, so the reset is repeated, as `RosNavigationEnv.reset`
-        # and the launcher's episodes do (CI once timed out here)
-        for _ in range(3):
-            assert client.reset(1, start=(-1.5, 0.0, 0.0), goal=(1.5, 0.0)).success
-            first_stamp = client.stamp()
-            try:
-                spin_until(
-                    ros_node,
-                    lambda t=first_stamp: any(stamp_ns(s.header.stamp) == t for s in self.subgoals),
-                    10,
-                    client.executor,
-                    what="the first /subgoal of the episode",
-                )
-                break
-            except TimeoutError:
-                continue
-        else:
-            raise TimeoutError("no /subgoal for the episode's first observation in 3 resets")
-        spin_until(  # the plan of this episode (one for the simulator's first episode may come)
-            ros_node,
-            lambda: bool(self.plans) and ends(self.plans[-1]) == ((-1.5, 0.0), (1.5, 0.0)),
-            10,
-            client.executor,
-            what="the plan from (-1.5, 0) to (1.5, 0)",
-        )
-
-
-def ends(plan) -> tuple[tuple[float, float], tuple[float, float]]:
-    a, b = plan.poses[0].pose.position, plan.poses[-1].pose.position
-    return (round(a.x, 2), round(a.y, 2)), (round(b.x, 2), round(b.y, 2))
-
-
-def points(plan) -> list[tuple[float, float]]:
-    return [(p.pose.position.x, p.pose.position.y) for p in plan.poses]
 
 
 def test_a_box_that_appears_on_the_path_triggers_a_replan_around_it(

@@ -1,14 +1,17 @@
-"""Simulator, planner and sub-goal manager as processes; a scripted robot drives the plan."""
+"""Simulator, planner and sub-goal manager as processes: a scripted robot drives the plan;
+a robot standing at a walker's way is told to wait until the walker has passed."""
 
 from __future__ import annotations
 
 import contextlib
+import math
 from pathlib import Path
 
 import pytest
 
 from hybridnav_ros.process_group import ProcessGroup, ros_args
 from tests.integration.plan_client import plan_when_map_ready
+from tests.integration.planning_chain import Chain
 from tests.integration.scripted_robot import follow_subgoals
 
 REPO = Path(__file__).resolve().parents[2]
@@ -60,3 +63,36 @@ def test_subgoal_advances_as_a_scripted_robot_drives_the_plan(
     assert subgoals[-1].is_final and subgoals[-1].count == len(plan)
     assert len(set(indices)) > 3
     assert manager.poll() is None
+
+
+def test_a_robot_is_told_to_wait_while_a_walker_crosses_its_way(
+    node_procs: ProcessGroup, ros_node
+) -> None:
+    from hybridnav_ros.conversions import stamp_ns
+    from hybridnav_ros.waiting import spin_until
+
+    world = REPO / "tests" / "integration" / "worlds" / "walker_crossing.yaml"
+    chain = Chain(
+        node_procs, ros_node, {}, world=world, start=(0.0, -1.5, math.pi / 2), goal=(0.0, 1.5),
+        subgoal_params={"yield_horizon": 4.0},
+    )  # fmt: skip
+    client, subgoals = chain.client, chain.subgoals
+    waits = []
+    for _ in range(150):  # 15 s standing still; the walker crosses x = 0 at 6 s
+        stamp = client.stamp()
+        spin_until(
+            ros_node,
+            lambda s=stamp: stamp_ns(subgoals[-1].header.stamp) >= s,
+            10,
+            client.executor,
+            what="the /subgoal of this step",
+        )
+        waits.append(bool(subgoals[-1].wait))
+        client.step(0.0, 0.0)
+    shown = "".join("W" if w else "." for w in waits)  # one per step
+    # no wait before the walker is tracked; a wait while it comes within 0.52 m (the
+    # clearance and its radius) of the route's next 2 m over 4 s, from 1.5 m away or so;
+    # none once it has gone 1 m past the route and walks away (it turns back at 12 s)
+    assert not waits[0], shown
+    assert all(waits[15:40]), shown
+    assert not any(waits[100:120]), shown
