@@ -14,9 +14,9 @@ passes over a waypoint whose segment crosses a mover's path within that horizon
 (lockstep publishes a step's /odom just before its /scan, and with `wait_for_monitor`
 the answer waits for the monitor, which has seen that scan).
 
-With `yield_horizon` > 0 a sub-goal also says `wait` while a tracked mover is about to
-cross the plan's next `yield_ahead` metres and the robot's own spot is clear of it
-(`hybridnav.planning.yielding.YieldRule`): the controller then stops until it has passed.
+With `yield_horizon` > 0 a sub-goal also says `wait` while the robot, driven along the
+plan at `yield_speed`, would meet a tracked mover within that horizon and its own spot is
+clear of it (`hybridnav.planning.yielding.YieldRule`): the controller then stops.
 """
 
 from __future__ import annotations
@@ -55,9 +55,9 @@ PARAMS: dict[str, tuple[object, str]] = {
     "mover_clearance": (0.3, "[m] the least distance from a mover's edge along its path"),
     "yield_horizon": (
         0.0,
-        "[s] wait while a mover's path this far ahead crosses the way ahead (0: never wait)",
+        "[s] wait while going on along the plan would meet a mover this soon (0: never wait)",
     ),
-    "yield_ahead": (YieldRule.ahead, "[m] of the plan ahead a mover must not be about to cross"),
+    "yield_speed": (YieldRule.speed, "[m/s] the robot's assumed progress along the plan"),
     "yield_clearance": (YieldRule.clearance, "[m] from a mover's edge, for the way and the wait"),
     "yield_max_wait": (YieldRule.max_wait, "[s] the longest wait, then as long without one"),
     "wait_for_monitor": (
@@ -79,7 +79,7 @@ class SubGoalManagerNode(Node):
         )
         self.yielding = YieldRule(
             horizon=float(p["yield_horizon"]),
-            ahead=float(p["yield_ahead"]),
+            speed=float(p["yield_speed"]),
             clearance=float(p["yield_clearance"]),
             max_wait=float(p["yield_max_wait"]),
         )

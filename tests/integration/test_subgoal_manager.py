@@ -74,7 +74,7 @@ def test_a_robot_is_told_to_wait_while_a_walker_crosses_its_way(
     world = REPO / "tests" / "integration" / "worlds" / "walker_crossing.yaml"
     chain = Chain(
         node_procs, ros_node, {}, world=world, start=(0.0, -1.5, math.pi / 2), goal=(0.0, 1.5),
-        subgoal_params={"yield_horizon": 4.0},
+        subgoal_params={"yield_horizon": 6.0},
     )  # fmt: skip
     client, subgoals = chain.client, chain.subgoals
     waits = []
@@ -90,9 +90,10 @@ def test_a_robot_is_told_to_wait_while_a_walker_crosses_its_way(
         waits.append(bool(subgoals[-1].wait))
         client.step(0.0, 0.0)
     shown = "".join("W" if w else "." for w in waits)  # one per step
-    # no wait before the walker is tracked; a wait while it comes within 0.52 m (the
-    # clearance and its radius) of the route's next 2 m over 4 s, from 1.5 m away or so;
-    # none once it has gone 1 m past the route and walks away (it turns back at 12 s)
+    # no wait before the walker is tracked; a wait while the robot, driven up the route at
+    # 0.4 m/s, would come within 0.47 m of it (its radius and the clearance) within 6 s; none
+    # once it has crossed the route and walks away (it turns back at 12 s, and is waited for
+    # again)
     assert not waits[0], shown
     assert all(waits[15:40]), shown
     assert not any(waits[100:120]), shown

@@ -1,17 +1,19 @@
-"""Yielding to movers: a robot at a corridor's doorway waits for a walker about to pass, not
-for one walking away nor for one coming at it, and a wait ends after `max_wait`."""
+"""Yielding to movers: a robot at a corridor's doorway waits for a walker that would meet it
+on the way, not for one walking away nor where the walker is coming at it, and a wait ends
+after `max_wait`."""
 
 from __future__ import annotations
 
 from collections import deque
 
+import numpy as np
 import pytest
 
 from hybridnav.planning.obstacle_tracker import Track
-from hybridnav.planning.yielding import YieldRule, path_ahead
+from hybridnav.planning.yielding import YieldRule, along, path_ahead
 
-DOORWAY = (0.0, -0.7)  # the robot, in a doorway of a corridor along y = 0
-PLAN = [(0.0, -0.5), (0.0, 0.0), (-0.5, 0.0), (-1.0, 0.0), (-1.5, 0.0), (-2.0, 0.0)]
+DOORWAY = (0.0, -0.7)  # the robot, in a doorway of a corridor along y = 0, going west
+PLAN = [(0.0, -0.5), (0.0, 0.0), (-0.5, 0.0), (-1.0, 0.0), (-1.5, 0.0), (-2.0, 0.0), (-3.0, 0.0)]
 
 
 def walker(x: float, vx: float, y: float = 0.0) -> Track:
@@ -22,34 +24,36 @@ def test_the_way_ahead_is_the_plan_cut_at_that_length() -> None:
     way = path_ahead(DOORWAY, PLAN, 0, 1.2)
     assert way[0] == DOORWAY and way[1:3] == PLAN[:2]
     assert way[-1] == pytest.approx((-0.5, 0.0))  # 0.2 + 0.5 + 0.5
-    assert path_ahead(DOORWAY, PLAN, 6, 2.0) == [DOORWAY]  # past the last waypoint
+    assert path_ahead(DOORWAY, PLAN, 7, 2.0) == [DOORWAY]  # past the last waypoint
+    pts = along(way, np.array([0.0, 0.7, 5.0]))
+    np.testing.assert_allclose(pts, [[0.0, -0.7], [0.0, 0.0], [-0.5, 0.0]], atol=1e-12)
 
 
-def test_a_robot_in_the_doorway_waits_for_a_walker_coming_down_the_corridor() -> None:
-    rule = YieldRule(horizon=4.0)
-    assert rule.should_wait(10.0, DOORWAY, PLAN, 0, [walker(1.5, -0.3)])
+def test_a_robot_in_the_doorway_waits_for_a_walker_that_would_meet_it_head_on() -> None:
+    rule = YieldRule(horizon=6.0)
+    assert rule.should_wait(10.0, DOORWAY, PLAN, 0, [walker(-2.0, 0.3)])
 
 
-def test_no_wait_for_a_walker_going_away_or_for_no_walker() -> None:
-    rule = YieldRule(horizon=4.0)
-    assert not rule.should_wait(10.0, DOORWAY, PLAN, 0, [walker(1.0, 0.3)])
+def test_no_wait_for_a_walker_ahead_going_away_nor_for_no_walker() -> None:
+    rule = YieldRule(horizon=6.0)
+    assert not rule.should_wait(10.0, DOORWAY, PLAN, 0, [walker(-1.0, -0.3)])
     assert not rule.should_wait(10.0, DOORWAY, PLAN, 0, [])
 
 
 def test_no_wait_where_the_walker_is_coming_at_the_robot() -> None:
-    rule = YieldRule(horizon=4.0)
+    rule = YieldRule(horizon=6.0)
     in_corridor = (0.0, 0.0)  # waiting here would be waiting to be hit
-    assert not rule.safe_to_wait(in_corridor, [walker(1.5, -0.3)])
-    assert not rule.should_wait(10.0, in_corridor, PLAN, 1, [walker(1.5, -0.3)])
+    assert not rule.safe_to_wait(in_corridor, [walker(-2.0, 0.3)])
+    assert not rule.should_wait(10.0, in_corridor, PLAN, 1, [walker(-2.0, 0.3)])
 
 
 def test_never_waits_with_no_horizon() -> None:
-    assert not YieldRule(horizon=0.0).should_wait(10.0, DOORWAY, PLAN, 0, [walker(1.5, -0.3)])
+    assert not YieldRule(horizon=0.0).should_wait(10.0, DOORWAY, PLAN, 0, [walker(-2.0, 0.3)])
 
 
 def test_a_wait_lasts_at_most_max_wait_then_as_long_without_one() -> None:
-    rule = YieldRule(horizon=4.0, max_wait=2.0)
-    coming = [walker(1.5, -0.3)]
+    rule = YieldRule(horizon=6.0, max_wait=2.0)
+    coming = [walker(-2.0, 0.3)]
     waits = [rule.should_wait(t / 10, DOORWAY, PLAN, 0, coming) for t in range(0, 60)]
     assert all(waits[:20]) and not any(waits[20:40]) and all(waits[40:59])
     rule.reset()

@@ -1,11 +1,12 @@
-"""Yielding to movers: wait where the robot is while a mover is about to cross the way ahead.
+"""Yielding to movers: wait where the robot is while a mover would meet it on the way ahead.
 
 Why: in a passage too narrow to share (a corridor with a walker in it, an aisle with a
 cart), the collision monitor can only squeeze the robot against the wall once the mover
 is there, and the learned controller does not wait on its own. So the sub-goal manager
 asks the robot to wait while both hold:
-- the plan's next `ahead` metres come within `clearance` of a tracked mover's edge along
-  its path over `horizon` seconds (its constant-velocity prediction), and
+- driven along the plan at `speed`, the robot would come within `clearance` of a tracked
+  mover's edge within `horizon` seconds, the mover at its tracked (constant) velocity: a
+  meeting in space and time, not merely paths that cross;
 - where the robot stands is clear of every mover's path over twice that horizon, so that
   waiting there is safe (a mover coming at the robot is not waited for: the collision
   monitor deals with it).
@@ -15,14 +16,15 @@ wait again, so that a mover circling nearby cannot hold it for the whole episode
 
 from __future__ import annotations
 
-import itertools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+import numpy as np
+
 from hybridnav.planning.obstacle_tracker import Track
 from hybridnav.planning.planner import Point
-from hybridnav.planning.subgoals import distance_to_polyline, segment_distance
+from hybridnav.planning.subgoals import distance_to_polyline
 
 
 def path_ahead(robot: Point, path: Sequence[Point], start: int, length: float) -> list[Point]:
@@ -44,27 +46,36 @@ def swept(m: Track, horizon: float) -> tuple[Point, Point]:
     return (m.x, m.y), (m.x + m.vx * horizon, m.y + m.vy * horizon)
 
 
+def along(way: list[Point], distances: np.ndarray) -> np.ndarray:
+    """Points (N, 2) at those distances along the polyline `way` (held at its end)."""
+    pts = np.asarray(way, float)
+    seg = np.hypot(*np.diff(pts, axis=0).T) if len(pts) > 1 else np.zeros(0)
+    cum = np.concatenate(([0.0], np.cumsum(seg)))
+    d = np.clip(distances, 0.0, cum[-1])
+    return np.column_stack((np.interp(d, cum, pts[:, 0]), np.interp(d, cum, pts[:, 1])))
+
+
 @dataclass
 class YieldRule:
-    horizon: float = 0.0  # [s] how far ahead movers' paths are predicted (0: never wait)
-    ahead: float = 2.0  # [m] of the plan ahead kept clear of them
-    clearance: float = 0.35  # [m] from a mover's edge (the 0.2 m collision rule plus margin)
-    max_wait: float = 8.0  # [s] the longest wait; then as long without one
+    horizon: float = 0.0  # [s] how far ahead meetings with movers are foreseen (0: never wait)
+    speed: float = 0.4  # [m/s] the robot's assumed progress along the plan
+    clearance: float = 0.3  # [m] from a mover's edge (the 0.2 m collision rule plus margin)
+    max_wait: float = 10.0  # [s] the longest wait; then as long without one
+    step: float = 0.1  # [s] time resolution of the check
     waiting_since: float | None = None
     free_until: float = -math.inf  # no wait before this sim time [s]
 
     def reset(self) -> None:
         self.waiting_since, self.free_until = None, -math.inf
 
-    def way_crossed(self, way: list[Point], movers: Sequence[Track]) -> bool:
-        """Some mover's path over the horizon comes within `clearance` of `way`."""
+    def would_meet(self, way: list[Point], movers: Sequence[Track]) -> bool:
+        """Driven along `way` at `speed`, the robot comes within `clearance` of a mover's
+        edge within the horizon."""
+        t = np.arange(0.0, self.horizon + 1e-9, self.step)
+        robot = along(way, self.speed * t)
         for m in movers:
-            a, b = swept(m, self.horizon)
-            near = m.radius + self.clearance
-            if len(way) == 1:
-                if distance_to_polyline(way[0], [a, b]) < near:
-                    return True
-            elif any(segment_distance(p, q, a, b) < near for p, q in itertools.pairwise(way)):
+            mover = np.column_stack((m.x + m.vx * t, m.y + m.vy * t))
+            if np.min(np.hypot(*(robot - mover).T)) < m.radius + self.clearance:
                 return True
         return False
 
@@ -83,8 +94,8 @@ class YieldRule:
         if self.horizon <= 0 or not movers or now < self.free_until:
             self.waiting_since = None
             return False
-        way = path_ahead(robot, path, start, self.ahead)
-        wait = self.way_crossed(way, movers) and self.safe_to_wait(robot, movers)
+        way = path_ahead(robot, path, start, self.speed * self.horizon)
+        wait = self.would_meet(way, movers) and self.safe_to_wait(robot, movers)
         if not wait:
             self.waiting_since = None
             return False
