@@ -5,6 +5,7 @@
     hybridnav/Warehouse10x10-v0       hybridnav/Warehouse10x10Hybrid-v0   (never trained on)
     hybridnav/Plaza9x9-v0             hybridnav/Plaza9x9Hybrid-v0         (never trained on)
     hybridnav/Office10x8-v0           hybridnav/Office10x8Hybrid-v0       (never trained on)
+    hybridnav/Clinic10x9-v0           hybridnav/Clinic10x9Hybrid-v0       (never trained on)
 
 `...Hybrid` puts the RRT planner chain in front of the policy (`planner="astar"` or
 `"prm"` swaps it); the plain ids are the policy alone. Both take a training preset's
@@ -32,6 +33,7 @@ IDS = {
     "Warehouse10x10": "warehouse_10x10",
     "Plaza9x9": "plaza_9x9",
     "Office10x8": "office_10x8",
+    "Clinic10x9": "clinic_10x9",
 }
 
 
