@@ -16,7 +16,8 @@ the answer waits for the monitor, which has seen that scan).
 
 With `yield_horizon` > 0 a sub-goal also says `wait` while the robot, driven along the
 plan at `yield_speed`, would meet a tracked mover within that horizon and its own spot is
-clear of it (`hybridnav.planning.yielding.YieldRule`): the controller then stops.
+clear of it (`hybridnav.planning.yielding.YieldRule`), and with `yield_room` > 0 only for a
+meeting within that distance of a wall or still obstacle of /map: the controller then stops.
 """
 
 from __future__ import annotations
@@ -36,7 +37,7 @@ from std_msgs.msg import Header
 from hybridnav.planning.costmap import Costmap, CostmapConfig
 from hybridnav.planning.obstacle_tracker import ObstacleTracker
 from hybridnav.planning.subgoals import SubGoalSelector
-from hybridnav.planning.yielding import YieldRule
+from hybridnav.planning.yielding import WallDistance, YieldRule
 from hybridnav.task.observation import relative_target
 from hybridnav.world.robot import lidar_origin
 from hybridnav_ros.conversions import costmap_from_msg, grid_from_msg, quaternion_yaw, stamp_ns
@@ -60,6 +61,11 @@ PARAMS: dict[str, tuple[object, str]] = {
     "yield_speed": (YieldRule.speed, "[m/s] the robot's assumed progress along the plan"),
     "yield_clearance": (YieldRule.clearance, "[m] from a mover's edge, for the way and the wait"),
     "yield_max_wait": (YieldRule.max_wait, "[s] the longest wait, then as long without one"),
+    "yield_room": (
+        YieldRule.room,
+        "[m] wait only for a meeting this near a wall of /map, a passage too narrow to share "
+        "(0: anywhere)",
+    ),
     "wait_for_monitor": (
         False,
         "answer an /odom only after the re-planning monitor's tick for it (and the plan it made)",
@@ -82,7 +88,9 @@ class SubGoalManagerNode(Node):
             speed=float(p["yield_speed"]),
             clearance=float(p["yield_clearance"]),
             max_wait=float(p["yield_max_wait"]),
+            room=float(p["yield_room"]),
         )
+        self.walls: WallDistance | None = None  # from /map, for `yield_room`
         tracked = self.selector.mover_horizon > 0 or self.yielding.horizon > 0
         self.tracker = ObstacleTracker() if tracked else None
         self.pose: tuple[int, float, float, float] | None = None  # stamp, x, y, yaw of /odom
@@ -125,6 +133,8 @@ class SubGoalManagerNode(Node):
         self.tracker.update(stamp * 1e-9, origin, ranges, msg.angle_increment)
 
     def on_map(self, msg: OccupancyGrid) -> None:
+        if self.yielding.room > 0:
+            self.walls = WallDistance(grid_from_msg(msg))
         if not self.from_costmap:
             cfg = CostmapConfig(inflation_radius=self.inflation)
             self.costmap = Costmap(grid_from_msg(msg), cfg)
@@ -197,7 +207,7 @@ class SubGoalManagerNode(Node):
         if sg is None:
             return
         path, progress = self.selector.path, self.selector.progress
-        wait = self.yielding.should_wait(stamp * 1e-9, (x, y), path, progress, movers)
+        wait = self.yielding.should_wait(stamp * 1e-9, (x, y), path, progress, movers, self.walls)
         self.answered += 1
         self.held_back += sg.held_back
         self.waits += wait

@@ -1,6 +1,6 @@
 """Yielding to movers: a robot at a corridor's doorway waits for a walker that would meet it
-on the way, not for one walking away nor where the walker is coming at it, and a wait ends
-after `max_wait`."""
+on the way, not for one walking away nor where the walker is coming at it, a wait ends
+after `max_wait`, and with a `room` only a meeting near a wall is waited for."""
 
 from __future__ import annotations
 
@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from hybridnav.planning.obstacle_tracker import Track
-from hybridnav.planning.yielding import YieldRule, along, path_ahead
+from hybridnav.planning.yielding import WallDistance, YieldRule, along, path_ahead
+from hybridnav.world.occupancy import OCCUPIED, Grid
 
 DOORWAY = (0.0, -0.7)  # the robot, in a doorway of a corridor along y = 0, going west
 PLAN = [(0.0, -0.5), (0.0, 0.0), (-0.5, 0.0), (-1.0, 0.0), (-1.5, 0.0), (-2.0, 0.0), (-3.0, 0.0)]
@@ -58,3 +59,28 @@ def test_a_wait_lasts_at_most_max_wait_then_as_long_without_one() -> None:
     assert all(waits[:20]) and not any(waits[20:40]) and all(waits[40:59])
     rule.reset()
     assert rule.should_wait(0.0, DOORWAY, PLAN, 0, coming)
+
+
+def corridor_map(half_width: float | None) -> Grid:
+    """A 6 x 6 m map, with walls along y = +-half_width (None: an open room)."""
+    grid = Grid(np.zeros((120, 120), np.int8), 0.05, (-3.0, -3.0))
+    if half_width is not None:
+        _, ys = grid.cell_centers()
+        grid.data[np.abs(np.abs(ys) - half_width) < 0.05] = OCCUPIED
+    return grid
+
+
+def test_the_wall_distance_is_read_from_the_map() -> None:
+    walls = WallDistance(corridor_map(0.7))
+    assert walls(0.0, 0.0) == pytest.approx(0.65, abs=0.05)
+    assert walls(0.0, 0.69) == pytest.approx(0.0, abs=0.05)
+    assert walls(9.0, 0.0) == 0.0  # off the map
+
+
+def test_with_a_room_it_waits_for_a_meeting_in_a_corridor_but_not_in_the_open() -> None:
+    rule = YieldRule(horizon=6.0, room=0.8)
+    coming = [walker(-2.0, 0.3)]
+    corridor, room = WallDistance(corridor_map(0.7)), WallDistance(corridor_map(None))
+    assert rule.should_wait(10.0, DOORWAY, PLAN, 0, coming, corridor)
+    assert not rule.should_wait(10.0, DOORWAY, PLAN, 0, coming, room)
+    assert rule.should_wait(10.0, DOORWAY, PLAN, 0, coming)  # no map: anywhere

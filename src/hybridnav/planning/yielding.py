@@ -6,7 +6,9 @@ is there, and the learned controller does not wait on its own. So the sub-goal m
 asks the robot to wait while both hold:
 - driven along the plan at `speed`, the robot would come within `clearance` of a tracked
   mover's edge within `horizon` seconds, the mover at its tracked (constant) velocity: a
-  meeting in space and time, not merely paths that cross;
+  meeting in space and time, not merely paths that cross; and, with a `room`, only where
+  the meeting point is within `room` of a wall or still obstacle of the map (a passage
+  too narrow to pass the mover in; in the open the collision monitor steers around it);
 - where the robot stands is clear of every mover's path over twice that horizon, so that
   waiting there is safe (a mover coming at the robot is not waited for: the collision
   monitor deals with it).
@@ -21,10 +23,12 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from scipy import ndimage
 
 from hybridnav.planning.obstacle_tracker import Track
 from hybridnav.planning.planner import Point
 from hybridnav.planning.subgoals import distance_to_polyline
+from hybridnav.world.occupancy import OCCUPIED, Grid
 
 
 def path_ahead(robot: Point, path: Sequence[Point], start: int, length: float) -> list[Point]:
@@ -55,12 +59,25 @@ def along(way: list[Point], distances: np.ndarray) -> np.ndarray:
     return np.column_stack((np.interp(d, cum, pts[:, 0]), np.interp(d, cum, pts[:, 1])))
 
 
+class WallDistance:
+    """Distance [m] from a point to the nearest occupied cell of a map (0 off the map)."""
+
+    def __init__(self, grid: Grid) -> None:
+        self.grid = grid
+        self.field = ndimage.distance_transform_edt(grid.data != OCCUPIED) * grid.resolution
+
+    def __call__(self, x: float, y: float) -> float:
+        row, col = self.grid.cell_of(x, y)
+        return float(self.field[row, col]) if self.grid.contains(row, col) else 0.0
+
+
 @dataclass
 class YieldRule:
     horizon: float = 0.0  # [s] how far ahead meetings with movers are foreseen (0: never wait)
     speed: float = 0.4  # [m/s] the robot's assumed progress along the plan
     clearance: float = 0.3  # [m] from a mover's edge (the 0.2 m collision rule plus margin)
     max_wait: float = 10.0  # [s] the longest wait; then as long without one
+    room: float = 0.0  # [m] wait only for a meeting this near a wall (0: anywhere)
     step: float = 0.1  # [s] time resolution of the check
     waiting_since: float | None = None
     free_until: float = -math.inf  # no wait before this sim time [s]
@@ -68,14 +85,20 @@ class YieldRule:
     def reset(self) -> None:
         self.waiting_since, self.free_until = None, -math.inf
 
-    def would_meet(self, way: list[Point], movers: Sequence[Track]) -> bool:
+    def would_meet(
+        self, way: list[Point], movers: Sequence[Track], walls: WallDistance | None = None
+    ) -> bool:
         """Driven along `way` at `speed`, the robot comes within `clearance` of a mover's
-        edge within the horizon."""
+        edge within the horizon (with `walls` and a `room`: at a point that near a wall)."""
         t = np.arange(0.0, self.horizon + 1e-9, self.step)
         robot = along(way, self.speed * t)
         for m in movers:
             mover = np.column_stack((m.x + m.vx * t, m.y + m.vy * t))
-            if np.min(np.hypot(*(robot - mover).T)) < m.radius + self.clearance:
+            gap = np.hypot(*(robot - mover).T)
+            k = int(np.argmin(gap))
+            if gap[k] >= m.radius + self.clearance:
+                continue
+            if walls is None or self.room <= 0 or walls(*robot[k]) < self.room:
                 return True
         return False
 
@@ -88,14 +111,20 @@ class YieldRule:
         )
 
     def should_wait(
-        self, now: float, robot: Point, path: Sequence[Point], start: int, movers: Sequence[Track]
+        self,
+        now: float,
+        robot: Point,
+        path: Sequence[Point],
+        start: int,
+        movers: Sequence[Track],
+        walls: WallDistance | None = None,
     ) -> bool:
         """Whether the robot should wait at sim time `now` [s] (and keep the wait's clock)."""
         if self.horizon <= 0 or not movers or now < self.free_until:
             self.waiting_since = None
             return False
         way = path_ahead(robot, path, start, self.speed * self.horizon)
-        wait = self.would_meet(way, movers) and self.safe_to_wait(robot, movers)
+        wait = self.would_meet(way, movers, walls) and self.safe_to_wait(robot, movers)
         if not wait:
             self.waiting_since = None
             return False
