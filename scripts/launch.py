@@ -49,6 +49,16 @@ REVERSE = {
     "/cmd_vel box then starts at -V; the policy itself never reverses); default 0.1; 0: "
     "v >= 0 as in design section 4",
 }
+YIELD_ROOM = 0.8  # [m] a meeting this near a wall is waited for (the sub-goal manager's yield_room)
+YIELD = {
+    "dest": "yield_horizon",
+    "type": float,
+    "default": 0.0,
+    "metavar": "S",
+    "help": "wait (a zero twist) while going on along the plan would meet a tracked mover "
+    f"within S seconds in a passage too narrow to share (a wall within {YIELD_ROOM} m of the "
+    "meeting point; hybridnav.planning.yielding); default 0: never",
+}
 MONITOR_SET = {
     "action": "append",
     "default": [],
@@ -265,6 +275,8 @@ def cmd_navigate(args: argparse.Namespace) -> int:
                     {
                         "lookahead": lookahead,
                         "wait_for_monitor": True,
+                        "yield_horizon": args.yield_horizon,
+                        "yield_room": YIELD_ROOM,
                         **sim_time,
                         **number_params(args.subgoal_set, "--subgoal-set"),
                     }
@@ -413,6 +425,7 @@ def cmd_navigate(args: argparse.Namespace) -> int:
                     "safety": args.safety,
                     "goal_approach": args.goal_approach,
                     "reverse": args.reverse,
+                    "yield_horizon": args.yield_horizon,
                     "monitor_set": number_params(args.monitor_set),
                     "subgoal_set": number_params(args.subgoal_set, "--subgoal-set"),
                     "mode": "realtime" if args.realtime else "lockstep",
@@ -441,6 +454,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     cmd = [sys.executable, str(Path(__file__).resolve()), "navigate", "--world", args.world,
            "--policy", args.policy, "--planner", args.planner, "--safety", args.safety,
            "--goal-approach", str(args.goal_approach), "--reverse", str(args.reverse),
+           "--yield", str(args.yield_horizon),
            *(f"--monitor-set={kv}" for kv in args.monitor_set),
            *(f"--subgoal-set={kv}" for kv in args.subgoal_set),
            "--seed", str(args.scenario_seed)]  # fmt: skip
@@ -475,6 +489,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
             "safety": args.safety,
             "goal_approach": args.goal_approach,
             "reverse": args.reverse,
+            "yield_horizon": args.yield_horizon,
             "monitor_set": number_params(args.monitor_set),
             "subgoal_set": number_params(args.subgoal_set, "--subgoal-set"),
             "scenario_seed": args.scenario_seed,
@@ -630,7 +645,7 @@ def final_evaluation(
         world=world, policy=str(out / "checkpoint.pt"), planner=planner, scenarios=episodes,
         scenario_seed=scenario_seed, jobs=args.eval_jobs, out=str(ev_dir),
         safety="off", goal_approach=0.0, reverse=0.0, monitor_set=[],  # the controller alone
-        subgoal_set=[],
+        subgoal_set=[], yield_horizon=0.0,
     )  # fmt: skip
     rc = cmd_evaluate(ev_args)
     if rc != 0:
@@ -698,6 +713,7 @@ def build_parser() -> argparse.ArgumentParser:
     nav.add_argument("--goal-approach", **GOAL_APPROACH)
     nav.add_argument("--reverse", **REVERSE)
     nav.add_argument("--monitor-set", **MONITOR_SET)
+    nav.add_argument("--yield", **YIELD)
     nav.add_argument("--subgoal-set", **SUBGOAL_SET)
     nav.add_argument(
         "--log-dir", metavar="DIR", help="the nodes' logs (default: logs/ beside --summary)"
@@ -724,6 +740,7 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--goal-approach", **GOAL_APPROACH)
     ev.add_argument("--reverse", **REVERSE)
     ev.add_argument("--monitor-set", **MONITOR_SET)
+    ev.add_argument("--yield", **YIELD)
     ev.add_argument("--subgoal-set", **SUBGOAL_SET)
     ev.add_argument("--scenarios", type=int, default=100, help="episodes 0..N-1")
     ev.add_argument("--scenario-seed", type=int, default=1000)

@@ -126,13 +126,15 @@ def rows() -> list[tuple[str, str, str, str]]:
         safety = ev.get("safety", "off")  # summaries before the collision monitor: off
         approach = ev.get("goal_approach", 0.0)
         reverse = ev.get("reverse", 0.0)  # summaries before --reverse: none
+        waits = ev.get("yield_horizon", 0.0)  # summaries before --yield: none
         world = Path(ev["world"]).stem
         target = "92% / 5% (the controller alone)" if safety == "off" else "95% / 3%"
         out.append((
             f"{Path(ev.get('shipped_as', ev['policy']).split()[0]).stem} + {ev['planner']}, "
             f"safety {safety}"
             f"{f', reverse {reverse:g} m/s' if reverse else ''}, goal approach "
-            f"{f'{approach:g} m' if approach else 'off'}; {ev['scenarios']} fixed scenarios "
+            f"{f'{approach:g} m' if approach else 'off'}"
+            f"{f', yield {waits:g} s' if waits else ''}; {ev['scenarios']} fixed scenarios "
             f"(seed {ev['scenario_seed']}) of {world}",
             f"{s['rate']:.0%} success [{s['low']:.0%}, {s['high']:.0%}], "
             f"{c['rate']:.0%} collision [{c['low']:.0%}, {c['high']:.0%}]",
