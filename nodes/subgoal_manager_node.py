@@ -59,7 +59,11 @@ PARAMS: dict[str, tuple[object, str]] = {
         "[s] wait while going on along the plan would meet a mover this soon (0: never wait)",
     ),
     "yield_speed": (YieldRule.speed, "[m/s] the robot's assumed progress along the plan"),
-    "yield_clearance": (YieldRule.clearance, "[m] from a mover's edge, for the way and the wait"),
+    "yield_clearance": (YieldRule.clearance, "[m] from a mover's edge along the way ahead"),
+    "yield_wait_clearance": (
+        YieldRule.wait_clearance,
+        "[m] from a mover's edge to where the robot may wait",
+    ),
     "yield_max_wait": (YieldRule.max_wait, "[s] the longest wait, then as long without one"),
     "yield_room": (
         YieldRule.room,
@@ -87,6 +91,7 @@ class SubGoalManagerNode(Node):
             horizon=float(p["yield_horizon"]),
             speed=float(p["yield_speed"]),
             clearance=float(p["yield_clearance"]),
+            wait_clearance=float(p["yield_wait_clearance"]),
             max_wait=float(p["yield_max_wait"]),
             room=float(p["yield_room"]),
         )

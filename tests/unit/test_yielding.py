@@ -46,6 +46,9 @@ def test_no_wait_where_the_walker_is_coming_at_the_robot() -> None:
     in_corridor = (0.0, 0.0)  # waiting here would be waiting to be hit
     assert not rule.safe_to_wait(in_corridor, [walker(-2.0, 0.3)])
     assert not rule.should_wait(10.0, in_corridor, PLAN, 1, [walker(-2.0, 0.3)])
+    # a walker going by 0.45 m from the robot's centre (0.28 m from its edge) leaves it alone
+    assert rule.safe_to_wait((0.0, -0.45), [walker(-2.0, 0.3)])
+    assert not rule.safe_to_wait((0.0, -0.40), [walker(-2.0, 0.3)])
 
 
 def test_never_waits_with_no_horizon() -> None:

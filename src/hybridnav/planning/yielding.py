@@ -9,9 +9,10 @@ asks the robot to wait while both hold:
   meeting in space and time, not merely paths that cross; and, with a `room`, only where
   the meeting point is within `room` of a wall or still obstacle of the map (a passage
   too narrow to pass the mover in; in the open the collision monitor steers around it);
-- where the robot stands is clear of every mover's path over twice that horizon, so that
-  waiting there is safe (a mover coming at the robot is not waited for: the collision
-  monitor deals with it).
+- where the robot stands is clear of every mover's path over twice that horizon by
+  `wait_clearance` (the collision rule's 0.2 m and a little: a walker going by at that
+  distance does not touch a robot that stands still), so that waiting there is safe (a
+  mover coming at the robot is not waited for: the collision monitor deals with it).
 A wait lasts at most `max_wait` seconds; then the robot goes on for as long before it may
 wait again, so that a mover circling nearby cannot hold it for the whole episode.
 """
@@ -76,6 +77,7 @@ class YieldRule:
     horizon: float = 0.0  # [s] how far ahead meetings with movers are foreseen (0: never wait)
     speed: float = 0.4  # [m/s] the robot's assumed progress along the plan
     clearance: float = 0.3  # [m] from a mover's edge (the 0.2 m collision rule plus margin)
+    wait_clearance: float = 0.25  # [m] from a mover's edge to where the robot waits
     max_wait: float = 10.0  # [s] the longest wait; then as long without one
     room: float = 0.0  # [m] wait only for a meeting this near a wall (0: anywhere)
     step: float = 0.1  # [s] time resolution of the check
@@ -103,10 +105,10 @@ class YieldRule:
         return False
 
     def safe_to_wait(self, robot: Point, movers: Sequence[Track]) -> bool:
-        """No mover's path over twice the horizon comes within `clearance` of the robot."""
+        """No mover's path over twice the horizon comes within `wait_clearance` of the robot."""
         return all(
             distance_to_polyline(robot, list(swept(m, 2 * self.horizon)))
-            >= m.radius + self.clearance
+            >= m.radius + self.wait_clearance
             for m in movers
         )
 
