@@ -53,11 +53,11 @@ YIELD_ROOM = 0.8  # [m] a meeting this near a wall is waited for (the sub-goal m
 YIELD = {
     "dest": "yield_horizon",
     "type": float,
-    "default": 0.0,
+    "default": 6.0,
     "metavar": "S",
     "help": "wait (a zero twist) while going on along the plan would meet a tracked mover "
     f"within S seconds in a passage too narrow to share (a wall within {YIELD_ROOM} m of the "
-    "meeting point; hybridnav.planning.yielding); default 0: never",
+    "meeting point; hybridnav.planning.yielding); default 6; 0: never",
 }
 MONITOR_SET = {
     "action": "append",

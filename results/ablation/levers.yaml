@@ -14,7 +14,7 @@
 - file: eval_td3_rrt_default_monitor_approach_seed1000.json
   lever: "+ a stuck robot may come within 0.205 m of still points (the default of session 4)"
 - file: ../eval_td3_rrt_default_monitor_reverse_approach_seed1000.json
-  lever: "+ the collision monitor may back up at 0.1 m/s (`--reverse 0.1`; the policy never reverses): the default of `navigate` and `make demo` (unit tests ran beside it, no training)"
+  lever: "+ the collision monitor may back up at 0.1 m/s (`--reverse 0.1`; the policy never reverses): the default of `navigate` and `make demo` until session 9 added `--yield 6` (unit tests ran beside it, no training)"
 - file: eval_td3_rrt_default_monitor_reverse_approach_turnback1_seed1000.json
   lever: "default + a tracked mover may turn back (`--monitor-set turn_back_ttc=1.0`: its points moved at minus its velocity must stay clear 1 s too); meant for the warehouse's carts, measured on dynamic_8x8 first, where it costs 3 points of success: not adopted, so not run on the warehouse (one 20 s unit test file ran beside it)"
 - file: eval_td3_rrt_motion_proximity_100k_seed1000.json
@@ -61,7 +61,9 @@
   lever: "yielding in space and time, with what `navigate` runs, on office_10x8: the robot told to wait while, driven along the plan at 0.4 m/s, it would come within 0.3 m of a tracked mover's edge within 6 s, its own spot clear of the mover's path over 12 s (`--subgoal-set yield_horizon=6.0`; at most 10 s a wait): collisions 24 -> 13 (wall hits 20 -> 8), timeouts 7 -> 14, success 69 -> 73; waited 13% of the steps. On dynamic_8x8 the same waited in the open ring and timed out (stopped after 88 episodes: 73 successes, 0 collisions, 15 timeouts, against 98 / 1 / 1), so it is next tried only where a wall is near the meeting point (two trainings beside it, 1 job)"
 - file: eval_td3_rrt_default_yield6_room_seed1000.json
   lever: "the same yielding, only for a meeting within 0.8 m of a wall or still obstacle of the map (`--subgoal-set yield_horizon=6.0 --subgoal-set yield_room=0.8`), with what `navigate` runs, on dynamic_8x8: 96 / 1 / 3 against 98 / 1 / 1 (3 successes became timeouts, 1 each way between success and collision); it still waited 9.3% of the steps, near the interior walls (two trainings beside it, 1 job)"
-- file: eval_td3_rrt_default_monitor_reverse_approach_yield6_office_10x8_seed1000.json
+- file: ../eval_td3_rrt_default_monitor_reverse_approach_yield6_office_10x8_seed1000.json
   lever: "`launch.py navigate --yield 6` (yielding near walls only, and a robot may wait 0.25 m from a mover's edge, where the rows before asked 0.3: in a replayed episode the robot in the doorway counted as unsafe there and drove into the corridor towards the walker), on office_10x8: 73 / 14 / 13 against the default's 69 / 24 / 7: 10 fewer collisions (wall hits 20 -> 10), 6 more timeouts (8 wandering); waited 12% of the steps (two trainings beside it, 1 job)"
-- file: eval_td3_rrt_default_monitor_reverse_approach_yield6_seed1000.json
+- file: ../eval_td3_rrt_default_monitor_reverse_approach_yield6_seed1000.json
   lever: "`--yield 6` with what `navigate` runs, on dynamic_8x8: 98 / 1 / 1, as the default (waited 11% of the steps) (two trainings beside it, 1 job)"
+- file: ../eval_td3_rrt_default_monitor_reverse_approach_yield6_warehouse_10x10_seed1000.json
+  lever: "`--yield 6` with what `navigate` runs, on the warehouse: 58 / 23 / 19 against the default's 55 / 25 / 20 (waited 4.7% of the steps). Better or equal in all three worlds, so `--yield 6` becomes the default of `navigate` and `make demo` (a campaign training beside it, 1 job)"
