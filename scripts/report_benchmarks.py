@@ -19,8 +19,10 @@ BEGIN, END = "<!-- bench-table: begin -->", "<!-- bench-table: end -->"
 # the worlds the policies never trained on; warehouse_10x10 was held out until two monitor
 # levers were designed from its failures (2026-12-16), plaza_9x9 since, until it decided
 # which policy is the default (2026-12-16, session 8; the default's row was measured before),
-# office_10x8 until its first evaluation's failures were looked into (session 9)
+# office_10x8 until its first evaluation's failures were looked into (session 9); clinic_10x9
+# since (session 9), evaluated once with the default of that day
 HELD_OUT = {
+    "clinic_10x9": "85% success (held out)",
     "office_10x8": "85% success (held out for its first row)",
     "plaza_9x9": "85% success (held out until session 8)",
     "warehouse_10x10": "85% success (no longer held out)",

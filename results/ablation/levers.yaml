@@ -67,3 +67,5 @@
   lever: "`--yield 6` with what `navigate` runs, on dynamic_8x8: 98 / 1 / 1, as the default (waited 11% of the steps) (two trainings beside it, 1 job)"
 - file: ../eval_td3_rrt_default_monitor_reverse_approach_yield6_warehouse_10x10_seed1000.json
   lever: "`--yield 6` with what `navigate` runs, on the warehouse: 58 / 23 / 19 against the default's 55 / 25 / 20 (waited 4.7% of the steps). Better or equal in all three worlds, so `--yield 6` becomes the default of `navigate` and `make demo` (a campaign training beside it, 1 job)"
+- file: ../eval_td3_rrt_default_monitor_reverse_approach_yield6_clinic_10x9_seed1000.json
+  lever: "**the fourth held-out world**: the default (with `--yield 6`) on worlds/clinic_10x9.yaml, written and committed at 714c8d7 before anything ran on it, evaluated once: the held-out target (85%) missed by 5 points; 8 of the 11 collisions are movers (nurse, visitor, cart), 2 the trolley that appears, 1 a wall (a campaign training beside it, 1 job)"
