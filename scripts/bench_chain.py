@@ -8,7 +8,8 @@ side by side, rounds interleaved so both see the same machine):
   the first episode (start-up excluded; sampled from /proc), plan calls, failed plan calls
   and their wall time, the controller's scan -> cmd_vel latency, and bag bytes per step;
   all without the collision monitor (the baseline's five nodes), and for this checkout once
-  more with it (`--safety monitor`, what a plain `navigate` runs);
+  more with it (`--safety monitor` and yielding to movers, what a plain `navigate` runs;
+  the runs without the monitor pass `--yield 0`);
 - hybrid training (TD3+RRT, default preset, one update per step): steps per second;
 - the simulator node alone, stepped by an outside client with rclpy's defaults
   (SingleThreadedExecutor, subscribed to /scan, /odom and /clock).
@@ -112,7 +113,8 @@ class CpuSampler:
 
 def navigate(tree: Path, episodes: int, record: bool, seed: int, safety: str = "off") -> dict:
     """One `navigate` run in `tree`; the collision monitor (`--safety`, where the tree has
-    it) is off unless asked for, so that old and new trees run the same five nodes."""
+    it) and yielding are off unless the monitor is asked for, so that old and new trees run
+    the same five nodes."""
     with tempfile.TemporaryDirectory() as tmp:
         summary = Path(tmp) / "summary.json"
         cmd = [
@@ -123,10 +125,16 @@ def navigate(tree: Path, episodes: int, record: bool, seed: int, safety: str = "
         ]  # fmt: skip
         if record:
             cmd += ["--record", str(Path(tmp) / "bag")]
-        if "--safety" in (tree / "scripts/launch.py").read_text():
+        launch = (tree / "scripts/launch.py").read_text()
+        if "--safety" in launch:
             cmd += ["--safety", safety]
         elif safety != "off":
             raise ValueError(f"{tree}: this launch.py has no collision monitor")
+        if safety == "off" and "--yield" in launch:
+            cmd += [
+                "--yield",
+                "0",
+            ]  # the baseline's five nodes: the sub-goal manager tracks no movers
         proc = subprocess.Popen(
             cmd, cwd=tree, env=tree_env(tree), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
             text=True,

@@ -69,7 +69,7 @@ def rows() -> list[tuple[str, str, str, str]]:
         mon = cur.get("navigate_monitor_median")
         if mon:
             out.append((
-                "navigate as by default: + the collision monitor, recorder",
+                "navigate as by default: + the collision monitor, yielding, recorder",
                 f"{mon['steps_per_s']:.0f} steps/s, "
                 f"{mon['cpu_ms_per_step_total']:.1f} CPU ms a step",
                 "", src,
