@@ -20,9 +20,11 @@ directory must be shared by the cluster's machines).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib.util
 import itertools
 import json
+import signal
 import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -41,7 +43,8 @@ FIG9_COLOURS = {"td3_rrt": "red", "td3": "gold", "sac": "green"}
 DEFAULT_POLICIES = ["models/td3_rrt_default.pt", "models/td3_rrt_default_seed1.pt"]
 DEFAULT_FLAGS = {
     "default_alone": ["--safety", "off", "--goal-approach", "0", "--reverse", "0", "--yield", "0"],
-    "default_navigate": [],  # launch.py's defaults: collision monitor, reverse 0.1, approach 0.5
+    # launch.py's defaults: collision monitor, reverse 0.1, approach 0.5, yield 6
+    "default_navigate": [],
 }
 
 
@@ -140,10 +143,13 @@ def campaign(args: argparse.Namespace, runs: Path) -> list[Job]:
     return jobs
 
 
-def run_jobs(jobs: list[Job], args: argparse.Namespace, record: dict) -> list[str]:
-    """Run the unfinished jobs, those another job needs first; the names of the failed ones."""
+def run_jobs(jobs: list[Job], args: argparse.Namespace, record: dict,
+             record_path: Path | None = None) -> list[str]:  # fmt: skip
+    """Run the unfinished jobs, those another job needs first; the names of the failed ones.
+    Each job's exit code and wall time go into `record`, saved to `record_path` as it ends."""
     from tqdm import tqdm
 
+    from hybridnav.records.atomic_write import write_json_atomic
     from hybridnav_ros.campaign_jobs import run_command
 
     todo = [j for j in jobs if not j.finished()]
@@ -163,6 +169,8 @@ def run_jobs(jobs: list[Job], args: argparse.Namespace, record: dict) -> list[st
             done_names.add(job.name)
         else:
             failed.append(job.name)
+        if record_path is not None:  # a campaign killed later keeps what it measured
+            write_json_atomic(record_path, record)
         bar.update()
         bar.set_postfix_str(f"{job.name}: {'ok' if job.name in done_names else f'exit {rc}'}")
 
@@ -179,17 +187,34 @@ def run_jobs(jobs: list[Job], args: argparse.Namespace, record: dict) -> list[st
         else:
             pool = ThreadPoolExecutor(max_workers=args.jobs)
             futures = {pool.submit(run_command, j.cmd, str(j.log), str(REPO)): j for j in batch}
+            noted = set()
             try:
                 for fut, j in futures.items():
                     note(j, *fut.result())
-            except KeyboardInterrupt:
-                # a terminal's Ctrl-C reached the running jobs too, and they save; start no
-                # queued one (a plain `with` would run them all before it let go)
+                    noted.add(fut)
+            except BaseException:
+                # Ctrl-C (a terminal's reached the running jobs too, and they save), SIGTERM
+                # (see stop) or an error: start no queued one (a plain `with`, or the exit of
+                # an interpreter whose pool still holds work, would run them all first)
                 pool.shutdown(wait=True, cancel_futures=True)
+                for fut, j in futures.items():  # the jobs that were running have ended now
+                    if fut not in noted and fut.done() and not fut.cancelled():
+                        note(j, *fut.result())
                 raise
             pool.shutdown()
     bar.close()
     return failed
+
+
+def stop(signum: int, frame: object) -> None:
+    """SIGTERM (`kill -TERM`) as Ctrl-C: the running jobs get SIGINT and save, none queued
+    starts."""
+    from hybridnav_ros.campaign_jobs import interrupt_running
+
+    n = interrupt_running()
+    with contextlib.suppress(OSError):  # its terminal or pipe may be gone (a parent killed)
+        sys.stderr.write(f"reproduce.py: signal {signum}: stopping {n} running job(s)\n")
+    raise KeyboardInterrupt
 
 
 def run_on_ray(batch: list[Job], args: argparse.Namespace, note) -> None:
@@ -214,6 +239,12 @@ def run_on_ray(batch: list[Job], args: argparse.Namespace, note) -> None:
 
 
 # -- the outputs ------------------------------------------------------------------------------
+def trained(run: Path) -> bool:
+    """A training counts in the tables and figures once its final evaluation is written (a run
+    still training would mix a shorter curve into the seeds' mean)."""
+    return (run / "final_eval" / "summary.json").exists()
+
+
 def load_summaries(runs: Path, seeds: int) -> tuple[dict, dict, dict]:
     def read(path: Path) -> dict | None:
         return json.loads(path.read_text()) if path.exists() else None
@@ -272,7 +303,7 @@ def curve_figure(runs: Path, names: list[str], seeds: int, steps: int, what: str
     fig, ax = plt.subplots(figsize=(7, 4))
     for name in names:
         dirs = [runs / f"{name}_seed{k}" for k in range(seeds)]
-        ys = np.array([binned(d, steps, bins, what) for d in dirs if (d / "episodes.csv").exists()])
+        ys = np.array([binned(d, steps, bins, what) for d in dirs if trained(d)])
         if not len(ys):
             continue
         with np.errstate(all="ignore"):
@@ -331,6 +362,45 @@ def trajectories_figure(runs: Path, episode: int, png: Path) -> None:
     plt.close(fig)
 
 
+def training_time(run: Path) -> tuple[int, float]:
+    """Steps and seconds of a run's training loops (the transfer stage's too), from the
+    steps-per-second its train.csv logs for each window (periodic evaluations included)."""
+    import csv
+
+    steps, seconds = 0, 0.0
+    for path in (run / "source" / "train.csv", run / "train.csv"):
+        if not path.exists():
+            continue
+        prev = 0
+        with open(path, newline="") as f:
+            for row in csv.DictReader(f):
+                step, sps = int(row["global_step"]), float(row["steps_per_s"])
+                if step > prev and sps > 0:  # rows a resume wrote again are counted once
+                    seconds += (step - prev) / sps
+                    steps += step - prev
+                    prev = step
+    return steps, seconds
+
+
+def cost_table(runs: Path, record: dict) -> str:
+    lines = ["| run | steps (transfer stage included) | training time (h) | steps per second |",
+             "| --- | --- | --- | --- |"]  # fmt: skip
+    total_steps, total_s = 0, 0.0
+    rows = []
+    for run in sorted(p for p in runs.glob("*_seed*") if trained(p)):
+        steps, seconds = training_time(run)
+        total_steps, total_s = total_steps + steps, total_s + seconds
+        rows.append((run.name, steps, seconds))
+    for name, steps, seconds in [*rows, ("all", total_steps, total_s)]:
+        rate = f"{steps / seconds:.0f}" if seconds else "n/a (no 1000-step window logged)"
+        lines.append(f"| {name} | {steps} | {seconds / 3600:.2f} | {rate} |")
+    calls = record.get("wall_s_by_call", [])
+    lines += ["", f"Wall time of the {len(calls)} recorded call(s) of this command: "
+              f"{sum(calls) / 3600:.2f} h, {record.get('jobs_side_by_side', '?')} job(s) side "
+              "by side in the last; per job in `campaign.json`."]  # fmt: skip
+    return "\n".join(lines)
+
+
 def write_outputs(args: argparse.Namespace, runs: Path, out: Path, record: dict) -> None:
     from hybridnav.evaluation.paper_tables import steps_text, table1, table2, table3, table_default
     from hybridnav.records.atomic_write import write_json_atomic, write_text_atomic
@@ -338,7 +408,7 @@ def write_outputs(args: argparse.Namespace, runs: Path, out: Path, record: dict)
     out.mkdir(parents=True, exist_ok=True)
     t2, t3, extra = load_summaries(runs, args.seeds)
     dirs = {c.name: [runs / f"{c.name}_seed{k}" for k in range(args.seeds)
-                     if (runs / f"{c.name}_seed{k}" / "episodes.csv").exists()]
+                     if trained(runs / f"{c.name}_seed{k}")]
             for c in CONFIGS}  # fmt: skip
     window = min(50_000, args.steps // 2)
     text = "\n".join([
@@ -371,6 +441,10 @@ def write_outputs(args: argparse.Namespace, runs: Path, out: Path, record: dict)
         "this campaign's `paper`-preset TD3+RRT and the paper's.",
         "",
         table_default(extra),
+        "",
+        "## What the campaign cost",
+        "",
+        cost_table(runs, record),
         "",
     ])  # fmt: skip
     write_text_atomic(out / "tables.md", text)
@@ -408,6 +482,10 @@ def main(argv: list[str] | None = None) -> int:
         help="train with `launch.py train --in-process` (one process per run, no nodes, about a "
         "third of the CPU a step; see bench_train); evaluations still run through ROS",
     )  # fmt: skip
+    ap.add_argument(
+        "--report", action="store_true",
+        help="run nothing: write the tables and figures from the runs finished so far",
+    )  # fmt: skip
     ap.add_argument("--ray", metavar="ADDRESS", help="run the jobs on Ray: an address or local")
     ap.add_argument("--cpus-per-job", type=int, default=2, help="CPUs each Ray task claims")
     ap.add_argument("--runs", help="where the runs go (runs/paper; --quick: runs/paper_quick)")
@@ -423,24 +501,33 @@ def main(argv: list[str] | None = None) -> int:
     out = Path(args.out or REPO / "results" / tag).resolve()
     runs.mkdir(parents=True, exist_ok=True)
 
+    from hybridnav.records.atomic_write import write_json_atomic
     from hybridnav.records.provenance import measurement_context
 
     jobs = campaign(args, runs)
     record_path = runs / "campaign.json"
     record = json.loads(record_path.read_text()) if record_path.exists() else {"jobs": {}}
+    if args.report:
+        done = sum(j.finished() for j in jobs)
+        print(f"reproduce: {len(jobs)} jobs, {done} finished; tables from those", flush=True)
+        write_outputs(args, runs, out, record)
+        print(f"reproduce: tables and figures in {out}")
+        return 0
     record.update({"context": measurement_context(), "seeds": args.seeds, "steps": args.steps,
                    "transfer_steps": args.transfer_steps, "scenarios": args.scenarios,
                    "preset": args.preset, "jobs_side_by_side": args.jobs,
                    "backend": f"ray {args.ray}" if args.ray else "process pool"})  # fmt: skip
+
+    signal.signal(signal.SIGTERM, stop)
     t0 = time.monotonic()
     try:
-        failed = run_jobs(jobs, args, record)
+        failed = run_jobs(jobs, args, record, record_path)
     except KeyboardInterrupt:
-        sys.stderr.write("reproduce.py: Ctrl-C: the runs stop and save; rerun to resume\n")
+        sys.stderr.write("reproduce.py: stopped: the runs saved; rerun to resume\n")
         return 130
     finally:
         record.setdefault("wall_s_by_call", []).append(round(time.monotonic() - t0, 1))
-        record_path.write_text(json.dumps(record, indent=1))
+        write_json_atomic(record_path, record)
     if failed:
         sys.stderr.write(f"reproduce.py: {len(failed)} job(s) did not finish: {failed}; their "
                          f"logs are in {runs / 'logs'}; rerun to resume\n")  # fmt: skip

@@ -3,9 +3,14 @@ log. A module of its own so that Ray workers can import it by name."""
 
 from __future__ import annotations
 
+import signal
 import subprocess
+import threading
 import time
 from pathlib import Path
+
+_running: set[subprocess.Popen] = set()  # this process's jobs now running, for interrupt_running
+_lock = threading.Lock()
 
 
 def run_command(cmd: list[str], log: str, cwd: str | None = None) -> tuple[int, float]:
@@ -15,5 +20,22 @@ def run_command(cmd: list[str], log: str, cwd: str | None = None) -> tuple[int, 
     with open(log, "a") as f:
         f.write(f"\n$ {' '.join(cmd)}\n")
         f.flush()
-        rc = subprocess.run(cmd, stdout=f, stderr=subprocess.STDOUT, cwd=cwd).returncode
+        proc = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT, cwd=cwd)
+        with _lock:
+            _running.add(proc)
+        try:
+            rc = proc.wait()
+        finally:
+            with _lock:
+                _running.discard(proc)
     return rc, time.monotonic() - t0
+
+
+def interrupt_running() -> int:
+    """Send SIGINT (a launcher's Ctrl-C: a training saves its checkpoint and stops) to every job
+    this process runs now; how many. For a campaign stopped by SIGTERM, which no job sees."""
+    with _lock:
+        procs = [p for p in _running if p.poll() is None]
+    for p in procs:
+        p.send_signal(signal.SIGINT)
+    return len(procs)

@@ -1,6 +1,6 @@
 """`scripts/reproduce.py`: with tiny budgets it trains every configuration, evaluates, and writes
-every table and figure; a second call runs nothing again; the Ray path (when ray is
-installed) runs jobs to the same files as the process pool."""
+every table and figure; a second call runs nothing again, nor does `--report`; the Ray path
+(when ray is installed) runs jobs to the same files as the process pool."""
 
 from __future__ import annotations
 
@@ -46,7 +46,9 @@ def test_tiny_campaign_writes_every_table_and_figure_and_resumes(tmp_path: Path)
     assert "| paper: success rate (%) | 92 ± 3 | 81 ± 5 | 68 ± 4 | 49 ± 6 | 0.008 |" in t2
     t3 = tables.split("## Table 3")[1].split("## Extra rows")[0]
     assert row_names(t3, "| planner") == ["A*", "RRT", "PRM"]
-    extra = tables.split("## Extra rows")[1]
+    extra, cost = tables.split("## Extra rows")[1].split("## What the campaign cost")
+    trained = ["ddpg_seed0", "sac_seed0", "td3_rrt_scratch_seed0", "td3_rrt_seed0", "td3_seed0"]
+    assert row_names(cost, "| run") == [*trained, "all"]
     names = row_names(extra, "| configuration")
     assert len(names) == 4 and names[-1] == "paper: TD3+RRT"
     for name in names[:3]:  # each row has its seed's evaluation: one seed, a success rate
@@ -60,7 +62,17 @@ def test_tiny_campaign_writes_every_table_and_figure_and_resumes(tmp_path: Path)
     assert again.returncode == 0, again.stderr[-3000:]
     assert "12 jobs, 12 finished before, 0 to run" in again.stdout
     assert checkpoint.stat().st_mtime_ns == before  # nothing retrained
-    assert (tmp_path / "out" / "tables.md").read_text() == tables
+
+    def results(text: str) -> str:  # the tables; the cost section counts this command's calls
+        return text.split("## Table 1")[1].split("## What the campaign cost")[0]
+
+    assert results((tmp_path / "out" / "tables.md").read_text()) == results(tables)
+    report = [*cmd[:-1], str(tmp_path / "report"), "--report"]  # runs nothing, writes the same
+    third = subprocess.run(report, capture_output=True, text=True, timeout=600)
+    assert third.returncode == 0, third.stderr[-3000:]
+    assert "12 jobs, 12 finished; tables from those" in third.stdout
+    again_tables = (tmp_path / "report" / "tables.md").read_text()
+    assert results(again_tables) == results(tables)
 
 
 def tiny_jobs(mod, where: Path) -> list:
@@ -108,6 +120,48 @@ except KeyboardInterrupt:
                          timeout=60, cwd=REPO)  # fmt: skip
     assert run.returncode == 130, run.stderr[-2000:]
     assert sorted(p.name for p in tmp_path.glob("*.txt")) == ["j0.txt"]
+
+
+def test_sigterm_saves_the_running_job_and_starts_no_queued_one(tmp_path: Path) -> None:
+    """`kill -TERM` on the campaign (it runs in the background, where no Ctrl-C reaches its
+    jobs): the running job gets SIGINT, as a training saving on Ctrl-C, and none queued starts;
+    the record of the jobs that ended is on disk."""
+    script = f"""
+import argparse, os, signal, sys, threading
+sys.path.insert(0, {str(REPO)!r})
+from pathlib import Path
+from tests.script_module import load_script
+mod = load_script("reproduce")
+where = Path({str(tmp_path)!r})
+job = (
+    "import signal, sys, time, pathlib\\n"
+    "def saved(*_):\\n"
+    "    pathlib.Path(sys.argv[1] + '.saved').write_text('x'); sys.exit(130)\\n"
+    "signal.signal(signal.SIGINT, saved)\\n"
+    "pathlib.Path(sys.argv[1] + '.started').write_text('x'); time.sleep(30)\\n"
+    "pathlib.Path(sys.argv[1]).write_text('x')"
+)
+jobs = [mod.Job(f"j{{k}}", [sys.executable, "-c", job, str(where / f"j{{k}}")],
+                where / f"j{{k}}", where / f"j{{k}}.log") for k in range(2)]
+signal.signal(signal.SIGTERM, mod.stop)
+def term_once_started():
+    while not (where / "j0.started").exists():
+        pass
+    os.kill(os.getpid(), signal.SIGTERM)
+threading.Thread(target=term_once_started, daemon=True).start()
+try:
+    mod.run_jobs(jobs, argparse.Namespace(ray=None, jobs=1), {{"jobs": {{}}}}, where / "rec.json")
+except KeyboardInterrupt:
+    sys.exit(130)
+"""
+    run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                         timeout=60, cwd=REPO)  # fmt: skip
+    assert run.returncode == 130, run.stderr[-2000:]
+    assert "stopping 1 running job(s)" in run.stderr
+    assert sorted(p.name for p in tmp_path.glob("j*") if p.suffix != ".log") == [
+        "j0.saved", "j0.started"]  # fmt: skip
+    record = json.loads((tmp_path / "rec.json").read_text())
+    assert record["jobs"]["j0"]["exit_code"] == 130
 
 
 def test_the_extra_rows_have_every_shipped_policy_when_seeds_outnumber_them(

@@ -137,7 +137,10 @@ def per_seed(summaries: list[dict], key: str) -> list[float]:
     out = []
     for s in summaries:
         summ = s["summary"]
-        if key in ("success", "collision", "timeout"):
+        if key == "path_length_success":  # a failed episode's path says little about the route
+            ok = [e["path_length"] for e in s["episodes"] if e["outcome"] == "SUCCESS"]
+            out.append(float(np.mean(ok)) if ok else math.nan)
+        elif key in ("success", "collision", "timeout"):
             out.append(summ["intervals"][key]["rate"])
         else:
             out.append(summ[key]["mean"])
@@ -148,6 +151,7 @@ TABLE2_METRICS = [  # key, label, format, scale
     ("success", "success rate (%)", ".0f", 100.0),
     ("collision", "collision rate (%)", ".0f", 100.0),
     ("path_length", "path length (m)", ".2f", 1.0),
+    ("path_length_success", "path length, successful episodes (m)", ".2f", 1.0),
     ("computation_time", "computation time (s/episode)", ".2f", 1.0),
     ("cumulative_reward", "cumulative reward", ".0f", 1.0),
 ]
@@ -159,15 +163,19 @@ def table2(evals: dict[str, list[dict]]) -> str:
     head = " | ".join(NAMES[n] for n in names)
     lines = [f"| metric | {head} | p (TD3+RRT vs TD3, Welch) |",
              "| --- |" + " --- |" * (len(names) + 1)]  # fmt: skip
-    paper_rows = {"success": 0, "path_length": 1, "computation_time": 2}
+    paper_rows = {  # the paper's row after ours: its index in PAPER_TABLE2, the paper's label
+        "success": (0, "success rate (%)"),
+        "path_length_success": (1, "avg. path length (m), which episodes not said"),
+        "computation_time": (2, "computation time (s/episode)"),
+    }
     for key, label, fmt, scale in TABLE2_METRICS:
         cells = [seed_stats(per_seed(evals[n], key)).text(fmt, scale) for n in names]
         p = welch_p(per_seed(evals.get("td3_rrt", []), key), per_seed(evals.get("td3", []), key))
         lines.append(f"| {label} | " + " | ".join(cells) + f" | {p_text(p)} |")
         if key in paper_rows:
-            i = paper_rows[key]
+            i, paper_label = paper_rows[key]
             paper = " | ".join(PAPER_TABLE2[n][i] for n in names)
-            lines.append(f"| paper: {label} | {paper} | {PAPER_TABLE2_P[i]} |")
+            lines.append(f"| paper: {paper_label} | {paper} | {PAPER_TABLE2_P[i]} |")
     return "\n".join(lines)
 
 
@@ -194,8 +202,8 @@ def table3(evals: dict[str, list[dict]]) -> str:
 DEFAULT_ROWS = {  # extra rows: the project's recommendation beside the paper's method
     "td3_rrt": "TD3+RRT, `paper` preset (this campaign's runs)",
     "default_alone": "TD3+RRT, `default` preset: the learned controller alone",
-    "default_navigate": "TD3+RRT, `default` preset + collision monitor, reverse, goal approach "
-    "(what `navigate` runs)",
+    "default_navigate": "TD3+RRT, `default` preset + collision monitor, reverse, goal approach, "
+    "yielding (what `navigate` runs)",
 }
 
 
