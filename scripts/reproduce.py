@@ -402,7 +402,14 @@ def cost_table(runs: Path, record: dict) -> str:
 
 
 def write_outputs(args: argparse.Namespace, runs: Path, out: Path, record: dict) -> None:
-    from hybridnav.evaluation.paper_tables import steps_text, table1, table2, table3, table_default
+    from hybridnav.evaluation.paper_tables import (
+        steps_text,
+        table1,
+        table2,
+        table3,
+        table_default,
+        table_outcomes,
+    )
     from hybridnav.records.atomic_write import write_json_atomic, write_text_atomic
 
     out.mkdir(parents=True, exist_ok=True)
@@ -441,6 +448,15 @@ def write_outputs(args: argparse.Namespace, runs: Path, out: Path, record: dict)
         "this campaign's `paper`-preset TD3+RRT and the paper's.",
         "",
         table_default(extra),
+        "",
+        "## How the episodes ended",
+        "",
+        "The final evaluations above, each episode's end in % of the scenarios (mean over "
+        "seeds): collisions by what was hit, timeouts by class (`launch.py evaluate`'s "
+        "failure table; stuck: hardly moves, oscillating: turns back and forth, blocked: an "
+        "appeared box in the way, wandering: moves about without arriving).",
+        "",
+        table_outcomes(t2),
         "",
         "## What the campaign cost",
         "",

@@ -46,7 +46,12 @@ def test_tiny_campaign_writes_every_table_and_figure_and_resumes(tmp_path: Path)
     assert "| paper: success rate (%) | 92 ± 3 | 81 ± 5 | 68 ± 4 | 49 ± 6 | 0.008 |" in t2
     t3 = tables.split("## Table 3")[1].split("## Extra rows")[0]
     assert row_names(t3, "| planner") == ["A*", "RRT", "PRM"]
-    extra, cost = tables.split("## Extra rows")[1].split("## What the campaign cost")
+    extra, rest = tables.split("## Extra rows")[1].split("## How the episodes ended")
+    outcomes, cost = rest.split("## What the campaign cost")
+    assert row_names(outcomes, "| configuration") == [
+        "TD3+RRT", "TD3", "DDPG", "SAC", "TD3+RRT, no transfer"]  # fmt: skip
+    for row in [r for r in outcomes.splitlines() if r.startswith("| ")][2:]:
+        assert sum(float(c) for c in row.split("|")[3:-1]) == 100.0, row  # every episode once
     trained = ["ddpg_seed0", "sac_seed0", "td3_rrt_scratch_seed0", "td3_rrt_seed0", "td3_seed0"]
     assert row_names(cost, "| run") == [*trained, "all"]
     names = row_names(extra, "| configuration")

@@ -22,6 +22,7 @@ from hybridnav.world.shapes import ShapeSet, ray_distances, segment_box, signed_
 ARENA_WALL, INTERIOR_WALL, STATIC, MOVING, BOX = (
     "arena wall", "interior wall", "static obstacle", "moving obstacle", "appeared box",
 )  # fmt: skip
+TIMEOUT_CLASSES = ("stuck", "oscillating", "blocked", "wandering")
 FRONT_DEG, REAR_DEG = 45.0, 135.0  # |bearing| up to 45 deg: front; from 135 deg: rear
 TIMEOUT_WINDOW = 10.0  # [s] of the trace a timeout is judged on
 SUBGOAL_LOOKBACK = 1.0  # [s] before an impact, where the sub-goal segment is judged

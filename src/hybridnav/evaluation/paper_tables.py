@@ -20,6 +20,15 @@ from pathlib import Path
 import numpy as np
 from scipy import stats
 
+from hybridnav.evaluation.failure_analysis import (
+    ARENA_WALL,
+    BOX,
+    INTERIOR_WALL,
+    MOVING,
+    STATIC,
+    TIMEOUT_CLASSES,
+)
+
 # The paper's numbers (paper section 5): Table 1 reward "variance" is final reward +- std.
 PAPER_TABLE1 = {
     "td3_rrt": ("1800 ± 45", "0.002"),
@@ -220,4 +229,29 @@ def table_default(evals: dict[str, list[dict]]) -> str:
     success, path, time = PAPER_TABLE2["td3_rrt"]
     # the paper: 5 seeds, collisions "near 8%" (section 5.2), reward "about 1850 ± 50" (5.1)
     lines.append(f"| paper: TD3+RRT | 5 | {success} | 8 | n/a | {path} | {time} | 1850 ± 50 |")
+    return "\n".join(lines)
+
+
+HITS = (ARENA_WALL, INTERIOR_WALL, STATIC, MOVING, BOX)
+
+
+def table_outcomes(evals: dict[str, list[dict]]) -> str:
+    """How the episodes ended, per configuration: collisions by what was hit, timeouts by
+    class, each in % of the scenarios, mean over seeds. `evals`: name -> seeds' summaries."""
+    head = ["success", *(f"hit {h}" for h in HITS), *(f"timeout {t}" for t in TIMEOUT_CLASSES),
+            "not classified"]  # fmt: skip
+    lines = ["| configuration | seeds | " + " | ".join(head) + " |",
+             "| --- | --- |" + " --- |" * len(head)]  # fmt: skip
+    for name, runs in evals.items():
+        shares = []
+        for s in runs:
+            n = max(len(s["episodes"]), 1)
+            fail = s["summary"]["failures"]
+            hits = [sum(fail["collisions"].get(h, {}).values()) for h in HITS]
+            outs = [fail["timeouts"].get(t, 0) for t in TIMEOUT_CLASSES]
+            ok = sum(e["outcome"] == "SUCCESS" for e in s["episodes"])
+            other = len(s["episodes"]) - ok - sum(hits) - sum(outs)  # "unknown" in its table
+            shares.append([100.0 * v / n for v in (ok, *hits, *outs, other)])
+        cells = [f"{v:.0f}" for v in np.mean(shares, axis=0)] if shares else ["n/a"] * len(head)
+        lines.append(f"| {NAMES[name]} | {len(runs)} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
