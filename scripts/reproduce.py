@@ -492,11 +492,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--scenarios", type=int, help="fixed scenarios per evaluation (default 100)")
     ap.add_argument("--preset", default="paper", help="training preset (config/presets)")
     ap.add_argument("--fig9-episode", type=int, default=0, help="Figure 9's fixed scenario")
-    ap.add_argument("--jobs", type=int, default=1, help="jobs side by side (each about 2 cores)")
     ap.add_argument(
-        "--in-process", action="store_true",
-        help="train with `launch.py train --in-process` (one process per run, no nodes, about a "
-        "third of the CPU a step; see bench_train); evaluations still run through ROS",
+        "--jobs", type=int, default=1,
+        help="jobs side by side (a training takes one core; through ROS, or an evaluation, two)",
+    )  # fmt: skip
+    ap.add_argument(
+        "--in-process", action=argparse.BooleanOptionalAction, default=True,
+        help="train with `launch.py train --in-process` (the default: one process per run, no "
+        "nodes, about a third of the CPU a step, see bench_train; evaluations still run "
+        "through ROS); --no-in-process trains through the ROS trainer node",
     )  # fmt: skip
     ap.add_argument(
         "--report", action="store_true",
