@@ -20,7 +20,9 @@ account (calls, failed calls, re-plans, time per call) goes to /navigation/plann
 After each scan it publishes /navigation/monitor_tick (std_msgs/Header, the scan's
 stamp; frame_id "replanned" when a new plan was made for it), only once any re-plan
 it asked for is answered. A sub-goal manager with `wait_for_monitor` answers an /odom
-only after its tick, so in lockstep a box seen at step t is in the plan at step t.
+only after its tick, so in lockstep a box seen at step t is in the plan at step t. A call
+with no answer in `plan_call_timeout` wall seconds (a hung planner, a lost answer) counts
+as a plan not found, so the ticks, and a lockstep chain, go on.
 """
 
 from __future__ import annotations
@@ -34,6 +36,7 @@ from geometry_msgs.msg import PoseStamped
 from hybridnav_msgs.msg import EpisodeResult, PlanningStats
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from nav_msgs.srv import GetPlan
+from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
 from sensor_msgs.msg import LaserScan
@@ -53,6 +56,12 @@ PARAMS: dict[str, tuple[object, str]] = {
     "mark_max_range": (3.0, "scan hits closer than this [m] mark obstacles"),
     "replan_interval": (1.0, "least sim time [s] between two re-plans (a new goal waits not)"),
     "costmap_period": (0.5, "sim time [s] between /global_costmap updates"),
+    "plan_call_timeout": (
+        10.0,
+        "wall seconds a /plan_path call may take; then it counts as a failed plan and the chain "
+        "goes on (a hung planner or a lost answer would stop a lockstep chain for good); keep "
+        "it well above the planner's planning_timeout",
+    ),
     "track_moving": (
         False,
         "follow small scan clusters from scan to scan and leave those that move unmarked "
@@ -88,6 +97,8 @@ class ReplanningMonitorNode(Node):
         self.path: list[tuple[float, float]] = []
         self.progress = 0
         self.pending = None  # the /plan_path future in flight
+        self.pending_since = 0.0  # its perf_counter time
+        self.call_timeout = float(p["plan_call_timeout"])
         self.last_request = -math.inf  # sim time [s]
         self.last_costmap = -math.inf
         self.replans = 0  # this episode, after its first plan
@@ -111,6 +122,8 @@ class ReplanningMonitorNode(Node):
         self.pub_tick = self.create_publisher(Header, "/navigation/monitor_tick", 10)
         self.pub_stats = self.create_publisher(PlanningStats, "/navigation/planning_stats", 10)
         self.client = self.create_client(GetPlan, "/plan_path")
+        # wall clock: in lockstep sim time stands still while a call is in flight
+        self.create_timer(0.2, self.check_call, clock=Clock(clock_type=ClockType.STEADY_TIME))
 
     # -- inputs ----------------------------------------------------------------------------
     def on_map(self, msg: OccupancyGrid) -> None:
@@ -234,9 +247,22 @@ class ReplanningMonitorNode(Node):
         if first:
             self.replans = 0
         self.planned_goal, self.last_request = (self.goal, self.goal_stamp), now
-        t0 = time.perf_counter()
+        t0 = self.pending_since = time.perf_counter()
         self.pending = self.client.call_async(req)
         self.pending.add_done_callback(lambda f: self.on_planned(f, reason, first, t0, req))
+
+    def check_call(self) -> None:
+        """Give up a call in flight for longer than plan_call_timeout: cancelled, it ends in
+        on_planned as a plan not found (the last plan stays in force, or the goal alone)."""
+        future = self.pending
+        if future is None or time.perf_counter() - self.pending_since < self.call_timeout:
+            return
+        self.get_logger().warning(
+            f"/plan_path gave no answer in {self.call_timeout:g} s (plan_call_timeout): "
+            "counted as a failed plan"
+        )
+        self.client.remove_pending_request(future)
+        future.cancel()
 
     def on_planned(self, future, reason: str, first: bool, t0: float, req) -> None:
         self.pending = None

@@ -13,7 +13,9 @@ WORLD = REPO / "tests" / "integration" / "worlds" / "box_on_path.yaml"
 
 class Chain:
     """Simulator, planner, sub-goal manager and monitor as processes, on `world` (box_on_path),
-    with what they publish collected; the episode from `start` to `goal` started."""
+    with what they publish collected; the episode from `start` to `goal` started. `planner`:
+    the planner's script (a test peer in its place plans nothing: the goal alone is waited
+    for as the plan)."""
 
     def __init__(
         self,
@@ -24,6 +26,8 @@ class Chain:
         start: tuple[float, float, float] = (-1.5, 0.0, 0.0),
         goal: tuple[float, float] = (1.5, 0.0),
         subgoal_params: dict | None = None,
+        planner: Path = REPO / "nodes" / "planner_node.py",
+        monitor_params: dict | None = None,
     ) -> None:
         from hybridnav_msgs.msg import PlanningStats, SubGoal
         from nav_msgs.msg import OccupancyGrid
@@ -38,14 +42,16 @@ class Chain:
         node_procs.start(
             "simulator", REPO / "nodes" / "simulator_node.py", ros_args({"world": str(world)})
         )
-        node_procs.start("planner", REPO / "nodes" / "planner_node.py", ros_args(planner_params))
+        node_procs.start("planner", planner, ros_args(planner_params))
         node_procs.start(
             "subgoal_manager",
             REPO / "nodes" / "subgoal_manager_node.py",
             ros_args({"wait_for_monitor": True, **(subgoal_params or {})}),
         )
         self.monitor = node_procs.start(
-            "replanning_monitor", REPO / "nodes" / "replanning_monitor_node.py", ros_args({})
+            "replanning_monitor",
+            REPO / "nodes" / "replanning_monitor_node.py",
+            ros_args(monitor_params or {}),
         )
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.subgoals: list[SubGoal] = []
@@ -98,6 +104,8 @@ class Chain:
         else:
             raise TimeoutError("no /subgoal for the episode's first observation in 3 resets")
         want = ((round(start[0], 2), round(start[1], 2)), (round(goal[0], 2), round(goal[1], 2)))
+        if planner.name != "planner_node.py":  # a test peer: no route, the goal alone at most
+            want = (want[1], want[1])
         spin_until(  # the plan of this episode (one for the simulator's first episode may come)
             ros_node,
             lambda: bool(self.plans) and ends(self.plans[-1]) == want,

@@ -7,10 +7,11 @@ import math
 import pytest
 
 from hybridnav_ros.process_group import ProcessGroup
-from tests.integration.planning_chain import Chain, points
+from tests.integration.planning_chain import REPO, Chain, points
 from tests.integration.scripted_robot import follow_subgoals
 
 pytestmark = pytest.mark.integration
+PEERS = REPO / "tests" / "integration" / "peers"
 
 
 def test_a_box_that_appears_on_the_path_triggers_a_replan_around_it(
@@ -64,4 +65,26 @@ def test_a_failed_replan_keeps_the_last_plan_and_the_chain_stepping(
     assert stats.failed >= 1 and stats.replans >= 1 and stats.calls >= 2, stats
     assert len(stats.time_per_call) == stats.calls
     assert len(plans) == n_plans and points(plans[-1]) == first_plan, "the plan changed"
+    assert chain.monitor.poll() is None
+
+
+def test_a_plan_call_with_no_answer_counts_as_failed_and_the_chain_steps_on(
+    node_procs: ProcessGroup, ros_node
+) -> None:
+    """A planner that hangs in every call: after plan_call_timeout the monitor gives the call
+    up as a plan not found (the goal alone for the first), its tick comes, and the lockstep
+    chain steps on to the episode's end; every call of the episode is counted as failed."""
+    from hybridnav_ros.waiting import spin_until
+
+    chain = Chain(node_procs, ros_node, {}, planner=PEERS / "hung_planner.py",
+                  monitor_params={"plan_call_timeout": 0.5})  # fmt: skip
+    assert points(chain.plans[-1]) == [(1.5, 0.0)], "the goal alone while no plan comes"
+    steps = follow_subgoals(ros_node, chain.client, chain.subgoals, 300, 10)
+    # straight for the goal it meets the box on the way: the episode ends, and not by a stall
+    assert chain.client.results and len(steps) > 10, "the chain stopped stepping"
+    spin_until(ros_node, lambda: bool(chain.stats), 10, chain.client.executor,
+               what="planning_stats")  # fmt: skip
+    stats = chain.stats[0]
+    assert stats.calls >= 2 and stats.failed == stats.calls, stats
+    assert all(t >= 0.5 for t in stats.time_per_call), stats.time_per_call
     assert chain.monitor.poll() is None
