@@ -38,6 +38,9 @@ def test_tiny_campaign_writes_every_table_and_figure_and_resumes(tmp_path: Path)
     tables = (tmp_path / "out" / "tables.md").read_text()
     for table in ("## Table 1", "## Table 2", "## Table 3"):
         assert table in tables
+    for block in tables.split("\n\n"):  # every row of a table has its header's columns
+        rows = [r for r in block.splitlines() if r.startswith("| ")]
+        assert len({r.count(" | ") for r in rows}) <= 1, block
     t1 = tables.split("## Table 1")[1].split("## Table 2")[0]
     assert row_names(t1, "| algorithm") == ["TD3+RRT", "TD3", "DDPG", "SAC"]
     t2 = tables.split("## Table 2")[1].split("## Table 3")[0]

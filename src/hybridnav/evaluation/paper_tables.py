@@ -227,8 +227,10 @@ def table_default(evals: dict[str, list[dict]]) -> str:
         cells = [seed_stats(per_seed(runs, key)).text(fmt, scale) for key, _, fmt, scale in metrics]
         lines.append(f"| {label} | {len(runs)} | " + " | ".join(cells) + " |")
     success, path, time = PAPER_TABLE2["td3_rrt"]
-    # the paper: 5 seeds, collisions "near 8%" (section 5.2), reward "about 1850 ± 50" (5.1)
-    lines.append(f"| paper: TD3+RRT | 5 | {success} | 8 | n/a | {path} | {time} | 1850 ± 50 |")
+    # the paper: 5 seeds, collisions "near 8%" (section 5.2), reward "about 1850 ± 50" (5.1);
+    # its path length under ours of the successful episodes, as in Table 2
+    paper = ["paper: TD3+RRT", "5", success, "8", "n/a", "n/a", path, time, "1850 ± 50"]
+    lines.append("| " + " | ".join(paper) + " |")
     return "\n".join(lines)
 
 
