@@ -308,7 +308,8 @@ def curve_figure(runs: Path, names: list[str], seeds: int, steps: int, what: str
             continue
         with np.errstate(all="ignore"):
             m, s = np.nanmean(ys, axis=0), np.nanstd(ys, axis=0)
-        (line,) = ax.plot(x, m, label=f"{NAMES[name]} ({len(ys)} seeds)")
+        seeds_text = f"{len(ys)} seed" + ("s" if len(ys) > 1 else "")
+        (line,) = ax.plot(x, m, label=f"{NAMES[name]} ({seeds_text})")
         ax.fill_between(x, m - s, m + s, color=line.get_color(), alpha=0.2)
     ax.set_xlabel("training steps in dynamic_8x8")
     ax.set_ylabel(ylabel)

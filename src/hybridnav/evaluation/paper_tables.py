@@ -6,8 +6,9 @@ Across seeds a metric is given as mean, standard deviation and the 95% interval 
 alone (design section 7). Table 1 reads each run's `episodes.csv`: the final reward is the
 mean return of the episodes that ended in the last `window` steps, the reward variance their
 standard deviation, and the value-estimate error the mean of (Q(s0, pi(s0)) - discounted
-return)^2 over them. The paper gives no unit or normalisation for its MSE (0.002 .. 0.033),
-so ours, in the reward's own units, is not comparable in size, only in order.
+return)^2 over them, next to the two means (which side of the return the critic errs on).
+The paper gives no unit or normalisation for its MSE (0.002 .. 0.033), so ours, in the
+reward's own units, is not comparable in size, only in order.
 """
 
 from __future__ import annotations
@@ -103,6 +104,8 @@ class Convergence:
     final_reward: float
     reward_std: float
     value_mse: float
+    q_start: float  # mean Q(s0, pi(s0)): what the critic expected
+    discounted_return: float  # mean discounted return from s0: what the episodes got
     episodes: int
 
 
@@ -111,12 +114,14 @@ def convergence(episodes_csv: Path, window: int = 50_000) -> Convergence:
     with open(episodes_csv, newline="") as f:
         rows = list(csv.DictReader(f))
     if not rows:
-        return Convergence(math.nan, math.nan, math.nan, 0)
+        return Convergence(math.nan, math.nan, math.nan, math.nan, math.nan, 0)
     last = int(rows[-1]["global_step"])
     tail = [r for r in rows if int(r["global_step"]) > last - window]
     ret = np.array([float(r["return"]) for r in tail])
-    err = np.array([float(r["q_start"]) - float(r["discounted_return"]) for r in tail])
-    return Convergence(float(ret.mean()), float(ret.std()), float(np.mean(err**2)), len(tail))
+    q = np.array([float(r["q_start"]) for r in tail])
+    g = np.array([float(r["discounted_return"]) for r in tail])
+    return Convergence(float(ret.mean()), float(ret.std()), float(np.mean((q - g) ** 2)),
+                       float(q.mean()), float(g.mean()), len(tail))  # fmt: skip
 
 
 def steps_text(n: int) -> str:
@@ -127,17 +132,21 @@ def table1(runs: dict[str, list[Path]], window: int) -> str:
     """`runs`: config name -> its seeds' run directories."""
     lines = [
         f"| algorithm | final reward (last {steps_text(window)} steps, mean ± std across seeds) | "
-        "reward std within a run | value-estimate MSE | paper: reward | paper: MSE |",
-        "| --- | --- | --- | --- | --- | --- |",
+        "reward std within a run | value-estimate MSE | Q at the start | discounted return "
+        "from the start | paper: reward | paper: MSE |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     for name in ("td3_rrt", "td3", "ddpg", "sac"):
         conv = [convergence(d / "episodes.csv", window) for d in runs.get(name, [])]
         fr = seed_stats([c.final_reward for c in conv])
         sd = seed_stats([c.reward_std for c in conv])
         mse = seed_stats([c.value_mse for c in conv])
+        q = seed_stats([c.q_start for c in conv])
+        g = seed_stats([c.discounted_return for c in conv])
         paper = PAPER_TABLE1[name]
         lines.append(f"| {NAMES[name]} | {fr.text('.0f')} | {sd.text('.0f')} | "
-                     f"{mse.text('.1f')} | {paper[0]} | {paper[1]} |")  # fmt: skip
+                     f"{mse.text('.1f')} | {q.text('.0f')} | {g.text('.0f')} | {paper[0]} | "
+                     f"{paper[1]} |")  # fmt: skip
     return "\n".join(lines)
 
 
