@@ -135,7 +135,7 @@ def test_sigterm_saves_the_running_job_and_starts_no_queued_one(tmp_path: Path) 
     jobs): the running job gets SIGINT, as a training saving on Ctrl-C, and none queued starts;
     the record of the jobs that ended is on disk."""
     script = f"""
-import argparse, os, signal, sys, threading
+import argparse, os, signal, sys, threading, time
 sys.path.insert(0, {str(REPO)!r})
 from pathlib import Path
 from tests.script_module import load_script
@@ -152,9 +152,10 @@ job = (
 jobs = [mod.Job(f"j{{k}}", [sys.executable, "-c", job, str(where / f"j{{k}}")],
                 where / f"j{{k}}", where / f"j{{k}}.log") for k in range(2)]
 signal.signal(signal.SIGTERM, mod.stop)
-def term_once_started():
+def term_once_started():  # once the job runs and the pool has it (not a busy wait: the GIL)
     while not (where / "j0.started").exists():
-        pass
+        time.sleep(0.01)
+    time.sleep(0.5)
     os.kill(os.getpid(), signal.SIGTERM)
 threading.Thread(target=term_once_started, daemon=True).start()
 try:
