@@ -150,7 +150,9 @@ def run_jobs(jobs: list[Job], args: argparse.Namespace, record: dict,
     from tqdm import tqdm
 
     from hybridnav.records.atomic_write import write_json_atomic
-    from hybridnav_ros.campaign_jobs import run_command
+    from hybridnav_ros.campaign_jobs import allow_starts, run_command
+
+    allow_starts()
 
     todo = [j for j in jobs if not j.finished()]
     skipped = [j.name for j in jobs if j.finished()]

@@ -11,6 +11,14 @@ from pathlib import Path
 
 _running: set[subprocess.Popen] = set()  # this process's jobs now running, for interrupt_running
 _lock = threading.Lock()
+_stopping = False  # set by interrupt_running: no job starts any more
+
+
+def allow_starts() -> None:
+    """Let jobs start again (a new campaign call in the same process)."""
+    global _stopping
+    with _lock:
+        _stopping = False
 
 
 def run_command(cmd: list[str], log: str, cwd: str | None = None) -> tuple[int, float]:
@@ -20,8 +28,11 @@ def run_command(cmd: list[str], log: str, cwd: str | None = None) -> tuple[int, 
     with open(log, "a") as f:
         f.write(f"\n$ {' '.join(cmd)}\n")
         f.flush()
-        proc = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT, cwd=cwd)
-        with _lock:
+        with _lock:  # a stop between jobs must not let the pool's next one start
+            if _stopping:
+                f.write("(not started: the campaign is stopping)\n")
+                return 130, 0.0
+            proc = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT, cwd=cwd)
             _running.add(proc)
         try:
             rc = proc.wait()
@@ -33,8 +44,11 @@ def run_command(cmd: list[str], log: str, cwd: str | None = None) -> tuple[int, 
 
 def interrupt_running() -> int:
     """Send SIGINT (a launcher's Ctrl-C: a training saves its checkpoint and stops) to every job
-    this process runs now; how many. For a campaign stopped by SIGTERM, which no job sees."""
+    this process runs now, and start none after; how many. For a campaign stopped by SIGTERM,
+    which no job sees."""
+    global _stopping
     with _lock:
+        _stopping = True
         procs = [p for p in _running if p.poll() is None]
     for p in procs:
         p.send_signal(signal.SIGINT)
