@@ -329,9 +329,7 @@ def trajectories_figure(runs: Path, episode: int, png: Path) -> None:
     import matplotlib.pyplot as plt
     import numpy as np
 
-    spec = importlib.util.spec_from_file_location("plot_bag", REPO / "scripts/plot_bag.py")
-    plot_bag = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(plot_bag)
+    plot_bag = load_script("plot_bag")
     from hybridnav.evaluation.paper_tables import NAMES
 
     fig, ax = plt.subplots(figsize=(6, 6))
@@ -365,24 +363,20 @@ def trajectories_figure(runs: Path, episode: int, png: Path) -> None:
     plt.close(fig)
 
 
-def training_time(run: Path) -> tuple[int, float]:
-    """Steps and seconds of a run's training loops (the transfer stage's too), from the
-    steps-per-second its train.csv logs for each window (periodic evaluations included)."""
-    import csv
+def load_script(name: str):
+    """Another script of scripts/ as a module (they are not a package)."""
+    spec = importlib.util.spec_from_file_location(name, REPO / "scripts" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
-    steps, seconds = 0, 0.0
-    for path in (run / "source" / "train.csv", run / "train.csv"):
-        if not path.exists():
-            continue
-        prev = 0
-        with open(path, newline="") as f:
-            for row in csv.DictReader(f):
-                step, sps = int(row["global_step"]), float(row["steps_per_s"])
-                if step > prev and sps > 0:  # rows a resume wrote again are counted once
-                    seconds += (step - prev) / sps
-                    steps += step - prev
-                    prev = step
-    return steps, seconds
+
+def training_time(run: Path) -> tuple[int, float]:
+    """Steps and seconds of a run's training loops (the transfer stage's too), as its
+    train.csv files log them (ship_model's count; periodic evaluations included)."""
+    logged = load_script("ship_model").logged_training
+    parts = [logged(p) for p in (run / "source" / "train.csv", run / "train.csv") if p.exists()]
+    return sum(p[0] for p in parts), sum(p[1] for p in parts)
 
 
 def cost_table(runs: Path, record: dict) -> str:

@@ -54,21 +54,25 @@ def detour_ratios(world_path: str, seeds: list[int]) -> list[float | None]:
     return out
 
 
-def train_wall_s(run: Path) -> float | None:
-    """Training wall time from train.csv (steps between rows over their steps/s), so runs that
-    were stopped and resumed count only the time they trained (evaluations excluded)."""
+def logged_training(train_csv: Path) -> tuple[int, float]:
+    """Steps and seconds of a training loop from its train.csv (steps between rows over their
+    steps/s), so runs that were stopped and resumed count only the time they trained; rows
+    a resume wrote again count once."""
     import csv
 
-    path = run / "train.csv"
-    if not path.exists():
-        return None
-    total, prev = 0.0, 0
-    with open(path) as f:
+    steps, seconds, prev = 0, 0.0, 0
+    with open(train_csv, newline="") as f:
         for row in csv.DictReader(f):
             step, sps = int(row["global_step"]), float(row["steps_per_s"])
-            total += (step - prev) / max(sps, 1e-9)
-            prev = step
-    return round(total, 1)
+            if step > prev and sps > 0:
+                steps, seconds, prev = steps + step - prev, seconds + (step - prev) / sps, step
+    return steps, seconds
+
+
+def train_wall_s(run: Path) -> float | None:
+    """Training wall time from train.csv (evaluations excluded)."""
+    path = run / "train.csv"
+    return round(logged_training(path)[1], 1) if path.exists() else None
 
 
 def outcome_rates(rows: list[dict]) -> dict:
