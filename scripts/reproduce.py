@@ -163,11 +163,18 @@ def run_jobs(jobs: list[Job], args: argparse.Namespace, record: dict,
     done_names = set(skipped)
 
     def note(job: Job, rc: int, wall: float) -> None:
-        record["jobs"][job.name] = {  # a training's wall includes its transfer stage and evaluation
-            "exit_code": rc, "wall_s": round(wall, 1), "steps": job.steps,
-            "steps_per_wall_s": round(job.steps / wall, 1) if job.steps else None,
+        # A training's wall includes its transfer stage and evaluation. A job stopped and
+        # resumed adds up the wall of every recorded call; its rate is given once finished.
+        before = record["jobs"].get(job.name, {})
+        resumed = before.get("exit_code", 0) != 0
+        total = wall + (before.get("wall_s", 0.0) if resumed else 0.0)
+        ok = rc == 0 and job.finished()
+        record["jobs"][job.name] = {
+            "exit_code": rc, "wall_s": round(total, 1), "steps": job.steps,
+            "calls": (before.get("calls", 1) + 1) if resumed else 1,
+            "steps_per_wall_s": round(job.steps / total, 1) if job.steps and ok else None,
         }  # fmt: skip
-        if rc == 0 and job.finished():
+        if ok:
             done_names.add(job.name)
         else:
             failed.append(job.name)

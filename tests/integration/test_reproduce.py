@@ -173,6 +173,31 @@ except KeyboardInterrupt:
     assert record["jobs"]["j0"]["exit_code"] == 130
 
 
+def test_a_resumed_job_adds_up_the_wall_of_every_call_and_has_a_rate_once_finished(
+    tmp_path: Path,
+) -> None:
+    """A job stopped in one call and finished in the next: campaign.json's wall is the sum of
+    both calls, and its steps per wall second is given only once it has finished."""
+    mod = load_script("reproduce")
+    script = ("import sys, time, pathlib; p = pathlib.Path(sys.argv[1]); time.sleep(0.3)\n"
+              "if not p.with_suffix('.once').exists():\n"
+              "    p.with_suffix('.once').write_text('x'); sys.exit(130)\n"
+              "p.write_text('x')")  # fmt: skip
+    job = mod.Job("j", [sys.executable, "-c", script, str(tmp_path / "j.txt")],
+                  tmp_path / "j.txt", tmp_path / "j.log", steps=1000)  # fmt: skip
+    record: dict = {"jobs": {}}
+    args = argparse.Namespace(ray=None, jobs=1)
+    assert mod.run_jobs([job], args, record) == ["j"]
+    first = dict(record["jobs"]["j"])
+    assert first["exit_code"] == 130 and first["calls"] == 1
+    assert first["steps_per_wall_s"] is None
+    assert mod.run_jobs([job], args, record) == []
+    second = record["jobs"]["j"]
+    assert second["exit_code"] == 0 and second["calls"] == 2
+    assert second["wall_s"] > first["wall_s"] >= 0.3
+    assert second["steps_per_wall_s"] == pytest.approx(1000 / second["wall_s"], rel=0.15)
+
+
 def test_the_extra_rows_have_every_shipped_policy_when_seeds_outnumber_them(
     tmp_path: Path,
 ) -> None:
