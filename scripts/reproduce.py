@@ -27,6 +27,7 @@ import json
 import signal
 import sys
 import time
+import warnings
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -315,7 +316,8 @@ def curve_figure(runs: Path, names: list[str], seeds: int, steps: int, what: str
         ys = np.array([binned(d, steps, bins, what) for d in dirs if trained(d)])
         if not len(ys):
             continue
-        with np.errstate(all="ignore"):
+        with warnings.catch_warnings():  # a bin no seed has data in is NaN, and says so
+            warnings.simplefilter("ignore", RuntimeWarning)
             m, s = np.nanmean(ys, axis=0), np.nanstd(ys, axis=0)
         seeds_text = f"{len(ys)} seed" + ("s" if len(ys) > 1 else "")
         (line,) = ax.plot(x, m, label=f"{NAMES[name]} ({seeds_text})")
