@@ -26,6 +26,7 @@ import itertools
 import json
 import signal
 import sys
+import threading
 import time
 import warnings
 from concurrent.futures import ThreadPoolExecutor
@@ -81,6 +82,30 @@ class Job:
         if self.done.name == "final_eval.json":  # a training: finished at its full budget
             return json.loads(self.done.read_text()).get("global_step", -1) >= self.steps
         return True
+
+    def progress(self) -> str:
+        """Where a training stands, from the last row of its train.csv ("source": its
+        transfer stage); an evaluation says nothing."""
+        if self.done.name != "final_eval.json":
+            return ""
+        run = self.done.parent
+        step = last_step(run / "train.csv")
+        if step is not None:
+            return f"{step // 1000}k/{self.steps // 1000}k"
+        source = last_step(run / "source" / "train.csv")
+        return f"source {source // 1000}k" if source is not None else "starting"
+
+
+def last_step(train_csv: Path) -> int | None:
+    """The global step of a train.csv's last row (None: no file or no row yet)."""
+    try:
+        with open(train_csv, "rb") as f:
+            f.seek(max(f.seek(0, 2) - 4096, 0))
+            rows = f.read().decode(errors="replace").strip().splitlines()
+    except FileNotFoundError:
+        return None
+    field0 = rows[-1].split(",")[0] if rows else ""
+    return int(field0) if field0.isdigit() else None
 
 
 def derived_preset(base: str, steps: int, transfer_steps: int, scenarios: int, runs: Path) -> Path:
@@ -181,38 +206,63 @@ def run_jobs(jobs: list[Job], args: argparse.Namespace, record: dict,
             failed.append(job.name)
         if record_path is not None:  # a campaign killed later keeps what it measured
             write_json_atomic(record_path, record)
+        last[0] = f"{job.name}: {'ok' if job.name in done_names else f'exit {rc}'}"
         bar.update()
-        bar.set_postfix_str(f"{job.name}: {'ok' if job.name in done_names else f'exit {rc}'}")
+        show()
 
-    for phase in (0, 1):  # trainings first, then what needs their policies
-        batch = [j for j in todo if bool(j.needs) == bool(phase)]
-        if phase:
-            blocked = [j for j in batch if not set(j.needs) <= done_names]
-            for j in blocked:
-                failed.append(j.name)
-                bar.update()
-            batch = [j for j in batch if j not in blocked]
-        if args.ray:
-            run_on_ray(batch, args, note)
-        else:
-            pool = ThreadPoolExecutor(max_workers=args.jobs)
-            futures = {pool.submit(run_command, j.cmd, str(j.log), str(REPO)): j for j in batch}
-            noted = set()
-            try:
-                for fut, j in futures.items():
-                    note(j, *fut.result())
-                    noted.add(fut)
-            except BaseException:
-                # Ctrl-C (a terminal's reached the running jobs too, and they save), SIGTERM
-                # (see stop) or an error: start no queued one (a plain `with`, or the exit of
-                # an interpreter whose pool still holds work, would run them all first)
-                pool.shutdown(wait=True, cancel_futures=True)
-                for fut, j in futures.items():  # the jobs that were running have ended now
-                    if fut not in noted and fut.done() and not fut.cancelled():
+    running: dict[str, Job] = {}  # the pool's jobs that run now, by name
+    last = [""]  # how the last job ended
+
+    def show() -> None:
+        now = ", ".join(f"{j.name} {j.progress()}".strip() for j in list(running.values()))
+        bar.set_postfix_str("; ".join(t for t in (last[0], now and f"running {now}") if t))
+
+    def tracked(job: Job) -> tuple[int, float]:
+        running[job.name] = job
+        try:
+            return run_command(job.cmd, str(job.log), str(REPO))
+        finally:
+            running.pop(job.name, None)
+
+    def tick() -> None:  # a campaign's trainings run for hours: their steps on the bar
+        while not ticking.wait(30):
+            show()
+
+    ticking = threading.Event()
+    threading.Thread(target=tick, daemon=True).start()
+
+    try:
+        for phase in (0, 1):  # trainings first, then what needs their policies
+            batch = [j for j in todo if bool(j.needs) == bool(phase)]
+            if phase:
+                blocked = [j for j in batch if not set(j.needs) <= done_names]
+                for j in blocked:
+                    failed.append(j.name)
+                    bar.update()
+                batch = [j for j in batch if j not in blocked]
+            if args.ray:
+                run_on_ray(batch, args, note)
+            else:
+                pool = ThreadPoolExecutor(max_workers=args.jobs)
+                futures = {pool.submit(tracked, j): j for j in batch}
+                noted = set()
+                try:
+                    for fut, j in futures.items():
                         note(j, *fut.result())
-                raise
-            pool.shutdown()
-    bar.close()
+                        noted.add(fut)
+                except BaseException:
+                    # Ctrl-C (a terminal's reached the running jobs too, and they save), SIGTERM
+                    # (see stop) or an error: start no queued one (a plain `with`, or the exit of
+                    # an interpreter whose pool still holds work, would run them all first)
+                    pool.shutdown(wait=True, cancel_futures=True)
+                    for fut, j in futures.items():  # the jobs that were running have ended now
+                        if fut not in noted and fut.done() and not fut.cancelled():
+                            note(j, *fut.result())
+                    raise
+                pool.shutdown()
+    finally:
+        ticking.set()
+        bar.close()
     return failed
 
 

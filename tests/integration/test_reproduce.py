@@ -173,6 +173,25 @@ except KeyboardInterrupt:
     assert record["jobs"]["j0"]["exit_code"] == 130
 
 
+def test_a_running_training_shows_its_step_from_train_csv(tmp_path: Path) -> None:
+    """The campaign's bar names each running training's step: the transfer stage's while
+    only that has rows, then the dynamic stage's against its budget; evaluations nothing."""
+    mod = load_script("reproduce")
+    run = tmp_path / "td3_rrt_seed0"
+    job = mod.Job(run.name, ["true"], run / "final_eval.json", tmp_path / "log", steps=300_000)
+    assert job.progress() == "starting"
+    (run / "source").mkdir(parents=True)
+    (run / "source" / "train.csv").write_text("global_step,return\n")
+    assert job.progress() == "starting"  # a header, no row yet
+    (run / "source" / "train.csv").write_text("global_step,return\n1000,2.0\n31000,5.5\n")
+    assert job.progress() == "source 31k"
+    rows = "".join(f"{k * 1000},1.0\n" for k in range(1, 2001))  # longer than the tail read
+    (run / "train.csv").write_text("global_step,return\n" + rows)
+    assert job.progress() == "2000k/300k"
+    evaluation = mod.Job("table3_prm_seed0", ["true"], tmp_path / "summary.json", tmp_path / "l")
+    assert evaluation.progress() == ""
+
+
 def test_a_resumed_job_adds_up_the_wall_of_every_call_and_has_a_rate_once_finished(
     tmp_path: Path,
 ) -> None:
