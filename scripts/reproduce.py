@@ -411,12 +411,18 @@ def trajectories_figure(runs: Path, episode: int, png: Path) -> None:
             continue
         outcome = json.loads((runs / "fig9" / f"{name}.json").read_text())["episodes"][0]["outcome"]
         ax.plot(xy[:, 0], xy[:, 1], color=colour, lw=2, label=f"{NAMES[name]}: {outcome.lower()}")
+        ax.plot(*xy[-1], "x", color=colour, ms=9, mew=2)  # where it ended (also if it never moved)
         if data["goals"]:
             ax.add_patch(plt.Circle(data["goals"][0], 0.2, color="red", fill=False, lw=2))
         ax.plot(*xy[0], "ko")
     ax.set_aspect("equal")
     ax.set_title(f"episode {episode} of scenario seed 1000 (dynamic_8x8)")
-    ax.legend(loc="upper right", fontsize=8)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(loc="upper right", fontsize=8)
+    else:  # the campaign records these after all its trainings
+        ax.text(0.5, 0.5, "no trajectory recorded yet:\nreproduce.py records Figure 9 after\n"
+                "the campaign's trainings, with seed 0's\nTD3+RRT, TD3 and SAC policies",
+                ha="center", va="center", transform=ax.transAxes)  # fmt: skip
     fig.tight_layout()
     fig.savefig(png, dpi=110)
     plt.close(fig)
