@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import importlib.util
 import itertools
 import json
 import signal
@@ -37,6 +36,7 @@ import yaml
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "src"))
+sys.path.insert(0, str(REPO / "scripts"))  # its siblings plot_bag and ship_model, imported lazily
 LAUNCH = [sys.executable, str(REPO / "scripts/launch.py")]
 WORLD = str(REPO / "worlds/dynamic_8x8.yaml")
 FIG9_COLOURS = {"td3_rrt": "red", "td3": "gold", "sac": "green"}
@@ -76,17 +76,21 @@ class Job:
     steps: int = 0  # training steps, for the per-run rate
     needs: list[str] = field(default_factory=list)
 
+    @property
+    def training(self) -> bool:
+        return self.done.name == "final_eval.json"
+
     def finished(self) -> bool:
         if not self.done.exists():
             return False
-        if self.done.name == "final_eval.json":  # a training: finished at its full budget
+        if self.training:  # finished at its full budget
             return json.loads(self.done.read_text()).get("global_step", -1) >= self.steps
         return True
 
     def progress(self) -> str:
         """Where a training stands, from the last row of its train.csv ("source": its
         transfer stage); an evaluation says nothing."""
-        if self.done.name != "final_eval.json":
+        if not self.training:
             return ""
         run = self.done.parent
         step = last_step(run / "train.csv")
@@ -180,15 +184,20 @@ def run_jobs(jobs: list[Job], args: argparse.Namespace, record: dict,
 
     allow_starts()
 
-    todo = [j for j in jobs if not j.finished()]
-    skipped = [j.name for j in jobs if j.finished()]
+    finished = {j.name for j in jobs if j.finished()}
+    todo = [j for j in jobs if j.name not in finished]
+    skipped = [j.name for j in jobs if j.name in finished]
     print(f"reproduce: {len(jobs)} jobs, {len(skipped)} finished before, {len(todo)} to run",
           flush=True)  # fmt: skip
     failed: list[str] = []
     bar = tqdm(total=len(todo), unit="job", desc="reproduce")
     done_names = set(skipped)
 
+    running: dict[str, Job] = {}  # the pool's jobs that run now, by name
+    last = ""  # how the last job ended
+
     def note(job: Job, rc: int, wall: float) -> None:
+        nonlocal last
         # A training's wall includes its transfer stage and evaluation. A job stopped and
         # resumed adds up the wall of every recorded call; its rate is given once finished.
         before = record["jobs"].get(job.name, {})
@@ -206,16 +215,13 @@ def run_jobs(jobs: list[Job], args: argparse.Namespace, record: dict,
             failed.append(job.name)
         if record_path is not None:  # a campaign killed later keeps what it measured
             write_json_atomic(record_path, record)
-        last[0] = f"{job.name}: {'ok' if job.name in done_names else f'exit {rc}'}"
+        last = f"{job.name}: {'ok' if job.name in done_names else f'exit {rc}'}"
         bar.update()
         show()
 
-    running: dict[str, Job] = {}  # the pool's jobs that run now, by name
-    last = [""]  # how the last job ended
-
     def show() -> None:
         now = ", ".join(f"{j.name} {j.progress()}".strip() for j in list(running.values()))
-        bar.set_postfix_str("; ".join(t for t in (last[0], now and f"running {now}") if t))
+        bar.set_postfix_str("; ".join(t for t in (last, now and f"running {now}") if t))
 
     def tracked(job: Job) -> tuple[int, float]:
         running[job.name] = job
@@ -388,7 +394,7 @@ def trajectories_figure(runs: Path, episode: int, png: Path) -> None:
     import matplotlib.pyplot as plt
     import numpy as np
 
-    plot_bag = load_script("plot_bag")
+    import plot_bag
     from hybridnav.evaluation.paper_tables import NAMES
 
     fig, ax = plt.subplots(figsize=(6, 6))
@@ -428,18 +434,11 @@ def trajectories_figure(runs: Path, episode: int, png: Path) -> None:
     plt.close(fig)
 
 
-def load_script(name: str):
-    """Another script of scripts/ as a module (they are not a package)."""
-    spec = importlib.util.spec_from_file_location(name, REPO / "scripts" / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 def training_time(run: Path) -> tuple[int, float]:
     """Steps and seconds of a run's training loops (the transfer stage's too), as its
     train.csv files log them (ship_model's count; periodic evaluations included)."""
-    logged = load_script("ship_model").logged_training
+    from ship_model import logged_training as logged
+
     parts = [logged(p) for p in (run / "source" / "train.csv", run / "train.csv") if p.exists()]
     return sum(p[0] for p in parts), sum(p[1] for p in parts)
 
