@@ -416,18 +416,8 @@ def cmd_navigate(args: argparse.Namespace) -> int:
             write_json_atomic(
                 args.summary,
                 {
-                    "command": sys.argv,
-                    "versions": versions(),
+                    **run_settings(args),
                     "seed": args.seed,
-                    "world": args.world,
-                    "policy": args.policy,
-                    "planner": args.planner,
-                    "safety": args.safety,
-                    "goal_approach": args.goal_approach,
-                    "reverse": args.reverse,
-                    "yield_horizon": args.yield_horizon,
-                    "monitor_set": number_params(args.monitor_set),
-                    "subgoal_set": number_params(args.subgoal_set, "--subgoal-set"),
                     "mode": "realtime" if args.realtime else "lockstep",
                     "episodes": records,
                     "summary": summary,
@@ -435,6 +425,23 @@ def cmd_navigate(args: argparse.Namespace) -> int:
                 },
             )
     return rc
+
+
+def run_settings(args: argparse.Namespace) -> dict:
+    """What `navigate` and `evaluate` ran with, for their summary JSON."""
+    return {
+        "command": sys.argv,
+        "versions": versions(),
+        "world": args.world,
+        "policy": args.policy,
+        "planner": args.planner,
+        "safety": args.safety,
+        "goal_approach": args.goal_approach,
+        "reverse": args.reverse,
+        "yield_horizon": args.yield_horizon,
+        "monitor_set": number_params(args.monitor_set),
+        "subgoal_set": number_params(args.subgoal_set, "--subgoal-set"),
+    }
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
@@ -481,17 +488,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     write_json_atomic(
         out / "summary.json",
         {
-            "command": sys.argv,
-            "versions": versions(),
-            "world": args.world,
-            "policy": args.policy,
-            "planner": args.planner,
-            "safety": args.safety,
-            "goal_approach": args.goal_approach,
-            "reverse": args.reverse,
-            "yield_horizon": args.yield_horizon,
-            "monitor_set": number_params(args.monitor_set),
-            "subgoal_set": number_params(args.subgoal_set, "--subgoal-set"),
+            **run_settings(args),
             "scenario_seed": args.scenario_seed,
             "scenarios": args.scenarios,
             "jobs": args.jobs,
