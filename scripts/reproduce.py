@@ -28,7 +28,8 @@ import sys
 import threading
 import time
 import warnings
-from concurrent.futures import ThreadPoolExecutor
+from collections.abc import Callable
+from concurrent.futures import FIRST_COMPLETED, Future, ThreadPoolExecutor, wait
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -219,6 +220,10 @@ def run_jobs(jobs: list[Job], args: argparse.Namespace, record: dict,
         bar.update()
         show()
 
+    def blocked(job: Job) -> None:  # a job it needs failed: it cannot run
+        failed.append(job.name)
+        bar.update()
+
     def show() -> None:
         now = ", ".join(f"{j.name} {j.progress()}".strip() for j in list(running.values()))
         bar.set_postfix_str("; ".join(t for t in (last, now and f"running {now}") if t))
@@ -238,38 +243,71 @@ def run_jobs(jobs: list[Job], args: argparse.Namespace, record: dict,
     threading.Thread(target=tick, daemon=True).start()
 
     try:
-        for phase in (0, 1):  # trainings first, then what needs their policies
-            batch = [j for j in todo if bool(j.needs) == bool(phase)]
-            if phase:
-                blocked = [j for j in batch if not set(j.needs) <= done_names]
-                for j in blocked:
-                    failed.append(j.name)
-                    bar.update()
-                batch = [j for j in batch if j not in blocked]
-            if args.ray:
-                run_on_ray(batch, args, note)
-            else:
-                pool = ThreadPoolExecutor(max_workers=args.jobs)
-                futures = {pool.submit(tracked, j): j for j in batch}
-                noted = set()
-                try:
-                    for fut, j in futures.items():
-                        note(j, *fut.result())
-                        noted.add(fut)
-                except BaseException:
-                    # Ctrl-C (a terminal's reached the running jobs too, and they save), SIGTERM
-                    # (see stop) or an error: start no queued one (a plain `with`, or the exit of
-                    # an interpreter whose pool still holds work, would run them all first)
-                    pool.shutdown(wait=True, cancel_futures=True)
-                    for fut, j in futures.items():  # the jobs that were running have ended now
-                        if fut not in noted and fut.done() and not fut.cancelled():
-                            note(j, *fut.result())
-                    raise
-                pool.shutdown()
+        if args.ray:
+            run_on_ray(todo, args, done_names, note, blocked)
+        else:
+            run_in_pool(todo, args.jobs, tracked, done_names, note, blocked)
     finally:
         ticking.set()
         bar.close()
     return failed
+
+
+def next_ready(waiting: list[Job], done: set[str]) -> Job | None:
+    """The first waiting job whose needs have all finished: trainings before evaluations (the
+    longest first keeps the slots full at the end), else in campaign order."""
+    ready = [j for j in waiting if set(j.needs) <= done]
+    return min(ready, key=lambda j: not j.training) if ready else None
+
+
+def drop_blocked(
+    waiting: list[Job], done: set[str], running: list[Job], blocked: Callable[[Job], None]
+) -> None:
+    """Take out the jobs that can never run: one they need is neither finished, running, nor
+    waiting (it failed)."""
+    alive = done | {j.name for j in running} | {j.name for j in waiting}
+    for j in [j for j in waiting if not set(j.needs) <= alive]:
+        waiting.remove(j)
+        blocked(j)
+    if waiting and not running and next_ready(waiting, done) is None:  # needs nothing here runs
+        for j in list(waiting):
+            waiting.remove(j)
+            blocked(j)
+
+
+def run_in_pool(
+    todo: list[Job],
+    slots: int,
+    tracked: Callable[[Job], tuple[int, float]],
+    done: set[str],
+    note: Callable[[Job, int, float], None],
+    blocked: Callable[[Job], None],
+) -> None:
+    """At most `slots` jobs at a time; each starts as soon as a slot is free and the jobs it
+    needs have finished (an evaluation need not wait for the last, unrelated training)."""
+    waiting = list(todo)
+    running: dict[Future, Job] = {}
+    pool = ThreadPoolExecutor(max_workers=slots)
+    try:
+        while True:
+            drop_blocked(waiting, done, list(running.values()), blocked)
+            while len(running) < slots and (job := next_ready(waiting, done)) is not None:
+                waiting.remove(job)
+                running[pool.submit(tracked, job)] = job
+            if not running:
+                break
+            ended, _ = wait(running, return_when=FIRST_COMPLETED)
+            for fut in ended:
+                note(running.pop(fut), *fut.result())
+    except BaseException:
+        # Ctrl-C (a terminal's reached the running jobs too, and they save), SIGTERM (see
+        # stop) or an error: start no other job; note the ones that were running once ended
+        pool.shutdown(wait=True, cancel_futures=True)
+        for fut, j in running.items():
+            if fut.done() and not fut.cancelled():
+                note(j, *fut.result())
+        raise
+    pool.shutdown()
 
 
 def stop(signum: int, frame: object) -> None:
@@ -283,7 +321,15 @@ def stop(signum: int, frame: object) -> None:
     raise KeyboardInterrupt
 
 
-def run_on_ray(batch: list[Job], args: argparse.Namespace, note) -> None:
+def run_on_ray(
+    todo: list[Job],
+    args: argparse.Namespace,
+    done: set[str],
+    note: Callable[[Job, int, float], None],
+    blocked: Callable[[Job], None],
+) -> None:
+    """Every job as a Ray task claiming `--cpus-per-job` CPUs, submitted once the jobs it
+    needs have finished; the cluster queues what it cannot run yet."""
     try:
         import ray
     except ImportError:
@@ -297,11 +343,17 @@ def run_on_ray(batch: list[Job], args: argparse.Namespace, note) -> None:
         else:
             ray.init(address=args.ray, log_to_driver=False)
     remote = ray.remote(num_cpus=args.cpus_per_job)(run_command)
-    refs = {remote.remote(j.cmd, str(j.log), str(REPO)): j for j in batch}
-    pending = list(refs)
-    while pending:
-        ready, pending = ray.wait(pending, num_returns=1)
-        note(refs[ready[0]], *ray.get(ready[0]))
+    waiting = list(todo)
+    running: dict = {}
+    while True:
+        drop_blocked(waiting, done, list(running.values()), blocked)
+        while (job := next_ready(waiting, done)) is not None:
+            waiting.remove(job)
+            running[remote.remote(job.cmd, str(job.log), str(REPO))] = job
+        if not running:
+            break
+        ready, _ = ray.wait(list(running), num_returns=1)
+        note(running.pop(ready[0]), *ray.get(ready[0]))
 
 
 # -- the outputs ------------------------------------------------------------------------------

@@ -246,3 +246,31 @@ def test_in_process_trains_every_run_in_process_and_evaluates_through_ros(tmp_pa
     assert sum(j.cmd[2] == "train" for j in jobs) == 5  # TD3+RRT, TD3, DDPG, SAC, from scratch
     for job in jobs:
         assert ("--in-process" in job.cmd) == (job.cmd[2] == "train"), job.name
+
+
+def test_a_job_starts_once_its_needs_are_done_not_after_every_training(tmp_path: Path) -> None:
+    """Two slots: a long training and a short one; the evaluation that needs the short one
+    runs while the long one still trains. An evaluation whose training failed never runs."""
+    mod = load_script("reproduce")
+    stamp = (  # when it ended; a training's record says it is at its budget (0 steps here)
+        "import json, sys, time, pathlib; time.sleep(float(sys.argv[2])); pathlib.Path("
+        "sys.argv[1]).write_text(json.dumps({'global_step': 0, 'ended': time.time()})); "
+        "sys.exit(int(sys.argv[3]))"
+    )
+
+    def job(name: str, seconds: float, rc: int = 0, needs: tuple[str, ...] = ()):
+        done = tmp_path / name / ("final_eval.json" if name.startswith("train") else "x.json")
+        done.parent.mkdir()
+        return mod.Job(name, [sys.executable, "-c", stamp, str(done), str(seconds), str(rc)],
+                       done, tmp_path / f"{name}.log", needs=list(needs))  # fmt: skip
+
+    jobs = [job("train_long", 6.0), job("train_short", 0.1), job("train_bad", 0.1, rc=1),
+            job("eval_short", 0.1, needs=("train_short",)),
+            job("eval_bad", 0.1, needs=("train_bad",))]  # fmt: skip
+    record: dict = {"jobs": {}}
+    failed = mod.run_jobs(jobs, argparse.Namespace(ray=None, jobs=2), record)
+    assert sorted(failed) == ["eval_bad", "train_bad"]
+    assert not (tmp_path / "eval_bad" / "x.json").exists()
+    ended = {j.name: json.loads(j.done.read_text())["ended"] for j in jobs if j.done.exists()}
+    assert ended["eval_short"] < ended["train_long"], ended
+    assert sorted(record["jobs"]) == ["eval_short", "train_bad", "train_long", "train_short"]
