@@ -32,6 +32,7 @@ from collections.abc import Callable
 from concurrent.futures import FIRST_COMPLETED, Future, ThreadPoolExecutor, wait
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import yaml
 
@@ -275,6 +276,32 @@ def drop_blocked(
             blocked(j)
 
 
+def schedule(
+    todo: list[Job],
+    slots: int,
+    submit: Callable[[Job], Any],
+    wait_one: Callable[[list], tuple[Any, tuple[int, float]]],
+    running: dict,
+    done: set[str],
+    note: Callable[[Job, int, float], None],
+    blocked: Callable[[Job], None],
+) -> None:
+    """At most `slots` jobs at a time; each starts as soon as a slot is free and the jobs it
+    needs have finished (an evaluation need not wait for the last, unrelated training).
+    `submit` starts a job and gives its handle (kept in `running`), `wait_one` waits for one
+    of the handles to end: (handle, (exit code, wall s))."""
+    waiting = list(todo)
+    while True:
+        drop_blocked(waiting, done, list(running.values()), blocked)
+        while len(running) < slots and (job := next_ready(waiting, done)) is not None:
+            waiting.remove(job)
+            running[submit(job)] = job
+        if not running:
+            break
+        handle, result = wait_one(list(running))
+        note(running.pop(handle), *result)
+
+
 def run_in_pool(
     todo: list[Job],
     slots: int,
@@ -283,22 +310,17 @@ def run_in_pool(
     note: Callable[[Job, int, float], None],
     blocked: Callable[[Job], None],
 ) -> None:
-    """At most `slots` jobs at a time; each starts as soon as a slot is free and the jobs it
-    needs have finished (an evaluation need not wait for the last, unrelated training)."""
-    waiting = list(todo)
+    """`schedule` on a thread pool of `slots` workers."""
     running: dict[Future, Job] = {}
     pool = ThreadPoolExecutor(max_workers=slots)
+
+    def wait_one(futures: list[Future]) -> tuple[Future, tuple[int, float]]:
+        fut = next(iter(wait(futures, return_when=FIRST_COMPLETED)[0]))
+        return fut, fut.result()
+
     try:
-        while True:
-            drop_blocked(waiting, done, list(running.values()), blocked)
-            while len(running) < slots and (job := next_ready(waiting, done)) is not None:
-                waiting.remove(job)
-                running[pool.submit(tracked, job)] = job
-            if not running:
-                break
-            ended, _ = wait(running, return_when=FIRST_COMPLETED)
-            for fut in ended:
-                note(running.pop(fut), *fut.result())
+        schedule(todo, slots, lambda j: pool.submit(tracked, j), wait_one, running, done,
+                 note, blocked)  # fmt: skip
     except BaseException:
         # Ctrl-C (a terminal's reached the running jobs too, and they save), SIGTERM (see
         # stop) or an error: start no other job; note the ones that were running once ended
@@ -343,17 +365,13 @@ def run_on_ray(
         else:
             ray.init(address=args.ray, log_to_driver=False)
     remote = ray.remote(num_cpus=args.cpus_per_job)(run_command)
-    waiting = list(todo)
-    running: dict = {}
-    while True:
-        drop_blocked(waiting, done, list(running.values()), blocked)
-        while (job := next_ready(waiting, done)) is not None:
-            waiting.remove(job)
-            running[remote.remote(job.cmd, str(job.log), str(REPO))] = job
-        if not running:
-            break
-        ready, _ = ray.wait(list(running), num_returns=1)
-        note(running.pop(ready[0]), *ray.get(ready[0]))
+
+    def wait_one(refs: list) -> tuple[Any, tuple[int, float]]:
+        ready, _ = ray.wait(refs, num_returns=1)
+        return ready[0], ray.get(ready[0])
+
+    schedule(todo, len(todo), lambda j: remote.remote(j.cmd, str(j.log), str(REPO)), wait_one,
+             {}, done, note, blocked)  # fmt: skip
 
 
 # -- the outputs ------------------------------------------------------------------------------
