@@ -40,7 +40,7 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "src"))
 sys.path.insert(0, str(REPO / "scripts"))  # its siblings plot_bag and ship_model, imported lazily
 LAUNCH = [sys.executable, str(REPO / "scripts/launch.py")]
-WORLD = str(REPO / "worlds/dynamic_8x8.yaml")
+DEFAULT_WORLD = REPO / "worlds/dynamic_8x8.yaml"
 FIG9_COLOURS = {"td3_rrt": "red", "td3": "gold", "sac": "green"}
 # The extra rows: the shipped `default`-preset TD3+RRT policies (trained outside the campaign,
 # see their cards), evaluated on the campaign's scenarios alone and as `navigate` runs them.
@@ -67,6 +67,17 @@ CONFIGS = [
     Config("sac", "sac", "none", False),
     Config("td3_rrt_scratch", "td3", "rrt", False),
 ]
+TABLE2_CONFIGS = CONFIGS[:4]
+
+
+def is_default_world(world: Path) -> bool:
+    """The campaign's own world (dynamic_8x8) runs everything; another world (`--world`, issue
+    27: the paper's course) runs Table 2's four configurations and their figures only."""
+    return world.resolve() == DEFAULT_WORLD.resolve()
+
+
+def configs_for(world: Path) -> list[Config]:
+    return CONFIGS if is_default_world(world) else TABLE2_CONFIGS
 
 
 @dataclass
@@ -133,31 +144,36 @@ def derived_preset(base: str, steps: int, transfer_steps: int, scenarios: int, r
 
 def campaign(args: argparse.Namespace, runs: Path) -> list[Job]:
     preset = derived_preset(args.preset, args.steps, args.transfer_steps, args.scenarios, runs)
+    world = str(args.world)
     jobs = []
     for seed in range(args.seeds):
-        for c in CONFIGS:
+        for c in configs_for(args.world):
             out = runs / f"{c.name}_seed{seed}"
             cmd = [*LAUNCH, "train", "--algorithm", c.algorithm, "--planner", c.planner,
-                   "--world", WORLD, "--steps", str(args.steps), "--preset", str(preset),
+                   "--world", world, "--steps", str(args.steps), "--preset", str(preset),
                    "--seed", str(seed), "--out", str(out), "--final-eval", str(args.scenarios),
                    "--eval-jobs", "1", *(["--transfer"] if c.transfer else []),
                    *(["--in-process"] if args.in_process else [])]  # fmt: skip
             log = runs / "logs" / f"{out.name}.log"
             jobs.append(Job(out.name, cmd, out / "final_eval.json", log, args.steps))
+        if not is_default_world(args.world):
+            continue
         trained = runs / f"td3_rrt_seed{seed}"
         for planner in ("astar", "prm"):  # Table 3; its RRT row is the training's own evaluation
             out = runs / f"table3_{planner}_seed{seed}"
-            cmd = [*LAUNCH, "evaluate", "--world", WORLD,
+            cmd = [*LAUNCH, "evaluate", "--world", world,
                    "--policy", str(trained / "checkpoint.pt"), "--planner", planner,
                    "--safety", "off", "--goal-approach", "0", "--reverse", "0", "--yield", "0",
                    "--scenarios", str(args.scenarios), "--scenario-seed", "1000", "--jobs", "1",
                    "--out", str(out)]  # fmt: skip
             jobs.append(Job(out.name, cmd, out / "summary.json", runs / "logs" / f"{out.name}.log",
                             needs=[trained.name]))  # fmt: skip
+    if not is_default_world(args.world):
+        return jobs
     shipped = range(min(args.seeds, len(DEFAULT_POLICIES)))  # one shipped policy per seed
     for (name, flags), k in itertools.product(DEFAULT_FLAGS.items(), shipped):
         out = runs / f"{name}_seed{k}"
-        cmd = [*LAUNCH, "evaluate", "--world", WORLD, "--policy", str(REPO / DEFAULT_POLICIES[k]),
+        cmd = [*LAUNCH, "evaluate", "--world", world, "--policy", str(REPO / DEFAULT_POLICIES[k]),
                "--planner", "rrt", *flags, "--scenarios", str(args.scenarios),
                "--scenario-seed", "1000", "--jobs", "1", "--out", str(out)]  # fmt: skip
         jobs.append(Job(out.name, cmd, out / "summary.json", runs / "logs" / f"{out.name}.log"))
@@ -165,7 +181,7 @@ def campaign(args: argparse.Namespace, runs: Path) -> list[Job]:
         trained = runs / f"{name}_seed0"
         bag = runs / "fig9" / f"{name}_bag"
         planner = "rrt" if name == "td3_rrt" else "none"
-        cmd = [*LAUNCH, "navigate", "--world", WORLD, "--policy", str(trained / "checkpoint.pt"),
+        cmd = [*LAUNCH, "navigate", "--world", world, "--policy", str(trained / "checkpoint.pt"),
                "--planner", planner, "--safety", "off", "--goal-approach", "0", "--reverse", "0",
                "--yield", "0", "--episodes", "1", "--seed", "1000",
                "--first-episode", str(args.fig9_episode), "--record", str(bag),
@@ -425,7 +441,7 @@ def binned(run: Path, steps: int, bins: int, what: str) -> list[float]:
 
 
 def curve_figure(runs: Path, names: list[str], seeds: int, steps: int, what: str, title: str,
-                 ylabel: str, png: Path) -> None:  # fmt: skip
+                 ylabel: str, png: Path, world: str) -> None:  # fmt: skip
     import matplotlib
 
     matplotlib.use("Agg")
@@ -448,7 +464,7 @@ def curve_figure(runs: Path, names: list[str], seeds: int, steps: int, what: str
         seeds_text = f"{len(ys)} seed" + ("s" if len(ys) > 1 else "")
         (line,) = ax.plot(x, m, label=f"{NAMES[name]} ({seeds_text})")
         ax.fill_between(x, m - s, m + s, color=line.get_color(), alpha=0.2)
-    ax.set_xlabel("training steps in dynamic_8x8")
+    ax.set_xlabel(f"training steps in {world}")
     ax.set_ylabel(ylabel)
     ax.set_title(title)
     ax.legend()
@@ -545,19 +561,23 @@ def write_outputs(args: argparse.Namespace, runs: Path, out: Path, record: dict)
 
     out.mkdir(parents=True, exist_ok=True)
     t2, t3, extra = load_summaries(runs, args.seeds)
+    configs = configs_for(args.world)
     dirs = {c.name: [runs / f"{c.name}_seed{k}" for k in range(args.seeds)
                      if trained(runs / f"{c.name}_seed{k}")]
-            for c in CONFIGS}  # fmt: skip
+            for c in configs}  # fmt: skip
+    t2 = {c.name: t2[c.name] for c in configs}
     window = min(50_000, args.steps // 2)
-    text = "\n".join([
+    world = args.world.stem
+    head = [
         "# The paper's tables, from our runs",
         "",
         f"Written by `scripts/reproduce.py {' '.join(sys.argv[1:])}` from the runs in `{runs}`: "
-        f"preset `{args.preset}`, {args.steps} dynamic_8x8 steps, TD3+RRT after "
+        f"preset `{args.preset}`, {args.steps} {world} steps, TD3+RRT after "
         f"{args.transfer_steps} "
-        f"static_4x4 steps, seeds 0..{args.seeds - 1}, {args.scenarios} fixed scenarios (seed "
-        "1000), the learned controller alone (no collision monitor, no goal approach). Across "
-        "seeds: mean ± std [95% t-interval]. Numbers under `paper:` are the paper's.",
+        f"static_4x4 steps, seeds 0..{args.seeds - 1}, {args.scenarios} fixed scenarios of "
+        f"{world} (seed 1000), the learned controller alone (no collision monitor, no goal "
+        "approach). Across seeds: mean ± std [95% t-interval]. Numbers under `paper:` are the "
+        "paper's.",
         "",
         f"## Table 1: convergence over the last {steps_text(window)} training steps",
         "",
@@ -567,6 +587,8 @@ def write_outputs(args: argparse.Namespace, runs: Path, out: Path, record: dict)
         "",
         table2({k: v for k, v in t2.items() if k != "td3_rrt_scratch"}),
         "",
+    ]  # fmt: skip
+    default_world_only = [
         "## Table 3: global planner with the same TD3+RRT controller",
         "",
         table3(t3),
@@ -580,6 +602,8 @@ def write_outputs(args: argparse.Namespace, runs: Path, out: Path, record: dict)
         "",
         table_default(extra),
         "",
+    ]  # fmt: skip
+    tail = [
         "## How the episodes ended",
         "",
         "The final evaluations above, each episode's end in % of the scenarios (mean over "
@@ -593,20 +617,26 @@ def write_outputs(args: argparse.Namespace, runs: Path, out: Path, record: dict)
         "",
         cost_table(runs, record),
         "",
-    ])  # fmt: skip
+    ]  # fmt: skip
+    full = is_default_world(args.world)
+    text = "\n".join([*head, *(default_world_only if full else []), *tail])
     write_text_atomic(out / "tables.md", text)
-    four = ["td3_rrt", "td3", "ddpg", "sac"]
-    curve_figure(runs, four, args.seeds, args.steps, "return", "Figure 5: episode return",
-                 "return (mean ± std over seeds)", out / "fig5_reward.png")  # fmt: skip
-    curve_figure(runs, four, args.seeds, args.steps, "collision", "Figure 6: collision rate",
-                 "share of episodes ending in a collision", out / "fig6_collision.png")  # fmt: skip
-    curve_figure(runs, four, args.seeds, args.steps, "q", "Figure 7: value estimate",
-                 "mean Q of a sampled batch (every 1000 steps)",
-                 out / "fig7_value.png")  # fmt: skip
-    curve_figure(runs, ["td3_rrt", "td3_rrt_scratch"], args.seeds, args.steps, "return",
-                 "Figure 8: with and without transfer", "return (mean ± std over seeds)",
-                 out / "fig8_transfer.png")  # fmt: skip
-    trajectories_figure(runs, args.fig9_episode, out / "fig9_trajectories.png")
+    four = [c.name for c in TABLE2_CONFIGS]
+    curve = {"runs": runs, "seeds": args.seeds, "steps": args.steps, "world": world}
+    curve_figure(**curve, names=four, what="return", title="Figure 5: episode return",
+                 ylabel="return (mean ± std over seeds)", png=out / "fig5_reward.png")  # fmt: skip
+    curve_figure(**curve, names=four, what="collision", title="Figure 6: collision rate",
+                 ylabel="share of episodes ending in a collision",
+                 png=out / "fig6_collision.png")  # fmt: skip
+    curve_figure(**curve, names=four, what="q", title="Figure 7: value estimate",
+                 ylabel="mean Q of a sampled batch (every 1000 steps)",
+                 png=out / "fig7_value.png")  # fmt: skip
+    if full:
+        curve_figure(**curve, names=["td3_rrt", "td3_rrt_scratch"], what="return",
+                     title="Figure 8: with and without transfer",
+                     ylabel="return (mean ± std over seeds)",
+                     png=out / "fig8_transfer.png")  # fmt: skip
+        trajectories_figure(runs, args.fig9_episode, out / "fig9_trajectories.png")
     write_json_atomic(out / "campaign.json", record)
 
 
@@ -618,7 +648,12 @@ def main(argv: list[str] | None = None) -> int:
         "the 60 min target with --jobs 2 on 2 cores",
     )  # fmt: skip
     ap.add_argument("--seeds", type=int, help="seeds 0..N-1 (default 3; --quick 2)")
-    ap.add_argument("--steps", type=int, help="dynamic_8x8 steps per run (default 300000)")
+    ap.add_argument(
+        "--world", type=Path, default=DEFAULT_WORLD,
+        help="the campaign's world (default dynamic_8x8: everything; another world, such as "
+        "worlds/paper_8x8.yaml: Table 2's four configurations, Tables 1-2, Figures 5-7)",
+    )  # fmt: skip
+    ap.add_argument("--steps", type=int, help="steps per run in --world (default 300000)")
     ap.add_argument("--transfer-steps", type=int, help="static_4x4 steps first (default 50000)")
     ap.add_argument("--scenarios", type=int, help="fixed scenarios per evaluation (default 100)")
     ap.add_argument("--preset", default="paper", help="training preset (config/presets)")
@@ -639,15 +674,22 @@ def main(argv: list[str] | None = None) -> int:
     )  # fmt: skip
     ap.add_argument("--ray", metavar="ADDRESS", help="run the jobs on Ray: an address or local")
     ap.add_argument("--cpus-per-job", type=int, default=2, help="CPUs each Ray task claims")
-    ap.add_argument("--runs", help="where the runs go (runs/paper; --quick: runs/paper_quick)")
-    ap.add_argument("--out", help="tables and figures (results/paper; --quick: .../paper_quick)")
+    ap.add_argument("--runs", help="where the runs go (runs/paper, runs/paper_WORLD for another "
+                    "--world; --quick adds _quick)")  # fmt: skip
+    ap.add_argument("--out", help="tables and figures (results/paper, results/paper_WORLD; "
+                    "--quick adds _quick)")  # fmt: skip
     args = ap.parse_args(argv)
     quick = {"seeds": 2, "steps": 20_000, "transfer_steps": 10_000, "scenarios": 20}
     full = {"seeds": 3, "steps": 300_000, "transfer_steps": 50_000, "scenarios": 100}
     for k, v in (quick if args.quick else full).items():
         if getattr(args, k) is None:
             setattr(args, k, v)
-    tag = "paper_quick" if args.quick else "paper"
+    args.world = args.world.resolve()
+    if not args.world.is_file():
+        ap.error(f"--world {args.world}: no such file")
+    tag = ("paper" if is_default_world(args.world) else f"paper_{args.world.stem}") + (
+        "_quick" if args.quick else ""
+    )
     runs = Path(args.runs or REPO / "runs" / tag).resolve()
     out = Path(args.out or REPO / "results" / tag).resolve()
     runs.mkdir(parents=True, exist_ok=True)
@@ -664,7 +706,9 @@ def main(argv: list[str] | None = None) -> int:
         write_outputs(args, runs, out, record)
         print(f"reproduce: tables and figures in {out}")
         return 0
-    record.update({"context": measurement_context(), "seeds": args.seeds, "steps": args.steps,
+    record.update({"context": measurement_context(), "world": str(args.world.relative_to(REPO))
+                   if args.world.is_relative_to(REPO) else str(args.world),
+                   "seeds": args.seeds, "steps": args.steps,
                    "transfer_steps": args.transfer_steps, "scenarios": args.scenarios,
                    "preset": args.preset, "jobs_side_by_side": args.jobs,
                    "backend": f"ray {args.ray}" if args.ray else "process pool"})  # fmt: skip

@@ -274,3 +274,34 @@ def test_a_job_starts_once_its_needs_are_done_not_after_every_training(tmp_path:
     ended = {j.name: json.loads(j.done.read_text())["ended"] for j in jobs if j.done.exists()}
     assert ended["eval_short"] < ended["train_long"], ended
     assert sorted(record["jobs"]) == ["eval_short", "train_bad", "train_long", "train_short"]
+
+
+def test_another_world_runs_table_2s_four_configurations_and_writes_their_tables(
+    tmp_path: Path,
+) -> None:
+    """`--world worlds/paper_8x8.yaml` (issue 27): TD3+RRT with transfer, TD3, DDPG and SAC,
+    trained and evaluated in that world; Tables 1-2, the outcomes, the cost and Figures 5-7,
+    and nothing that needs dynamic_8x8's extra jobs (Table 3, the default rows, Figure 9)."""
+    cmd = [sys.executable, str(REPO / "scripts/reproduce.py"), "--quick", "--steps", "400",
+           "--transfer-steps", "200", "--seeds", "1", "--scenarios", "1", "--jobs", "2",
+           "--world", str(REPO / "worlds/paper_8x8.yaml"),
+           "--runs", str(tmp_path / "runs"), "--out", str(tmp_path / "out")]  # fmt: skip
+    run = subprocess.run(cmd, capture_output=True, text=True, timeout=1200)
+    assert run.returncode == 0, run.stderr[-3000:]
+    assert "4 jobs, 0 finished before, 4 to run" in run.stdout
+    out = tmp_path / "out"
+    assert sorted(p.name for p in out.iterdir()) == sorted(
+        ["tables.md", "fig5_reward.png", "fig6_collision.png", "fig7_value.png", "campaign.json"]
+    )
+    tables = (out / "tables.md").read_text()
+    assert "400 paper_8x8 steps" in tables and "fixed scenarios of paper_8x8" in tables
+    assert "## Table 3" not in tables and "## Extra rows" not in tables
+    t2 = tables.split("## Table 2")[1].split("## How the episodes ended")[0]
+    assert "| metric | TD3+RRT | TD3 | DDPG | SAC |" in t2
+    assert re.search(r"\| success rate \(%\) \| \d+ \(1 seed\)", t2)
+    outcomes = tables.split("## How the episodes ended")[1].split("## What the campaign cost")[0]
+    assert row_names(outcomes, "| configuration") == ["TD3+RRT", "TD3", "DDPG", "SAC"]
+    summary = json.loads((tmp_path / "runs/td3_seed0/final_eval/summary.json").read_text())
+    assert summary["world"].endswith("paper_8x8.yaml")
+    record = json.loads((out / "campaign.json").read_text())
+    assert record["world"] == "worlds/paper_8x8.yaml" and len(record["jobs"]) == 4
