@@ -5,7 +5,7 @@ Between the controller and the simulator (`launch.py navigate --safety monitor`)
 /cmd_vel_nav is checked against the latest /scan, with the moving obstacles tracked from
 successive scans (`hybridnav.safety`), and exactly one /cmd_vel goes out for it: the
 command itself when its time to collision is at least `min_ttc`, otherwise the closest
-twist that stays clear. It sees only what a robot has (/scan, /odom); /goal_pose and
+twist that stays clear. It sees only what a robot has (/scan, /odom); /navigation/goal and
 /navigation/result only mark the episodes for its account. Per command it publishes
 /safety/state (hybridnav_msgs/SafetyState); per episode /safety/stats (SafetyStats).
 """
@@ -87,6 +87,7 @@ class CollisionMonitorNode(Node):
         self.odom: dict[int, Odometry] = {}
         self.scan: LaserScan | None = None  # waiting for its odometry
         self.checked_stamp = None
+        self.last_observed: tuple | None = None  # (stamp ns, what layer.observe took)
         self.compute: list[float] = []
         self.pub = self.create_publisher(Twist, "/cmd_vel", 10)
         self.pub_state = self.create_publisher(SafetyState, "/safety/state", 10)
@@ -95,17 +96,24 @@ class CollisionMonitorNode(Node):
         self.create_subscription(LaserScan, "/scan", self.on_scan, 10)
         self.create_subscription(Odometry, "/odom", self.on_odom, 10)
         self.create_subscription(Twist, "/cmd_vel_nav", self.on_command, 10)
-        self.create_subscription(PoseStamped, "/goal_pose", self.on_goal, latched)
+        self.create_subscription(PoseStamped, "/navigation/goal", self.on_goal, latched)
         self.create_subscription(EpisodeResult, "/navigation/result", self.on_result, 10)
         self.get_logger().info(
             f"horizon {cfg.horizon} s, min time to collision {cfg.min_ttc} s, "
             f"stop distance {cfg.stop_distance} m"
         )
 
-    def on_goal(self, _msg: PoseStamped) -> None:
+    def on_goal(self, msg: PoseStamped) -> None:
+        """A new goal starts the layer afresh, from the observation of the goal's time on: one
+        that came before the goal (the navigator's goal follows an episode's first
+        observation) is observed again."""
         self.layer.reset()
+        last = self.last_observed
+        if last is not None and last[0] >= stamp_ns(msg.header.stamp):
+            self.layer.observe(*last[1:])
 
     def on_result(self, msg: EpisodeResult) -> None:
+        self.last_observed = None
         c = self.layer.counts
         stats = SafetyStats(header=msg.header, commands=sum(c.values()))
         stats.passed, stats.slowed = c[Decision.PASS], c[Decision.SLOWED]
@@ -140,7 +148,9 @@ class CollisionMonitorNode(Node):
         pose = (o.position.x, o.position.y, quaternion_yaw(o.orientation))
         s = self.scan
         t = stamp_ns(s.header.stamp) * 1e-9
-        self.layer.observe(t, pose, np.asarray(s.ranges, float), s.angle_increment)
+        observation = (t, pose, np.asarray(s.ranges, float), s.angle_increment)
+        self.layer.observe(*observation)
+        self.last_observed = (stamp_ns(s.header.stamp), *observation)
         self.checked_stamp, self.scan = s.header.stamp, None
 
     def on_command(self, msg: Twist) -> None:

@@ -107,10 +107,14 @@ class ReplanningMonitorNode(Node):
         self.call_stamps: list[float] = []  # sim time of each, from the /odom it planned from
         self.failed_time = 0.0
         self.untold: list[int] = []  # scan stamps whose tick waits for the plan in flight
+        # the newest scan that came before any goal: a goal that arrives after the first
+        # observation (the navigator's, in lockstep) is planned from that scan, marked first
+        self.goalless_scan: LaserScan | None = None
 
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.create_subscription(OccupancyGrid, "/map", self.on_map, latched)
-        self.create_subscription(PoseStamped, "/goal_pose", self.on_goal, latched)
+        self.create_subscription(PoseStamped, "/navigation/goal", self.on_goal, latched)
+        self.create_subscription(Header, "/navigation/goal_ended", self.on_goal_ended, 10)
         self.create_subscription(Path, "/global_plan", self.on_plan, latched)
         self.create_subscription(Odometry, "/odom", self.on_odom, 10)
         self.create_subscription(LaserScan, "/scan", self.on_scan, 10)
@@ -134,12 +138,13 @@ class ReplanningMonitorNode(Node):
     def on_goal(self, msg: PoseStamped) -> None:
         if msg.header.frame_id not in ("", self.frame):
             self.get_logger().warning(
-                f"/goal_pose in frame '{msg.header.frame_id}' ignored: only '{self.frame}' is known"
+                f"/navigation/goal in frame '{msg.header.frame_id}' ignored: only "
+                f"'{self.frame}' is known"
             )
             return
         x, y = msg.pose.position.x, msg.pose.position.y
         if not (math.isfinite(x) and math.isfinite(y)):
-            self.get_logger().warning(f"/goal_pose ({x}, {y}) ignored: not finite")
+            self.get_logger().warning(f"/navigation/goal ({x}, {y}) ignored: not finite")
             return
         stamp = stamp_ns(msg.header.stamp)
         if stamp <= self.ended_at:
@@ -149,7 +154,11 @@ class ReplanningMonitorNode(Node):
             self.tracker.reset()
         # the account is per goal
         self.call_times, self.call_stamps, self.failed, self.failed_time = [], [], 0, 0.0
-        odom = self.odom
+        odom, scan, self.goalless_scan = self.odom, self.goalless_scan, None
+        if scan is not None and stamp_ns(scan.header.stamp) >= stamp and self.pending is None:
+            self.process_scan(scan)  # marks it, then plans for the goal from it
+            if self.pending is not None:
+                return
         if odom is not None and stamp_ns(odom.header.stamp) >= stamp and self.pending is None:
             self.request_plan(odom, "new goal", stamp * 1e-9)
 
@@ -171,10 +180,17 @@ class ReplanningMonitorNode(Node):
             )
         )  # fmt: skip
         self.call_times, self.call_stamps, self.failed_time = [], [], 0.0
+        self.forget(stamp_ns(msg.header.stamp))
+
+    def on_goal_ended(self, msg: Header) -> None:
+        """The navigator finished, cancelled or replaced the goal: stop planning for it."""
+        self.forget(stamp_ns(msg.stamp))
+
+    def forget(self, stamp: int) -> None:
         if self.costmap is not None:
             self.costmap.clear_marks()
         self.path, self.planned_goal, self.replans, self.failed = [], None, 0, 0
-        self.goal, self.ended_at = None, stamp_ns(msg.header.stamp)
+        self.goal, self.ended_at = None, max(self.ended_at, stamp)
 
     # -- the work --------------------------------------------------------------------------
     def publish_costmap(self, stamp) -> None:
@@ -196,6 +212,8 @@ class ReplanningMonitorNode(Node):
 
     def process_scan(self, msg: LaserScan) -> None:
         odom = self.odom
+        if self.goal is None:
+            self.goalless_scan = msg
         if self.costmap is None or odom is None or self.goal is None:
             return
         if stamp_ns(odom.header.stamp) != stamp_ns(msg.header.stamp):
@@ -271,8 +289,11 @@ class ReplanningMonitorNode(Node):
             replanned = self.handle_plan(future, reason, first, t0, req)
         finally:
             if self.pending is None:
+                # the plan is stamped with its request's odometry: a later stamp (in real
+                # time scans come while a plan is in flight) needs no newer plan than that
+                asked = stamp_ns(req.start.header.stamp)
                 for s in self.untold:
-                    self.tick(s, replanned)
+                    self.tick(s, replanned and s <= asked)
                 self.untold = []
 
     def handle_plan(self, future, reason: str, first: bool, t0: float, req) -> bool:

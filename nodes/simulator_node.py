@@ -71,9 +71,14 @@ PARAMS: dict[str, tuple[object, str]] = {
         "episodes of the scenario seed drawn at load time: a world whose obstacles cannot be "
         "placed fails before the first episode, naming the episode and the reason (0: off)",
     ),
+    "end_episodes": (
+        True,
+        "end an episode on success, collision or timeout (false: free-running, as `launch.py "
+        "bringup` runs it: nothing ends, a step into an obstacle is not taken)",
+    ),
     "publish_goal": (
         True,
-        "publish each episode's goal on /goal_pose (latched) for the planner chain",
+        "publish each episode's goal on /navigation/goal (latched) for the planner chain",
     ),
     "publish_obstacles": (
         True,
@@ -115,6 +120,7 @@ class SimulatorNode(Node):
             drive=p["drive"],
             min_linear=float(p["min_linear"]),
             wheel_accel_limit=accel if accel > 0 else None,
+            end_episodes=bool(p["end_episodes"]),
         )
         self.engine = EpisodeEngine(self.world, self.cfg)
         n = int(p["check_episodes"])
@@ -144,7 +150,7 @@ class SimulatorNode(Node):
         self.pub_tf_static = self.create_publisher(TFMessage, "/tf_static", latched)
         self.pub_map = self.create_publisher(OccupancyGrid, "/map", latched)
         self.pub_result = self.create_publisher(EpisodeResult, "/navigation/result", 10)
-        self.pub_goal = self.create_publisher(PoseStamped, "/goal_pose", latched)
+        self.pub_goal = self.create_publisher(PoseStamped, "/navigation/goal", latched)
         self.publish_obstacles = bool(p["publish_obstacles"])
         self.pub_obstacles = self.create_publisher(MarkerArray, "/sim/obstacles", 10)
         self.boxes_shown = -1  # appeared boxes in the last /sim/obstacles
@@ -248,7 +254,7 @@ class SimulatorNode(Node):
             self.boxes_shown = len(e.appeared_at)
 
     def start_episode(self, r: StepResult) -> None:
-        """The episode's goal on /goal_pose (so the planning chain can plan), then its first
+        """The episode's goal on /navigation/goal (so the planning chain can plan), then its first
         observation; both carry the episode's first stamp."""
         self.min_range, self.turn_changes, self.last_w = math.inf, [], None
         self.trace = Trace()
@@ -295,7 +301,10 @@ class SimulatorNode(Node):
         if self.last_w is not None:
             self.turn_changes.append(abs(w - self.last_w))
         self.last_w = w
+        blocked = self.engine.blocked_steps
         r = self.engine.step(v, w, self.subgoal)
+        if self.engine.blocked_steps > blocked:
+            self.warn_throttled("blocked", "the robot is against an obstacle: that step not taken")
         self.trace.add(r.t, r.pose.x, r.pose.y, r.pose.yaw, r.v, r.w, self.subgoal)
         self.publish(r)
 
@@ -343,6 +352,9 @@ class SimulatorNode(Node):
         )
         res.start = Pose2D(x=sc.start[0], y=sc.start[1], theta=sc.start[2])
         res.goal = Pose2D(x=sc.goal[0], y=sc.goal[1], theta=0.0)
+        res.stamp = to_time(self.clock_offset + r.t)
+        res.scan_subscribers = self.pub_scan.get_subscription_count()
+        res.odom_subscribers = self.pub_odom.get_subscription_count()
         self.start_episode(r)
         return res
 

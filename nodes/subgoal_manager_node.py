@@ -3,7 +3,7 @@
 
 Publishes one sub-goal per /odom message (each control period in lockstep),
 stamped with that odometry's stamp, so a consumer can match it to the scan of
-the same step. Once a `/goal_pose` is known, only a plan that ends at that goal
+the same step. Once a goal (`/navigation/goal`) is known, only a plan that ends at that goal
 is used: an /odom that arrives before the new episode's plan is held and
 answered when the plan comes, never with the previous episode's plan.
 
@@ -47,7 +47,7 @@ from hybridnav_ros.parameters import declare_parameters
 PARAMS: dict[str, tuple[object, str]] = {
     "lookahead": (1.5, "farthest distance [m] of a sub-goal along the plan"),
     "reached_distance": (0.3, "a waypoint this close [m] counts as passed"),
-    "goal_tolerance": (0.05, "a plan ending this close [m] to /goal_pose is a plan for it"),
+    "goal_tolerance": (0.05, "a plan ending this close [m] to the goal is a plan for it"),
     "inflation_radius": (0.35, "inflation [m] of /map for line of sight (until /global_costmap)"),
     "mover_horizon": (
         0.0,
@@ -117,7 +117,8 @@ class SubGoalManagerNode(Node):
         self.plan_needed = -1  # the monitor re-planned at this stamp: need a plan this new
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.create_subscription(Path, "/global_plan", self.on_plan, latched)
-        self.create_subscription(PoseStamped, "/goal_pose", self.on_goal, latched)
+        self.create_subscription(PoseStamped, "/navigation/goal", self.on_goal, latched)
+        self.create_subscription(Header, "/navigation/goal_ended", self.on_goal_ended, 10)
         self.create_subscription(OccupancyGrid, "/map", self.on_map, latched)
         self.create_subscription(OccupancyGrid, "/global_costmap", self.on_costmap, latched)
         self.create_subscription(Odometry, "/odom", self.on_odom, 10)
@@ -165,7 +166,15 @@ class SubGoalManagerNode(Node):
 
     def on_result(self, msg: EpisodeResult) -> None:
         """Episode over: wait for the next episode's goal and its plan."""
-        self.goal, self.plan_end, self.ended_at = None, None, stamp_ns(msg.header.stamp)
+        self.end_goal(stamp_ns(msg.header.stamp))
+
+    def on_goal_ended(self, msg: Header) -> None:
+        """The navigator finished, cancelled or replaced the goal."""
+        self.end_goal(stamp_ns(msg.stamp))
+
+    def end_goal(self, stamp: int) -> None:
+        self.goal, self.plan_end = None, None
+        self.ended_at = max(self.ended_at or -1, stamp)
         self.yielding.reset()
         if self.tracker is not None:
             self.tracker.reset()

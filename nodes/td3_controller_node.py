@@ -32,12 +32,14 @@ from nav_msgs.msg import Odometry
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
 from sensor_msgs.msg import LaserScan
+from std_msgs.msg import Header
 
 from hybridnav.learning.agents.checkpoint import CheckpointError
 from hybridnav.learning.policy import load_policy
 from hybridnav.learning.training import set_threads
 from hybridnav.task.actions import from_command, to_command
 from hybridnav.task.goal_approach import GoalApproach
+from hybridnav.task.goal_checker import GoalChecker
 from hybridnav.task.observation import ObservationBuilder, relative_target
 from hybridnav_ros.conversions import quaternion_yaw, stamp_ns
 from hybridnav_ros.node_main import run_node
@@ -45,10 +47,20 @@ from hybridnav_ros.parameters import declare_parameters
 
 PARAMS: dict[str, tuple[object, str]] = {
     "policy": ("models/td3_rrt_default.pt", "trained policy file (scripts/launch.py train)"),
-    "use_subgoals": (True, "act towards /subgoal (false: towards /goal_pose, TD3 alone)"),
+    "use_subgoals": (True, "act towards /subgoal (false: towards /navigation/goal, TD3 alone)"),
     "input_timeout": (0.5, "sim seconds after which a stale scan or sub-goal stops the robot"),
     "watchdog": (True, "stop the robot on stale inputs (needs /clock); off in lockstep"),
     "cmd_topic": ("/cmd_vel", "where commands go: /cmd_vel, or /cmd_vel_nav behind the monitor"),
+    "publish_stop": (
+        True,
+        "on the navigator's goal end publish a zero twist (false in lockstep, where no command "
+        "means no motion and a late one would step the next episode)",
+    ),
+    "xy_goal_tolerance": (
+        0.0,
+        "[m] within this of the final goal send a zero twist, so that the navigator's goal "
+        "checker sees the robot stopped there (0: never; bringup sets Nav2's 0.25)",
+    ),
     "goal_approach": (
         GoalApproach.radius,
         "metres from the final goal within which a go-to-goal law replaces the policy "
@@ -67,6 +79,9 @@ class ControllerNode(Node):
         self.use_subgoals = bool(p["use_subgoals"])
         self.timeout_ns = int(float(p["input_timeout"]) * 1e9)
         self.approach = GoalApproach(radius=float(p["goal_approach"]))
+        self.publish_stop = bool(p["publish_stop"])
+        tolerance = float(p["xy_goal_tolerance"])
+        self.checker = GoalChecker(tolerance) if tolerance > 0 else None
         self.scan: LaserScan | None = None
         self.scan_wall = 0.0
         self.odom: dict[int, Odometry] = {}
@@ -87,7 +102,8 @@ class ControllerNode(Node):
         self.create_subscription(LaserScan, "/scan", self.on_scan, 10)
         self.create_subscription(Odometry, "/odom", self.on_odom, 10)
         self.create_subscription(SubGoal, "/subgoal", self.on_subgoal, 10)
-        self.create_subscription(PoseStamped, "/goal_pose", self.on_goal, latched)
+        self.create_subscription(PoseStamped, "/navigation/goal", self.on_goal, latched)
+        self.create_subscription(Header, "/navigation/goal_ended", self.on_goal_ended, 10)
         self.create_subscription(EpisodeResult, "/navigation/result", self.on_result, 10)
         if bool(p["watchdog"]):
             self.create_timer(0.1, self.watchdog)  # sim time: ticks with /clock
@@ -105,6 +121,12 @@ class ControllerNode(Node):
             self.approach.reset()
             self.action = np.zeros(2, np.float32)
             self.try_act()  # the goal may come after the episode's first observation
+
+    def on_goal_ended(self, msg: Header) -> None:
+        """The navigator finished, cancelled or replaced the goal: stop now."""
+        self.ended_at, self.goal = max(self.ended_at, stamp_ns(msg.stamp)), None
+        if self.publish_stop:
+            self.pub.publish(Twist())
 
     def on_result(self, msg: EpisodeResult) -> None:
         self.ended_at, self.goal = stamp_ns(msg.header.stamp), None
@@ -164,6 +186,8 @@ class ControllerNode(Node):
         )
         v, w = (0.0, 0.0) if wait else to_command(self.policy.act(obs))
         v, w = self.approach.command(*to_goal, v, w)
+        if self.checker is not None and self.checker.within(x, y, goal):
+            v, w = 0.0, 0.0  # arrived: stand still for the navigator's goal checker
         self.episode_waits += wait and (v, w) == (0.0, 0.0)
         self.action = from_command(v, w)
         cmd = Twist()

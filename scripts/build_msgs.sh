@@ -8,8 +8,8 @@ export VIRTUAL_ENV="$VENV"
 export AMENT_PREFIX_PATH="$VENV"
 export PATH="$VENV/bin:$PATH"
 mkdir -p build
-# tf2_msgs first: nothing of ours depends on it, but keep a fixed order.
-for pkg in tf2_msgs hybridnav_msgs; do
+# the vendored standard packages first (nothing of ours depends on them), in a fixed order.
+for pkg in tf2_msgs nav2_msgs hybridnav_msgs; do
   log="build/$pkg.log"
   echo "building msgs/$pkg (log: $log)"
   if ! { cmake -S "msgs/$pkg" -B "build/$pkg" \
@@ -22,6 +22,6 @@ for pkg in tf2_msgs hybridnav_msgs; do
     exit 1
   fi
 done
-"$VENV/bin/python" -c "import hybridnav_msgs.msg, hybridnav_msgs.srv, tf2_msgs.msg" \
-  || { echo "error: msgs built but hybridnav_msgs/tf2_msgs do not import from $VENV" >&2; exit 1; }
+"$VENV/bin/python" -c "import hybridnav_msgs.msg, hybridnav_msgs.srv, tf2_msgs.msg, nav2_msgs.action" \
+  || { echo "error: msgs built but hybridnav_msgs/tf2_msgs/nav2_msgs do not import from $VENV" >&2; exit 1; }
 echo "msgs installed into $VENV"

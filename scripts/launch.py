@@ -49,6 +49,9 @@ REVERSE = {
     "/cmd_vel box then starts at -V; the policy itself never reverses); default 0.1; 0: "
     "v >= 0 as in design section 4",
 }
+# the navigator's goal checker in `navigate` and `evaluate`: the simulator's 0.2 m, any speed
+EXPERIMENT_CHECKER = {"xy_goal_tolerance": 0.2, "trans_stopped_velocity": 1e9,
+                      "rot_stopped_velocity": 1e9}  # fmt: skip
 YIELD_ROOM = 0.8  # [m] a meeting this near a wall is waited for (the sub-goal manager's yield_room)
 YIELD = {
     "dest": "yield_horizon",
@@ -149,6 +152,7 @@ def print_summary(records: list[dict]) -> dict:
         if len(vals):
             out[k] = {"mean": float(vals.mean()), "std": float(vals.std())}
             print(f"{k:<22}{vals.mean():>12.3f}{vals.std():>12.3f}")
+    out["goal_checker"] = goal_checker_agreement(records)
     out["failures"] = failure_table([r.get("failure") for r in records])
     print_failures(out["failures"])
     out["safety"] = safety_account(records)
@@ -158,6 +162,16 @@ def print_summary(records: list[dict]) -> dict:
         print(f"yielding to movers: waited {waits} of {steps} control steps "
               f"({100 * waits / max(steps, 1):.1f}%)")  # fmt: skip
     return out
+
+
+def goal_checker_agreement(records: list[dict]) -> dict:
+    """Do the navigator's goal checker and the simulator's ground truth agree? An episode
+    agrees when both say arrived (SUCCESS and SUCCEEDED) or neither does."""
+    disagree = [r["episode"] for r in records
+                if (r["outcome"] == "SUCCESS") != (r.get("navigator") == "SUCCEEDED")]  # fmt: skip
+    print(f"goal checker and simulator: {len(records) - len(disagree)} of {len(records)} "
+          f"episodes agree" + (f"; not episodes {disagree}" if disagree else ""))  # fmt: skip
+    return {"episodes": len(records), "disagree": disagree}
 
 
 def safety_account(records: list[dict]) -> dict | None:
@@ -230,99 +244,119 @@ def report_bag(path: Path, code: int | None) -> None:
     print(f"bag: {path} recovered from {partial} ({count} messages; recorder exit code {code})")
 
 
-def cmd_navigate(args: argparse.Namespace) -> int:
-    import os
+def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
+    """Start the navigation graph of `navigate` (or, with `bringup`, of `bringup`: a
+    free-running simulator in real time, the navigator, the goal checker's stop); returns
+    the recorder's child, or None."""
+    from hybridnav_ros.process_group import ros_args
 
+    hybrid = args.planner != "none"
+    lookahead = float(policy.meta.get("preset", {}).get("lookahead", 1.5))
+    realtime = bringup or args.realtime
+    # in lockstep every message carries its stamp and the simulator waits for each command:
+    # only realtime needs /clock in the nodes (and the controller's stale-input watchdog)
+    sim_time = {"use_sim_time": bool(realtime)}
+    sim = {"world": args.world, "seed": args.seed, "mode": "realtime" if realtime else "lockstep",
+           "min_linear": -args.reverse or 0.0}  # fmt: skip
+    sim["publish_goal"] = False  # goals come from the navigator
+    if bringup:
+        sim.update({"real_time_factor": args.rate, "end_episodes": False})
+    group.start("simulator", REPO / "nodes/simulator_node.py",
+                ros_args(sim, REPO / "config/simulator.yaml"))  # fmt: skip
+    if hybrid:
+        group.start(
+            "planner",
+            REPO / "nodes/planner_node.py",
+            ros_args({"algorithm": args.planner, **sim_time}, REPO / "config/planner.yaml"),
+        )
+        group.start(
+            "subgoal_manager",
+            REPO / "nodes/subgoal_manager_node.py",
+            ros_args(
+                {
+                    "lookahead": lookahead,
+                    "wait_for_monitor": True,
+                    "yield_horizon": args.yield_horizon,
+                    "yield_room": YIELD_ROOM,
+                    **sim_time,
+                    **number_params(args.subgoal_set, "--subgoal-set"),
+                }
+            ),
+        )
+        group.start(
+            "replanning_monitor", REPO / "nodes/replanning_monitor_node.py", ros_args(sim_time)
+        )
+    guarded = args.safety == "monitor"
+    group.start(
+        "td3_controller",
+        REPO / "nodes/td3_controller_node.py",
+        ros_args({"policy": str(Path(args.policy).resolve()), "use_subgoals": hybrid,
+                  "watchdog": bool(realtime), **sim_time,
+                  "cmd_topic": "/cmd_vel_nav" if guarded else "/cmd_vel",
+                  "goal_approach": args.goal_approach, "publish_stop": bool(realtime),
+                  "xy_goal_tolerance": args.xy_goal_tolerance if bringup else 0.0}),
+    )  # fmt: skip
+    if guarded:
+        group.start(
+            "collision_monitor",
+            REPO / "nodes/collision_monitor_node.py",
+            ros_args(
+                {**sim_time, "min_linear": -args.reverse or 0.0, **number_params(args.monitor_set)},
+                REPO / "config/collision_monitor.yaml",
+            ),
+        )
+    # the experiments' goal checker judges as the simulator does: 0.2 m, at any speed
+    checker = {"xy_goal_tolerance": args.xy_goal_tolerance} if bringup else EXPERIMENT_CHECKER
+    group.start("navigator", REPO / "nodes/navigator_node.py", ros_args({**sim_time, **checker}))
+    if args.foxglove is not None:
+        group.start(
+            "foxglove_bridge",
+            REPO / "nodes/foxglove_bridge_node.py",
+            ros_args({"port": args.foxglove, "use_sim_time": True}),
+        )
+        print(f"live view: Foxglove, Open connection, ws://127.0.0.1:{args.foxglove}, "
+              f"layout {REPO / 'config/foxglove_layout.json'}", flush=True)  # fmt: skip
+    if not args.record:
+        return None
+    return group.start(
+        "recorder",
+        REPO / "nodes/recorder_node.py",
+        ros_args({"output": str(Path(args.record).resolve()), "use_sim_time": True}),
+    )
+
+
+def checked_policy(args: argparse.Namespace, command: str):
+    """The run's policy, or None after one line saying why not (a bad policy file, or a
+    --record directory that exists)."""
     from hybridnav.learning.agents.checkpoint import CheckpointError
     from hybridnav.learning.policy import load_policy
-    from hybridnav.records.atomic_write import write_json_atomic
-    from hybridnav.world.scenario import episode_seed
-    from hybridnav_ros.process_group import ros_args
 
     try:
         policy = load_policy(args.policy)
     except CheckpointError as e:
-        sys.stderr.write(f"launch.py navigate: {e}\n")
-        return 2
+        sys.stderr.write(f"launch.py {command}: {e}\n")
+        return None
     if args.record and Path(args.record).exists():
-        sys.stderr.write(f"launch.py navigate: {args.record} exists; choose another --record\n")
+        sys.stderr.write(f"launch.py {command}: {args.record} exists; choose another --record\n")
+        return None
+    return policy
+
+
+def cmd_navigate(args: argparse.Namespace) -> int:
+    import os
+
+    from hybridnav.records.atomic_write import write_json_atomic
+    from hybridnav.world.scenario import episode_seed
+
+    policy = checked_policy(args, "navigate")
+    if policy is None:
         return 2
     hybrid = args.planner != "none"
-    lookahead = float(policy.meta.get("preset", {}).get("lookahead", 1.5))
+    guarded = args.safety == "monitor"
     run_dir = Path(args.summary).parent if args.summary else Path("runs/navigate")
     log_dir = Path(args.log_dir) if args.log_dir else run_dir / "logs"
-    # in lockstep every message carries its stamp and the simulator waits for each command:
-    # only realtime needs /clock in the nodes (and the controller's stale-input watchdog)
-    sim_time = {"use_sim_time": bool(args.realtime)}
     with domain_group(log_dir, args.domain_id) as group:
-        mode = "realtime" if args.realtime else "lockstep"
-        group.start(
-            "simulator",
-            REPO / "nodes/simulator_node.py",
-            ros_args({"world": args.world, "seed": args.seed, "mode": mode,
-                      "min_linear": -args.reverse or 0.0}, REPO / "config/simulator.yaml"),
-        )  # fmt: skip
-        if hybrid:
-            group.start(
-                "planner",
-                REPO / "nodes/planner_node.py",
-                ros_args({"algorithm": args.planner, **sim_time}, REPO / "config/planner.yaml"),
-            )
-            group.start(
-                "subgoal_manager",
-                REPO / "nodes/subgoal_manager_node.py",
-                ros_args(
-                    {
-                        "lookahead": lookahead,
-                        "wait_for_monitor": True,
-                        "yield_horizon": args.yield_horizon,
-                        "yield_room": YIELD_ROOM,
-                        **sim_time,
-                        **number_params(args.subgoal_set, "--subgoal-set"),
-                    }
-                ),
-            )
-            group.start(
-                "replanning_monitor", REPO / "nodes/replanning_monitor_node.py", ros_args(sim_time)
-            )
-        guarded = args.safety == "monitor"
-        group.start(
-            "td3_controller",
-            REPO / "nodes/td3_controller_node.py",
-            ros_args({"policy": str(Path(args.policy).resolve()), "use_subgoals": hybrid,
-                      "watchdog": bool(args.realtime), **sim_time,
-                      "cmd_topic": "/cmd_vel_nav" if guarded else "/cmd_vel",
-                      "goal_approach": args.goal_approach}),
-        )  # fmt: skip
-        if guarded:
-            group.start(
-                "collision_monitor",
-                REPO / "nodes/collision_monitor_node.py",
-                ros_args(
-                    {
-                        **sim_time,
-                        "min_linear": -args.reverse or 0.0,
-                        **number_params(args.monitor_set),
-                    },
-                    REPO / "config/collision_monitor.yaml",
-                ),
-            )
-        if args.foxglove is not None:
-            group.start(
-                "foxglove_bridge",
-                REPO / "nodes/foxglove_bridge_node.py",
-                ros_args({"port": args.foxglove, "use_sim_time": True}),
-            )
-            print(f"live view: Foxglove, Open connection, ws://127.0.0.1:{args.foxglove}, "
-                  f"layout {REPO / 'config/foxglove_layout.json'}", flush=True)  # fmt: skip
-        recorder = None
-        if args.record:
-            recorder = group.start(
-                "recorder",
-                REPO / "nodes/recorder_node.py",
-                ros_args({"output": str(Path(args.record).resolve()), "use_sim_time": True}),
-            )
-
+        recorder = start_stack(group, args, policy)
         print("nodes: " + ", ".join(f"{c.name} (pid {c.pid})" for c in group.children), flush=True)
 
         def alive() -> None:
@@ -348,6 +382,9 @@ def cmd_navigate(args: argparse.Namespace) -> int:
             mon.client.wait_connected(60, alive)
             names = {c.name for c in group.children}
             recorded = {t for t, _, _ in TOPICS}
+            # controller, re-planning monitor and sub-goal manager, collision monitor, recorder
+            goal_readers = 1 + 2 * hybrid + guarded + (recorder is not None)
+            scan_readers = 1 + hybrid + guarded + (recorder is not None)  # at least these
 
             def recording() -> bool:
                 """The recorder's name shows before its subscriptions do (CI once recorded
@@ -363,6 +400,11 @@ def cmd_navigate(args: argparse.Namespace) -> int:
                     (alive() or True)
                     and names <= set(node.get_node_names())
                     and node.count_publishers("/cmd_vel") >= 2  # the controller's and ours
+                    # every goal reader is up (the controller's name shows before it has
+                    # loaded its policy and subscribed: it would miss the first observation)
+                    and node.count_subscribers("/navigation/goal") >= goal_readers
+                    and node.count_subscribers("/scan") >= scan_readers
+                    and (not guarded or node.count_publishers("/cmd_vel_nav") >= 1)
                     and mon.publishers_ready()
                     and recording()
                 ),
@@ -424,6 +466,91 @@ def cmd_navigate(args: argparse.Namespace) -> int:
                     "steps_per_s": steps / max(wall, 1e-9),
                 },
             )
+    return rc
+
+
+def cmd_bringup(args: argparse.Namespace) -> int:
+    """The stack up with the simulator free-running in real time, waiting for goals on
+    `navigate_to_pose`, `navigate_through_poses` and `goal_pose` until Ctrl-C."""
+    import os
+
+    policy = checked_policy(args, "bringup")
+    if policy is None:
+        return 2
+    rc = 0
+    with domain_group(Path(args.log_dir or "runs/bringup/logs"), args.domain_id) as group:
+        recorder = start_stack(group, args, policy, bringup=True)
+        print("nodes: " + ", ".join(f"{c.name} (pid {c.pid})" for c in group.children), flush=True)
+        import rclpy
+        from geometry_msgs.msg import Pose2D
+        from hybridnav_msgs.srv import ResetEpisode
+        from rclpy.context import Context
+
+        from hybridnav_ros.waiting import call_service, make_executor, spin_until
+
+        os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+        ctx = Context()
+        rclpy.init(context=ctx, domain_id=group.domain_id)
+        node = rclpy.create_node("launcher", context=ctx)
+        ex = make_executor(ctx)
+        ex.add_node(node)
+
+        def alive() -> bool:
+            dead = group.first_dead()
+            if dead is not None:
+                raise ChildDiedError(died(dead))
+            return True
+
+        # the chain's goal readers: re-planning monitor, sub-goal manager, controller, monitor
+        readers = 1 + 2 * (args.planner != "none") + (args.safety == "monitor")
+
+        def serving() -> bool:
+            names = {n for n, _ in node.get_service_names_and_types()}
+            return (
+                alive()
+                and "/navigate_to_pose/_action/send_goal" in names
+                and node.count_subscribers("/navigation/goal") >= readers
+                and node.count_publishers("/subgoal") >= (args.planner != "none")
+            )
+
+        try:
+            spin_until(node, serving, 60, ex, what="the navigator's navigate_to_pose")
+            if args.start is not None:
+                req = ResetEpisode.Request(seed=args.seed, use_start=True)
+                req.start = Pose2D(x=args.start[0], y=args.start[1], theta=args.start[2])
+                client = node.create_client(ResetEpisode, "/sim/reset")
+                res = call_service(node, client, req, 30.0, ex)
+                if not res.success:
+                    raise RuntimeError(
+                        f"--start {args.start}: the simulator refused: {res.message}"
+                    )
+            print(
+                "ready: send a nav2_msgs/action/NavigateToPose goal to navigate_to_pose (or "
+                "NavigateThroughPoses to navigate_through_poses), or publish a "
+                "geometry_msgs/PoseStamped in frame map on goal_pose (RViz's 2D Goal Pose, "
+                "Foxglove's 3D panel); Ctrl-C stops",
+                flush=True,
+            )
+            while alive():
+                ex.spin_once(timeout_sec=0.1)
+        except ChildDiedError as e:
+            sys.stderr.write(f"launch.py: {e}\nstopping the others\n")
+            rc = 1
+        except KeyboardInterrupt:
+            sys.stderr.write("launch.py: Ctrl-C: stopping every node\n")
+        except (TimeoutError, RuntimeError) as e:
+            sys.stderr.write(f"launch.py: {e}\n")
+            rc = 1
+        finally:
+            ex.remove_node(node)
+            node.destroy_node()
+            ctx.try_shutdown()
+            codes = {}
+            if recorder is not None:
+                codes["recorder"] = recorder.stop(30.0)
+            codes.update(group.stop_all())
+        if recorder is not None:
+            report_bag(Path(args.record), codes.get("recorder"))
     return rc
 
 
@@ -692,6 +819,18 @@ def cmd_train(args: argparse.Namespace) -> int:
     return train_stage(args, args.world, args.steps, out, init_from, mix)
 
 
+def add_stack_arguments(p: argparse.ArgumentParser) -> None:
+    """The navigation stack's options, the same for navigate, evaluate and bringup."""
+    p.add_argument("--policy", default=str(REPO / "models/td3_rrt_default.pt"))
+    p.add_argument("--planner", choices=["rrt", "astar", "prm", "none"], default="rrt")
+    p.add_argument("--safety", **SAFETY)
+    p.add_argument("--goal-approach", **GOAL_APPROACH)
+    p.add_argument("--reverse", **REVERSE)
+    p.add_argument("--monitor-set", **MONITOR_SET)
+    p.add_argument("--yield", **YIELD)
+    p.add_argument("--subgoal-set", **SUBGOAL_SET)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="launch.py", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -703,15 +842,8 @@ def build_parser() -> argparse.ArgumentParser:
     nav.add_argument(
         "--first-episode", type=int, default=0, help="run episodes K.. of the scenario seed"
     )
-    nav.add_argument("--policy", default=str(REPO / "models/td3_rrt_default.pt"))
-    nav.add_argument("--planner", choices=["rrt", "astar", "prm", "none"], default="rrt")
+    add_stack_arguments(nav)
     nav.add_argument("--realtime", action="store_true")
-    nav.add_argument("--safety", **SAFETY)
-    nav.add_argument("--goal-approach", **GOAL_APPROACH)
-    nav.add_argument("--reverse", **REVERSE)
-    nav.add_argument("--monitor-set", **MONITOR_SET)
-    nav.add_argument("--yield", **YIELD)
-    nav.add_argument("--subgoal-set", **SUBGOAL_SET)
     nav.add_argument(
         "--log-dir", metavar="DIR", help="the nodes' logs (default: logs/ beside --summary)"
     )
@@ -727,18 +859,39 @@ def build_parser() -> argparse.ArgumentParser:
     )
     nav.set_defaults(func=cmd_navigate)
 
+    up = sub.add_parser(
+        "bringup", help="the stack up, the simulator free-running in real time, waiting for goals"
+    )
+    up.add_argument("--world", default=str(REPO / "worlds/dynamic_8x8.yaml"))
+    up.add_argument("--seed", type=int, default=0, help="scenario seed: the start (and boxes)")
+    up.add_argument(
+        "--start", type=float, nargs=3, metavar=("X", "Y", "YAW"),
+        help="the robot's start in the map frame (default: the scenario's first start)",
+    )  # fmt: skip
+    up.add_argument(
+        "--rate", type=float, default=1.0, metavar="R", help="R times real time (default 1)"
+    )
+    add_stack_arguments(up)
+    up.add_argument(
+        "--xy-goal-tolerance", type=float, default=0.25, metavar="M",
+        help="the goal checker's tolerance [m] (Nav2's default 0.25)",
+    )  # fmt: skip
+    up.add_argument("--log-dir", metavar="DIR", help="the nodes' logs (runs/bringup/logs)")
+    up.add_argument(
+        "--foxglove", nargs="?", type=int, const=8765, metavar="PORT",
+        help="live view over the Foxglove WebSocket protocol on 127.0.0.1:PORT (default 8765)",
+    )  # fmt: skip
+    up.add_argument("--record", metavar="DIR")
+    up.add_argument(
+        "--domain-id", type=int, metavar="N", help="ROS_DOMAIN_ID to run on (default: a free one)"
+    )
+    up.set_defaults(func=cmd_bringup)
+
     ev = sub.add_parser(
         "evaluate", help="the fixed-scenario evaluation of a policy, over parallel chains"
     )
     ev.add_argument("--world", default=str(REPO / "worlds/dynamic_8x8.yaml"))
-    ev.add_argument("--policy", default=str(REPO / "models/td3_rrt_default.pt"))
-    ev.add_argument("--planner", choices=["rrt", "astar", "prm", "none"], default="rrt")
-    ev.add_argument("--safety", **SAFETY)
-    ev.add_argument("--goal-approach", **GOAL_APPROACH)
-    ev.add_argument("--reverse", **REVERSE)
-    ev.add_argument("--monitor-set", **MONITOR_SET)
-    ev.add_argument("--yield", **YIELD)
-    ev.add_argument("--subgoal-set", **SUBGOAL_SET)
+    add_stack_arguments(ev)
     ev.add_argument("--scenarios", type=int, default=100, help="episodes 0..N-1")
     ev.add_argument("--scenario-seed", type=int, default=1000)
     ev.add_argument("--jobs", type=int, default=1, help="chains run side by side")

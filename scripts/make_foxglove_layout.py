@@ -27,7 +27,7 @@ def layout() -> fl.Layout:
         "/global_plan": fl.BaseRendererPosesTopicSettings(
             visible=True, type="line", line_width=0.03
         ),
-        "/goal_pose": fl.BaseRendererPoseTopicSettings(visible=True),
+        "/navigation/goal": fl.BaseRendererPoseTopicSettings(visible=True),
         "/odom": fl.BaseRendererPoseTopicSettings(visible=True),
         "/sim/obstacles": fl.BaseRendererRosMarkerTopicSettings(visible=True),
     }

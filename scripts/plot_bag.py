@@ -18,7 +18,9 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "src"))
-TOPICS = ("/map", "/odom", "/global_plan", "/goal_pose", "/navigation/result", "/sim/obstacles")
+# the goal: /navigation/goal (bags before it: /goal_pose)
+GOALS = ("/navigation/goal", "/goal_pose")
+TOPICS = ("/map", "/odom", "/global_plan", *GOALS, "/navigation/result", "/sim/obstacles")
 
 
 def seconds(stamp) -> float:
@@ -44,7 +46,7 @@ def read_bag(path: Path) -> dict:
                 out["odom"].append((seconds(msg.header.stamp), p.x, p.y))
             elif con.topic == "/global_plan":
                 out["plans"].append([(q.pose.position.x, q.pose.position.y) for q in msg.poses])
-            elif con.topic == "/goal_pose":
+            elif con.topic in GOALS:
                 out["goals"].append((msg.pose.position.x, msg.pose.position.y))
             elif con.topic == "/sim/obstacles":
                 read_markers(msg, out)

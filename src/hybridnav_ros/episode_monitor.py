@@ -18,7 +18,10 @@ import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 
+from action_msgs.msg import GoalStatus
 from hybridnav_msgs.msg import ControlStats, EpisodeResult, PlanningStats, SafetyStats
+from nav2_msgs.action import NavigateToPose
+from rclpy.action import ActionClient
 from rclpy.node import Node
 
 from hybridnav.task.reward import Outcome
@@ -26,6 +29,8 @@ from hybridnav_ros.conversions import stamp_ns
 from hybridnav_ros.lockstep import LockstepClient
 
 OUTCOME_NAMES = {o.value: o.name for o in Outcome}
+GOAL_STATUS = {GoalStatus.STATUS_SUCCEEDED: "SUCCEEDED", GoalStatus.STATUS_ABORTED: "ABORTED",
+               GoalStatus.STATUS_CANCELED: "CANCELED"}  # fmt: skip
 STATS_WAIT = 2.0  # [s] wall time to wait for the nodes' per-episode accounts after a result
 
 
@@ -60,6 +65,10 @@ class EpisodeRecord:
     safety_steered: int = 0
     safety_stopped: int = 0
     waits: int = 0  # control steps the robot waited for a mover (/subgoal `wait`)
+    # the navigator's result for the episode's NavigateToPose goal (its goal checker's
+    # verdict: SUCCEEDED, or ABORTED with the simulator's outcome), and its message
+    navigator: str = "NO RESULT"
+    navigator_message: str = ""
 
     def as_dict(self) -> dict:
         d = asdict(self)
@@ -98,6 +107,10 @@ class EpisodeMonitor:
         self.safety = safety
         self.safety_stats: dict[int, SafetyStats] = {}
         self.client = LockstepClient(node, with_scan=False)
+        # every episode's goal goes to the navigator as a user's would
+        self.navigator = ActionClient(node, NavigateToPose, "navigate_to_pose")
+        self.goal_result = None  # the navigator's answer for the running episode's goal
+        self.goal_handle = None
         self.planning_stats: dict[int, PlanningStats] = {}
         self.control_stats: dict[int, ControlStats] = {}
         node.create_subscription(PlanningStats, "/navigation/planning_stats", self._on_plan, 10)
@@ -121,7 +134,42 @@ class EpisodeMonitor:
             topics += ["/navigation/planning_stats", "/subgoal"]
         if self.safety:
             topics += ["/safety/stats"]
-        return all(self.node.count_publishers(t) > 0 for t in topics)
+        ready = all(self.node.count_publishers(t) > 0 for t in topics)
+        return ready and self.navigator.server_is_ready()
+
+    def send_goal(self, x: float, y: float, stamp: int, timeout: float = 10.0) -> None:
+        """The episode's goal through `navigate_to_pose`, stamped with the episode's first
+        observation (`stamp`, ns: the navigator may not have seen it yet); its result lands
+        in goal_result."""
+        goal = NavigateToPose.Goal()
+        goal.pose.header.frame_id = "map"
+        goal.pose.header.stamp.sec, goal.pose.header.stamp.nanosec = divmod(stamp, 1_000_000_000)
+        goal.pose.pose.position.x, goal.pose.pose.position.y = x, y
+        goal.pose.pose.orientation.w = 1.0
+        self.goal_result = None
+        sent = self.navigator.send_goal_async(goal)
+        end = time.monotonic() + timeout
+        while not sent.done():
+            if time.monotonic() > end:
+                raise TimeoutError(f"navigate_to_pose gave no goal response in {timeout} s")
+            self.client.executor.spin_once(timeout_sec=0.01)
+        handle = sent.result()
+        if not handle.accepted:
+            raise RuntimeError(f"navigate_to_pose rejected the goal ({x:.2f}, {y:.2f})")
+        self.goal_handle, self.goal_result = handle, handle.get_result_async()
+
+    def cancel_goal(self, timeout: float = 10.0) -> None:
+        """Cancel the running goal and wait for its end: before a reset that follows no
+        episode result, so that no node acts on the next episode's first observation
+        with this goal (the navigator's goal_ended reaches them first)."""
+        if self.goal_handle is None or self.goal_result is None or self.goal_result.done():
+            return
+        self.goal_handle.cancel_goal_async()
+        end = time.monotonic() + timeout
+        while not self.goal_result.done():
+            if time.monotonic() > end:
+                raise TimeoutError(f"navigate_to_pose did not cancel in {timeout} s")
+            self.client.executor.spin_once(timeout_sec=0.01)
 
     def run_episode(
         self,
@@ -136,14 +184,13 @@ class EpisodeMonitor:
         the reset) is reset again: a reset is deterministic."""
         for attempt in range(3):
             n_results = len(self.client.results)
-            res = self.client.reset(seed, timeout=30.0)
-            if not res.success:
-                raise RuntimeError(f"/sim/reset refused seed {seed}: {res.message}")
+            res = self.reset_seen_by_all(seed, alive)
             rec = EpisodeRecord(
                 index, seed, [res.start.x, res.start.y, res.start.theta], [res.goal.x, res.goal.y]
             )
             t0 = time.monotonic()
             first = self.client.stamp()
+            self.send_goal(res.goal.x, res.goal.y, stamp_ns(res.stamp))
             last_progress = (first, t0)
             while len(self.client.results) <= n_results:
                 alive()
@@ -162,7 +209,25 @@ class EpisodeMonitor:
                 f"episode {index}: no step within {stall} s of the reset (try {attempt + 1}); "
                 "resetting again"
             )
+            self.cancel_goal()
         raise TimeoutError(f"episode {index} (seed {seed}) never started moving")
+
+    def reset_seen_by_all(self, seed: int, alive: Callable[[], None], timeout: float = 30.0):
+        """Reset to `seed` until every /scan and /odom reader the graph shows had matched the
+        simulator's publishers when the first observation went out (a reader that had not,
+        at start-up, never sees it and the lockstep chain would wait for it)."""
+        end = time.monotonic() + timeout
+        while True:
+            want = (self.node.count_subscribers("/scan"), self.node.count_subscribers("/odom"))
+            res = self.client.reset(seed, timeout=30.0)
+            if not res.success:
+                raise RuntimeError(f"/sim/reset refused seed {seed}: {res.message}")
+            if (res.scan_subscribers, res.odom_subscribers) >= want or time.monotonic() > end:
+                return res
+            alive()
+            wait = time.monotonic() + 0.05
+            while time.monotonic() < wait:  # matching goes on meanwhile
+                self.client.executor.spin_once(timeout_sec=0.01)
 
     def _finish(self, rec: EpisodeRecord, res: EpisodeResult, wall: float) -> EpisodeRecord:
         """The record from the result and the nodes' accounts of the same stamp (a repeated
@@ -171,7 +236,9 @@ class EpisodeMonitor:
 
         def arrived() -> bool:
             return (
-                stamp in self.control_stats
+                self.goal_result is not None
+                and self.goal_result.done()
+                and stamp in self.control_stats
                 and (not self.planning or stamp in self.planning_stats)
                 and (not self.safety or stamp in self.safety_stats)
             )
@@ -204,6 +271,10 @@ class EpisodeMonitor:
             rec.safety_stopped = int(safe.stopped)
             rec.safety_changed = rec.safety_slowed + rec.safety_steered + rec.safety_stopped
         rec.computation_time = rec.planning_time_total + rec.inference_time_total
+        if self.goal_result is not None and self.goal_result.done():
+            answer = self.goal_result.result()
+            rec.navigator = GOAL_STATUS.get(answer.status, f"STATUS {answer.status}")
+            rec.navigator_message = answer.result.error_msg
         if rec.outcome in ("COLLISION", "TIMEOUT"):
             rec.failure = failure_dict(res, rec.outcome, plan)
         rec.wall_time = wall

@@ -20,7 +20,7 @@ from typing import Any
 
 from rclpy.client import Client
 from rclpy.context import Context
-from rclpy.executors import Executor, ExternalShutdownException
+from rclpy.executors import Executor, ExternalShutdownException, SingleThreadedExecutor
 from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
 
@@ -30,10 +30,13 @@ SPIN_PERIOD = 0.1  # [s] the longest a spin loop sleeps before it looks at shutd
 
 
 class SpinExecutor:
-    """The EventsExecutor, with interrupts held while it dispatches."""
+    """The EventsExecutor (or, with `coroutines`, rclpy's SingleThreadedExecutor, which runs
+    `async def` callbacks such as an action server's), with interrupts held while it
+    dispatches."""
 
-    def __init__(self, context: Context) -> None:
-        self.inner: Executor = EventsExecutor(context=context)
+    def __init__(self, context: Context, coroutines: bool = False) -> None:
+        kind = SingleThreadedExecutor if coroutines else EventsExecutor
+        self.inner: Executor = kind(context=context)
 
     def add_node(self, node: Node) -> None:
         self.inner.add_node(node)
@@ -49,14 +52,14 @@ class SpinExecutor:
             self.inner.spin_once(timeout_sec=timeout_sec)
 
 
-def make_executor(context: Context) -> SpinExecutor:
+def make_executor(context: Context, coroutines: bool = False) -> SpinExecutor:
     """The executor of every node and client here (see the module docstring)."""
-    return SpinExecutor(context)
+    return SpinExecutor(context, coroutines)
 
 
-def spin(node: Node) -> None:
+def spin(node: Node, coroutines: bool = False) -> None:
     """Run `node`'s callbacks until its context shuts down (SIGINT, SIGTERM) or Ctrl-C."""
-    ex = make_executor(node.context)
+    ex = make_executor(node.context, coroutines)
     ex.add_node(node)
     try:
         while node.context.ok():

@@ -77,7 +77,7 @@ class Chain:
             lambda: (
                 ros_node.count_publishers("/subgoal") > 0
                 and ros_node.count_publishers("/global_costmap") > 0
-                and ros_node.count_subscribers("/goal_pose") >= 2
+                and ros_node.count_subscribers("/navigation/goal") >= 2
             ),
             30,
             client.executor,

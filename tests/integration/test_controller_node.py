@@ -44,7 +44,7 @@ def test_stale_inputs_give_a_zero_twist_and_a_warning(
     )
     latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
     clock = ros_node.create_publisher(Clock, "/clock", 10)
-    goal = ros_node.create_publisher(PoseStamped, "/goal_pose", latched)
+    goal = ros_node.create_publisher(PoseStamped, "/navigation/goal", latched)
     odom = ros_node.create_publisher(Odometry, "/odom", 10)
     scan = ros_node.create_publisher(LaserScan, "/scan", 10)
     twists: list[Twist] = []
@@ -106,7 +106,7 @@ def test_a_subgoal_that_says_wait_gets_a_zero_twist_and_is_counted(
         ros_args({"policy": str(policy), "watchdog": False, "goal_approach": 0.0}),
     )  # fmt: skip
     latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
-    goal = ros_node.create_publisher(PoseStamped, "/goal_pose", latched)
+    goal = ros_node.create_publisher(PoseStamped, "/navigation/goal", latched)
     odom = ros_node.create_publisher(Odometry, "/odom", 10)
     scan = ros_node.create_publisher(LaserScan, "/scan", 10)
     subgoal = ros_node.create_publisher(SubGoal, "/subgoal", 10)

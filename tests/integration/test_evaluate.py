@@ -1,6 +1,8 @@
 """`launch.py evaluate`: episode k of a scenario seed is the same episode whichever of the
 parallel chains plays it, so two jobs give exactly what one gives (TD3 alone in lockstep is
-deterministic)."""
+deterministic); and the same as before goals went through the navigator's
+`navigate_to_pose` (`recorded/`, from 37419f8), whose goal checker agrees with the
+simulator on every episode."""
 
 from __future__ import annotations
 
@@ -32,8 +34,12 @@ def evaluate(out: Path, jobs: int) -> dict:
 def test_two_jobs_give_what_one_gives(tmp_path: Path) -> None:
     one, two = evaluate(tmp_path / "one", 1), evaluate(tmp_path / "two", 2)
     assert [e["episode"] for e in two["episodes"]] == [0, 1, 2, 3]
-    for a, b in zip(one["episodes"], two["episodes"], strict=True):
-        assert {k: a[k] for k in SAME} == {k: b[k] for k in SAME}
+    recorded = json.loads((Path(__file__).parent / "recorded/td3_static_4x4_seed77.json")
+                          .read_text())["episodes"][:4]  # fmt: skip
+    for a, b, before in zip(one["episodes"], two["episodes"], recorded, strict=True):
+        assert {k: a[k] for k in SAME} == {k: b[k] for k in SAME} == before
+        assert a["navigator"] == ("SUCCEEDED" if a["outcome"] == "SUCCESS" else "ABORTED")
+    assert one["summary"]["goal_checker"] == {"episodes": 4, "disagree": []}
     assert one["summary"]["intervals"] == two["summary"]["intervals"]
     assert len(list((tmp_path / "two" / "shards").glob("*.json"))) == 2
 

@@ -60,10 +60,11 @@ def test_navigate_records_every_topic_and_summarises(tmp_path: Path) -> None:
             assert rec["failure"]["since_last_plan_s"] is not None
             assert bool(rec["failure"]["hit_kind"]) == (rec["outcome"] == "COLLISION")
     assert set(summary["summary"]["failures"]) == {"collisions", "timeouts"}
+    assert summary["summary"]["goal_checker"] == {"episodes": 2, "disagree": []}
     counts = read_bag(tmp_path / "bag")
     steps = sum(r["steps"] for r in summary["episodes"])
     for topic in ("/scan", "/odom", "/tf", "/tf_static", "/clock", "/map", "/cmd_vel",
-                  "/goal_pose", "/global_costmap", "/global_plan", "/subgoal",
+                  "/navigation/goal", "/global_costmap", "/global_plan", "/subgoal",
                   "/navigation/result", "/sim/obstacles", "/cmd_vel_nav",
                   "/safety/state", "/safety/stats"):  # fmt: skip
         assert counts[topic] > 0, f"{topic} missing from the bag"

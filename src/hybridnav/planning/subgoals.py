@@ -32,20 +32,18 @@ class SubGoal:
     held_back: bool = False  # a nearer waypoint than line of sight allows: a mover's way
 
 
+def nearest_on_segment(p: Point, a: Point, b: Point) -> Point:
+    """The point of segment a-b nearest p."""
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    len2 = dx * dx + dy * dy
+    t = 0.0 if len2 == 0 else max(0.0, min(1.0, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2))
+    return a[0] + t * dx, a[1] + t * dy
+
+
 def distance_to_polyline(p: Point, points: list[Point]) -> float:
     if len(points) == 1:
         return math.dist(p, points[0])
-    best = math.inf
-    for a, b in itertools.pairwise(points):
-        dx, dy = b[0] - a[0], b[1] - a[1]
-        len2 = dx * dx + dy * dy
-        t = (
-            0.0
-            if len2 == 0
-            else max(0.0, min(1.0, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2))
-        )
-        best = min(best, math.dist(p, (a[0] + t * dx, a[1] + t * dy)))
-    return best
+    return min(math.dist(p, nearest_on_segment(p, a, b)) for a, b in itertools.pairwise(points))
 
 
 def segment_distance(a: Point, b: Point, c: Point, d: Point) -> float:

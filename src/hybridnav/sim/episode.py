@@ -10,7 +10,7 @@ sub-goal in force during the step (the final goal when none is given).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Literal
 
 import numpy as np
@@ -42,6 +42,10 @@ class SimConfig:
     min_linear: float = 0.0
     wheel_accel_limit: float | None = None
     reward: RewardConfig = field(default_factory=RewardConfig)
+    # False: free-running (`launch.py bringup`): no success, timeout or collision ends the
+    # episode; a step that would collide is not taken (the robot stands blocked), as a
+    # bumper-stopped robot would, and `blocked_steps` counts them
+    end_episodes: bool = True
 
 
 def sanitize_command(
@@ -112,6 +116,7 @@ class EpisodeEngine:
             self.drive = KinematicDrive(self.cfg.wheel_accel_limit)
         self.scenario: Scenario | None = None
         self.last: StepResult | None = None
+        self.blocked_steps = 0  # free-running steps not taken: they would have collided
         self.appeared: set[int] = set()
         self.appeared_at: dict[int, float] = {}  # random obstacle -> sim time it appeared
         self.rng = np.random.default_rng(0)
@@ -156,6 +161,8 @@ class EpisodeEngine:
             hit_lidar = min_true < self.cfg.collision_distance
             if hit_lidar or float(sd.min()) < self.cfg.footprint_radius:
                 outcome = Outcome.COLLISION
+            elif not self.cfg.end_episodes:
+                pass
             elif dgoal < self.cfg.goal_tolerance:
                 outcome = Outcome.SUCCESS
             elif step >= self.cfg.max_steps:
@@ -238,6 +245,13 @@ class EpisodeEngine:
         self.last = self._result(
             t, prev.step + 1, substeps, d_prev, target, path, prev.cumulative_reward
         )
+        if not self.cfg.end_episodes and self.last.outcome == Outcome.COLLISION:
+            self.blocked_steps += 1  # free-running: the robot stays where it was, stopped
+            self.drive.reset(prev.pose)
+            r = self._result(t, prev.step + 1, [], None, target, prev.path_length, 0.0)
+            self.last = replace(
+                r, outcome=Outcome.RUNNING, cumulative_reward=prev.cumulative_reward
+            )
         return self.last
 
     def close(self) -> None:

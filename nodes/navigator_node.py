@@ -1,0 +1,357 @@
+#!/usr/bin/env python3
+"""Navigator: serves Nav2's `navigate_to_pose` and `navigate_through_poses`, and `goal_pose`.
+
+bt_navigator's job, without a behaviour tree. A goal (nav2_msgs/action/NavigateToPose, a
+NavigateThroughPoses list, or a geometry_msgs/PoseStamped on `goal_pose` as RViz's 2D Goal
+Pose tool and Foxglove publish it: reliable, volatile, depth 5) is checked against `map`
+(`hybridnav.planning.goal_validation`: finite, inside the map, clear of obstacles), then
+handed to the planning chain on `navigation/goal` (latched), stamped with the newest
+odometry's time: a goal is "now" when it arrives, whatever clock stamped it. The chain
+(re-planning monitor, sub-goal manager, controller, collision monitor) plans and drives to
+it. On every odometry the goal checker (`hybridnav.task.goal_checker`: within
+`xy_goal_tolerance`, stopped) decides arrival; then, on cancel, and on preemption by a
+newer goal, the navigator publishes `navigation/goal_ended` (std_msgs/Header, frame_id
+the outcome) and the controller stops.
+
+Results follow Nav2: SUCCEEDED with error_code 0; a goal it cannot take is ABORTED with
+one of Nav2 ComputePathToPose's codes, as bt_navigator passes them up (GOAL_OUTSIDE_MAP,
+GOAL_OCCUPIED, TF_ERROR for a frame other than the map's, NO_VIAPOINTS_GIVEN) and a
+message naming the reason; a preempted goal is ABORTED ("preempted"), a cancelled one
+CANCELED. Feedback every `feedback_period` s of wall time (lockstep sim time may stand
+still): current pose, navigation time and the estimate of what is left (sim time),
+distance remaining along `global_plan`, and number_of_recoveries: the collision monitor's
+stops and reverses (onsets, from `safety/state`), the yields to movers (onsets of a
+`subgoal` that says wait) and the re-plans (every `global_plan` for the goal after its
+first: the monitor re-plans on a blocked route or when the robot left the plan).
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import sys
+import time
+from dataclasses import dataclass, field
+
+from builtin_interfaces.msg import Duration
+from geometry_msgs.msg import PoseStamped
+from hybridnav_msgs.msg import EpisodeResult, SafetyState, SubGoal
+from nav2_msgs.action import NavigateThroughPoses, NavigateToPose
+from nav_msgs.msg import OccupancyGrid, Odometry, Path
+from rclpy.action import ActionServer, CancelResponse, GoalResponse
+from rclpy.action.server import ServerGoalHandle
+from rclpy.clock import Clock, ClockType
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.task import Future
+from std_msgs.msg import Header
+
+from hybridnav.planning.goal_validation import goal_problem, path_remaining
+from hybridnav.task.goal_checker import GoalChecker
+from hybridnav.task.reward import Outcome
+from hybridnav.world.occupancy import Grid
+from hybridnav_ros.conversions import grid_from_msg, stamp_ns
+from hybridnav_ros.node_main import run_node
+from hybridnav_ros.parameters import declare_parameters
+
+# Nav2 Jazzy's ComputePathToPose error codes, which bt_navigator passes up as its own
+UNKNOWN, TF_ERROR, GOAL_OUTSIDE_MAP, GOAL_OCCUPIED, NO_VIAPOINTS_GIVEN = 200, 202, 204, 206, 209
+SUCCEEDED, ABORTED, CANCELED = "succeeded", "aborted", "canceled"
+OUTCOMES = {o.value: o.name for o in Outcome}
+
+PARAMS: dict[str, tuple[object, str]] = {
+    "xy_goal_tolerance": (0.25, "[m] a goal this near counts as reached (Nav2's default)"),
+    "trans_stopped_velocity": (
+        0.25,
+        "[m/s] at or below: stopped, for the goal checker (the experiments: 1e9, any speed)",
+    ),
+    "rot_stopped_velocity": (0.25, "[rad/s] at or below: stopped, for the goal checker"),
+    "goal_clearance": (0.2, "[m] a goal nearer than this to an occupied map cell is refused"),
+    "feedback_period": (0.1, "[s] wall time between feedback messages (>= 5 Hz: <= 0.2)"),
+    "nominal_speed": (0.3, "[m/s] for estimated_time_remaining before the robot has moved"),
+    "map_frame": ("map", "the frame goals must be given in (an empty frame_id means this one)"),
+    "stamp_tolerance": (
+        1.0,
+        "[s] a goal stamped with this stack's clock, up to this far ahead of the newest "
+        "odometry, starts at its stamp (a lockstep client names the episode's first "
+        "observation); any other stamp (system time, zero) means now",
+    ),
+}
+
+
+@dataclass
+class Job:
+    """One goal being navigated: its waypoints (the current first) and its account."""
+
+    waypoints: list[tuple[float, float]]
+    handle: ServerGoalHandle | None  # None: a goal_pose message
+    through: bool  # NavigateThroughPoses
+    started_ns: int  # its sim time: observations older than this are not for it
+    started_wall: float
+    outcome: str | None = None
+    error_code: int = 0
+    error_msg: str = ""
+    finished: Future = field(default_factory=Future)
+    plans: int = 0
+    recoveries: int = 0
+    start_remaining: float | None = None  # distance remaining when the robot was first seen
+
+
+class NavigatorNode(Node):
+    def __init__(self) -> None:
+        super().__init__("navigator")
+        p = declare_parameters(self, PARAMS)
+        self.checker = GoalChecker(
+            float(p["xy_goal_tolerance"]),
+            float(p["trans_stopped_velocity"]),
+            float(p["rot_stopped_velocity"]),
+        )
+        self.clearance = float(p["goal_clearance"])
+        self.nominal_speed = max(float(p["nominal_speed"]), 1e-3)
+        self.frame = str(p["map_frame"])
+        self.stamp_tolerance_ns = int(float(p["stamp_tolerance"]) * 1e9)
+        self.grid: Grid | None = None
+        self.odom: Odometry | None = None
+        self.odom_ns = 0
+        self.last_end_ns = -1
+        self.plan: list[tuple[float, float]] = []
+        self.job: Job | None = None
+        self.finishing: list[Job] = []  # ended, their action results not yet sent
+        self.stopping = False  # the collision monitor stopped or reversed on the last command
+        self.waiting = False  # the last sub-goal said wait
+        latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        rviz = QoSProfile(
+            depth=5,
+            reliability=ReliabilityPolicy.RELIABLE,
+            durability=DurabilityPolicy.VOLATILE,
+        )
+        self.pub_goal = self.create_publisher(PoseStamped, "navigation/goal", latched)
+        self.pub_ended = self.create_publisher(Header, "navigation/goal_ended", 10)
+        self.create_subscription(OccupancyGrid, "map", self.on_map, latched)
+        self.create_subscription(Odometry, "odom", self.on_odom, 10)
+        self.create_subscription(Path, "global_plan", self.on_plan, latched)
+        self.create_subscription(PoseStamped, "goal_pose", self.on_goal_pose, rviz)
+        self.create_subscription(SafetyState, "safety/state", self.on_safety, 10)
+        self.create_subscription(SubGoal, "subgoal", self.on_subgoal, 10)
+        # a simulator's episode end (collision, timeout, its own success judgement) is the
+        # world's verdict on the running goal: it ends it (ABORTED unless already reached)
+        self.create_subscription(EpisodeResult, "navigation/result", self.on_world_end, 10)
+        self.world_end: EpisodeResult | None = None  # waiting for its final odometry
+        for action, name in ((NavigateToPose, "navigate_to_pose"),
+                             (NavigateThroughPoses, "navigate_through_poses")):  # fmt: skip
+            ActionServer(
+                self,
+                action,
+                name,
+                execute_callback=self.execute,
+                goal_callback=lambda _req: GoalResponse.ACCEPT,
+                cancel_callback=self.on_cancel,
+            )
+        steady = Clock(clock_type=ClockType.STEADY_TIME)
+        self.create_timer(float(p["feedback_period"]), self.on_timer, clock=steady)
+        self.get_logger().info(
+            f"serving navigate_to_pose, navigate_through_poses and goal_pose; goal tolerance "
+            f"{self.checker.xy_goal_tolerance} m"
+        )
+
+    # -- inputs ----------------------------------------------------------------------------
+    def on_map(self, msg: OccupancyGrid) -> None:
+        self.grid = grid_from_msg(msg)
+
+    def on_plan(self, msg: Path) -> None:
+        self.plan = [(q.pose.position.x, q.pose.position.y) for q in msg.poses]
+        job = self.job
+        if job is not None and self.plan and stamp_ns(msg.header.stamp) >= job.started_ns:
+            job.plans += 1
+            job.recoveries += job.plans > 1  # a re-plan for the same goal
+
+    def on_safety(self, msg: SafetyState) -> None:
+        stopping = msg.decision == SafetyState.STOPPED or msg.v_out < 0.0
+        if self.job is not None and stopping and not self.stopping:
+            self.job.recoveries += 1
+        self.stopping = stopping
+
+    def on_subgoal(self, msg: SubGoal) -> None:
+        if self.job is not None and msg.wait and not self.waiting:
+            self.job.recoveries += 1
+        self.waiting = bool(msg.wait)
+
+    def on_odom(self, msg: Odometry) -> None:
+        self.odom, self.odom_ns = msg, stamp_ns(msg.header.stamp)
+        job = self.job
+        if job is not None and job.outcome is None:
+            p, t = msg.pose.pose.position, msg.twist.twist
+            if self.checker.reached(p.x, p.y, job.waypoints[0], t.linear.x, t.angular.z):
+                if len(job.waypoints) > 1:  # through poses: on to the next one
+                    job.waypoints.pop(0)
+                    self.publish_goal(job.waypoints[0], self.odom_ns)
+                else:
+                    self.end(job, SUCCEEDED, 0, "")
+        self.apply_world_end()
+
+    def on_world_end(self, msg: EpisodeResult) -> None:
+        self.world_end = msg
+        self.apply_world_end()
+
+    def apply_world_end(self) -> None:
+        """The simulator ended the episode: once the goal checker has seen its last
+        odometry (the result and that odometry come on two topics, in either order), a goal
+        still running ends ABORTED with the simulator's outcome."""
+        res = self.world_end
+        if res is None or self.odom_ns < stamp_ns(res.header.stamp):
+            return
+        self.world_end = None
+        self.last_end_ns = max(self.last_end_ns, stamp_ns(res.header.stamp))
+        job = self.job
+        if job is not None and job.outcome is None:
+            outcome = OUTCOMES.get(res.outcome, str(res.outcome))
+            self.end(job, ABORTED, UNKNOWN, f"the simulator ended the episode: {outcome}")
+
+    def on_goal_pose(self, msg: PoseStamped) -> None:
+        """A goal as RViz sends it: a NavigateToPose goal without a client."""
+        job = self.begin([msg], None, through=False)
+        if job.outcome is not None:
+            self.get_logger().warning(f"goal_pose refused: {job.error_msg}")
+
+    # -- goals -----------------------------------------------------------------------------
+    def validate(self, poses: list[PoseStamped]) -> tuple[int, str]:
+        if not poses:
+            return NO_VIAPOINTS_GIVEN, "no poses given"
+        for k, pose in enumerate(poses):
+            which = f"pose {k}: " if len(poses) > 1 else ""
+            frame = pose.header.frame_id.lstrip("/")
+            if frame not in ("", self.frame):
+                return TF_ERROR, f"{which}frame '{frame}' is not the map frame '{self.frame}'"
+            x, y = pose.pose.position.x, pose.pose.position.y
+            if not (math.isfinite(x) and math.isfinite(y)):
+                return UNKNOWN, f"{which}goal ({x}, {y}) is not finite"
+            if self.grid is None:
+                return UNKNOWN, "no map received yet on 'map'"
+            problem = goal_problem(self.grid, x, y, self.clearance)
+            if problem is not None:
+                code = GOAL_OUTSIDE_MAP if "outside the map" in problem else GOAL_OCCUPIED
+                return code, which + problem
+        return 0, ""
+
+    def begin(self, poses: list[PoseStamped], handle: ServerGoalHandle | None,
+              through: bool) -> Job:  # fmt: skip
+        """Take a new goal: refuse it with a reason, or preempt the running one with it."""
+        code, why = self.validate(poses)
+        asked = stamp_ns(poses[0].header.stamp) if poses else 0
+        start = max(self.odom_ns, self.last_end_ns + 1)  # now, after the last goal's end
+        if start < asked <= self.odom_ns + self.stamp_tolerance_ns:
+            start = asked  # this clock's time, just ahead of the odometry seen so far
+        job = Job([(q.pose.position.x, q.pose.position.y) for q in poses], handle, through,
+                  start, time.monotonic())  # fmt: skip
+        if code:
+            job.outcome, job.error_code, job.error_msg = ABORTED, code, why
+            job.finished.set_result(job)
+            return job
+        if self.job is not None and self.job.outcome is None:
+            self.end(self.job, ABORTED, 0, "preempted by a newer goal", announce=False)
+        self.job = job
+        self.stopping = self.waiting = False
+        self.publish_goal(job.waypoints[0], job.started_ns)
+        x, y = job.waypoints[-1]
+        self.get_logger().info(f"goal ({x:.2f}, {y:.2f}) accepted ({len(poses)} pose(s))")
+        return job
+
+    def publish_goal(self, xy: tuple[float, float], stamp: int) -> None:
+        msg = PoseStamped()
+        msg.header.stamp.sec, msg.header.stamp.nanosec = divmod(stamp, 1_000_000_000)
+        msg.header.frame_id = self.frame
+        msg.pose.position.x, msg.pose.position.y = xy
+        msg.pose.orientation.w = 1.0
+        self.pub_goal.publish(msg)
+
+    def end(self, job: Job, outcome: str, code: int, why: str, announce: bool = True) -> None:
+        """Finish `job`; with `announce` the chain hears of it (and the controller stops): a
+        preempted goal is not announced, its successor replaces it."""
+        job.outcome, job.error_code, job.error_msg = outcome, code, why
+        if outcome == CANCELED:  # the cancel request's state change comes after this call
+            self.finishing.append(job)
+        elif not job.finished.done():
+            job.finished.set_result(job)
+        if announce:
+            h = Header(frame_id=outcome)
+            self.last_end_ns = max(self.odom_ns, self.last_end_ns + 1)
+            h.stamp.sec, h.stamp.nanosec = divmod(self.last_end_ns, 1_000_000_000)
+            self.pub_ended.publish(h)
+        self.get_logger().info(f"goal {outcome}{': ' + why if why else ''}")
+
+    def on_cancel(self, handle: ServerGoalHandle) -> CancelResponse:
+        job = self.job
+        if job is not None and job.handle is handle and job.outcome is None:
+            self.end(job, CANCELED, 0, "")
+        return CancelResponse.ACCEPT
+
+    async def execute(self, handle: ServerGoalHandle):
+        request = handle.request
+        through = isinstance(request, NavigateThroughPoses.Goal)
+        poses = list(request.poses) if through else [request.pose]
+        job = self.begin(poses, handle, through)
+        await job.finished  # resolved by the feedback timer once the job has an outcome
+        action = NavigateThroughPoses if through else NavigateToPose
+        result = action.Result(error_code=job.error_code, error_msg=job.error_msg)
+        if job.outcome == SUCCEEDED:
+            handle.succeed()
+        elif job.outcome == CANCELED and handle.is_cancel_requested:
+            handle.canceled()
+        else:
+            handle.abort()
+        return result
+
+    # -- feedback --------------------------------------------------------------------------
+    def on_timer(self) -> None:
+        for ended in self.finishing:  # now: the cancel request has reached its state
+            if not ended.finished.done():
+                ended.finished.set_result(ended)
+        self.finishing = []
+        job = self.job
+        if job is None or job.outcome is not None or job.handle is None or self.odom is None:
+            return
+        p = self.odom.pose.pose.position
+        remaining = self.distance_remaining(job, (p.x, p.y))
+        elapsed = max(self.odom_ns - job.started_ns, 0) * 1e-9
+        travelled = self.travelled(job, remaining)
+        speed = travelled / elapsed if elapsed > 1.0 and travelled > 0.1 else self.nominal_speed
+        fb = (NavigateThroughPoses if job.through else NavigateToPose).Feedback()
+        fb.current_pose.header = self.odom.header
+        fb.current_pose.header.frame_id = self.frame
+        fb.current_pose.pose = self.odom.pose.pose
+        fb.navigation_time = duration(elapsed)
+        fb.estimated_time_remaining = duration(remaining / speed)
+        fb.number_of_recoveries = min(job.recoveries, 32767)
+        fb.distance_remaining = float(remaining)
+        if job.through:
+            fb.number_of_poses_remaining = len(job.waypoints)
+        job.handle.publish_feedback(fb)
+
+    def travelled(self, job: Job, remaining: float) -> float:
+        """Progress so far: the distance remaining when first seen minus now's."""
+        if job.start_remaining is None:
+            job.start_remaining = remaining
+        return max(job.start_remaining - remaining, 0.0)
+
+    def distance_remaining(self, job: Job, robot: tuple[float, float]) -> float:
+        """Along the plan when it leads to the current waypoint, then straight on."""
+        target = job.waypoints[0]
+        if self.plan and math.dist(self.plan[-1], target) < 0.05:
+            d = path_remaining(self.plan, robot)
+        else:
+            d = math.dist(robot, target)
+        return d + sum(math.dist(a, b) for a, b in itertools.pairwise(job.waypoints))
+
+
+def duration(seconds: float) -> Duration:
+    s = max(seconds, 0.0) if math.isfinite(seconds) else 0.0
+    sec = int(s)
+    return Duration(sec=sec, nanosec=int((s - sec) * 1e9))
+
+
+def main(argv: list[str] | None = None) -> int:
+    return run_node("navigator", NavigatorNode, argv, coroutines=True)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

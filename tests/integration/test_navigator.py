@@ -1,0 +1,210 @@
+"""`launch.py bringup` and the navigator, driven as a Nav2 user drives Nav2: an outside
+rclpy client with the vendored nav2_msgs (a goal, its feedback and success; a goal inside
+an obstacle or outside the map refused with its reason; cancel; preemption) and an
+RViz-style `goal_pose` publisher (volatile, stamped with the system clock). One bring-up,
+real node processes over DDS, the simulator free-running at twice real time."""
+
+from __future__ import annotations
+
+import itertools
+import math
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+pytestmark = pytest.mark.integration
+START = (-1.2, -0.3, 0.0)
+RATE = 2.0  # sim seconds per wall second
+
+
+@pytest.fixture
+def bringup(tmp_path: Path, monkeypatch: pytest.MonkeyPatch):
+    """The bring-up on a free domain (leased, let go, then taken by the launcher), and the
+    test's own node on it."""
+    import rclpy
+    from rclpy.context import Context
+
+    from hybridnav_ros.process_group import lease_domain_id
+
+    lease = lease_domain_id()
+    ros_domain = lease.domain_id
+    lease.release()
+    monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    cmd = [sys.executable, str(REPO / "scripts/launch.py"), "bringup",
+           "--world", str(REPO / "worlds/static_4x4.yaml"), "--start", *map(str, START),
+           "--rate", str(RATE), "--domain-id", str(ros_domain),
+           "--log-dir", str(tmp_path / "logs")]  # fmt: skip
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    lines = []
+    try:
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline:
+            line = proc.stdout.readline()
+            if not line:
+                break
+            lines.append(line)
+            if line.startswith("ready:"):
+                break
+        assert lines and lines[-1].startswith("ready:"), "".join(lines)
+        ctx = Context()
+        rclpy.init(context=ctx, domain_id=ros_domain)
+        node = rclpy.create_node("nav2_style_client", context=ctx)
+        try:
+            yield proc, node
+        finally:
+            node.destroy_node()
+            ctx.try_shutdown()
+    finally:
+        proc.send_signal(2)  # Ctrl-C, as a user stops it
+        try:
+            proc.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+
+
+class Client:
+    """The test's own rclpy node: an ActionClient for each action and the robot's /odom."""
+
+    def __init__(self, node) -> None:
+        from nav2_msgs.action import NavigateThroughPoses, NavigateToPose
+        from nav_msgs.msg import Odometry
+        from rclpy.action import ActionClient
+        from rclpy.executors import SingleThreadedExecutor
+
+        self.node = node
+        self.to_pose = ActionClient(node, NavigateToPose, "navigate_to_pose")
+        self.through = ActionClient(node, NavigateThroughPoses, "navigate_through_poses")
+        self.odom = None
+        self.odoms = []
+        node.create_subscription(Odometry, "odom", self.on_odom, 10)
+        self.ex = SingleThreadedExecutor(context=node.context)
+        self.ex.add_node(node)
+
+    def on_odom(self, msg) -> None:
+        self.odom = msg
+        self.odoms.append((time.monotonic(), msg))
+
+    def spin_until(self, done, timeout: float, what: str) -> None:
+        end = time.monotonic() + timeout
+        while not done():
+            assert time.monotonic() < end, f"timed out after {timeout} s waiting for {what}"
+            self.ex.spin_once(timeout_sec=0.02)
+
+    def sim_now(self) -> float:
+        s = self.odom.header.stamp
+        return s.sec + 1e-9 * s.nanosec
+
+    def send(self, x: float, y: float, feedback: list | None = None, frame: str = "map"):
+        from nav2_msgs.action import NavigateToPose
+
+        goal = NavigateToPose.Goal()
+        goal.pose.header.frame_id = frame
+        goal.pose.pose.position.x, goal.pose.pose.position.y = x, y
+        goal.pose.pose.orientation.w = 1.0
+
+        def on_feedback(msg) -> None:
+            if feedback is not None:
+                feedback.append((time.monotonic(), msg.feedback))
+
+        future = self.to_pose.send_goal_async(goal, feedback_callback=on_feedback)
+        self.spin_until(future.done, 10, "the goal response")
+        handle = future.result()
+        assert handle.accepted
+        return handle
+
+    def result(self, handle, timeout: float):
+        future = handle.get_result_async()
+        self.spin_until(future.done, timeout, "the result")
+        return future.result()
+
+
+def distance(odom, x: float, y: float) -> float:
+    p = odom.pose.pose.position
+    return math.hypot(p.x - x, p.y - y)
+
+
+def test_a_nav2_client_and_an_rviz_goal_drive_the_robot(bringup) -> None:
+    from action_msgs.msg import GoalStatus
+    from geometry_msgs.msg import PoseStamped
+    from nav2_msgs.action import NavigateToPose
+    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+
+    proc, ros_node = bringup
+    c = Client(ros_node)
+    t0 = time.monotonic()
+    assert c.to_pose.wait_for_server(timeout_sec=10) and c.through.wait_for_server(timeout_sec=10)
+    c.spin_until(lambda: c.odom is not None, 10, "odometry")
+
+    # refused with Nav2's codes and a reason: in an obstacle, outside the map, another frame
+    for (x, y, frame), code, words in [
+        ((0.0, 0.0, "map"), 206, "obstacle"),
+        ((5.0, 5.0, "map"), 204, "outside the map"),
+        ((0.5, 0.5, "base_link"), 202, "frame 'base_link'"),
+    ]:
+        handle = c.send(x, y, frame=frame)
+        res = c.result(handle, 10)
+        assert res.status == GoalStatus.STATUS_ABORTED
+        assert res.result.error_code == code and words in res.result.error_msg, res.result
+
+    # a goal reached: accepted within 1 s of being ready, feedback at >= 5 Hz, SUCCEEDED
+    goal = (1.0, -0.6)
+    feedback: list = []
+    sent = time.monotonic()
+    handle = c.send(*goal, feedback=feedback)
+    assert time.monotonic() - sent < 1.0
+    res = c.result(handle, 120)
+    assert res.status == GoalStatus.STATUS_SUCCEEDED, res.result.error_msg
+    assert res.result.error_code == NavigateToPose.Result.NONE
+    assert distance(c.odom, *goal) < 0.25 + 0.05
+    stamps = [t for t, _ in feedback]
+    assert len(stamps) >= 5
+    gaps = [b - a for a, b in itertools.pairwise(stamps)]
+    assert sorted(gaps)[len(gaps) // 2] <= 0.2  # median: >= 5 Hz
+    first, last = feedback[0][1], feedback[-1][1]
+    assert first.distance_remaining > last.distance_remaining
+    assert first.distance_remaining >= math.dist(START[:2], goal) - 0.3
+    assert last.navigation_time.sec + 1e-9 * last.navigation_time.nanosec > 1.0
+    assert last.current_pose.header.frame_id == "map"
+
+    # cancel: the robot stops within 0.2 s of sim time
+    handle = c.send(-1.2, 1.0)
+    c.spin_until(lambda: abs(c.odom.twist.twist.linear.x) > 0.05, 30, "the robot to move")
+    cancel = handle.cancel_goal_async()
+    c.spin_until(cancel.done, 10, "the cancel response")
+    asked = c.sim_now()
+    res = c.result(handle, 10)
+    assert res.status == GoalStatus.STATUS_CANCELED
+    c.spin_until(lambda: c.sim_now() > asked + 0.5, 10, "sim time")
+    moving = [m for _, m in c.odoms if m.header.stamp.sec + 1e-9 * m.header.stamp.nanosec
+              > asked + 0.2 and abs(m.twist.twist.linear.x) > 1e-3]  # fmt: skip
+    assert not moving, f"still moving {len(moving)} odometry messages after the cancel"
+
+    # preemption: a second goal replaces the first, which is aborted
+    first_handle = c.send(-1.2, 1.0)
+    second_handle = c.send(1.0, 0.8)
+    res = c.result(first_handle, 10)
+    assert res.status == GoalStatus.STATUS_ABORTED and "preempted" in res.result.error_msg
+    res = c.result(second_handle, 120)
+    assert res.status == GoalStatus.STATUS_SUCCEEDED, res.result.error_msg
+    assert distance(c.odom, 1.0, 0.8) < 0.3
+
+    # RViz's 2D Goal Pose: reliable, volatile, depth 5, stamped with the system clock
+    rviz = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE,
+                      durability=DurabilityPolicy.VOLATILE)  # fmt: skip
+    pub = ros_node.create_publisher(PoseStamped, "goal_pose", rviz)
+    c.spin_until(lambda: pub.get_subscription_count() > 0, 10, "the navigator's goal_pose")
+    msg = PoseStamped()
+    msg.header.frame_id = "map"
+    msg.header.stamp = ros_node.get_clock().now().to_msg()  # wall clock, not sim time
+    msg.pose.position.x, msg.pose.position.y, msg.pose.orientation.w = -1.0, 0.9, 1.0
+    before = distance(c.odom, -1.0, 0.9)
+    pub.publish(msg)
+    c.spin_until(lambda: distance(c.odom, -1.0, 0.9) < 0.3, 120, "the robot at the RViz goal")
+    assert before > 1.0
+    assert proc.poll() is None, "bringup must still run"
+    print(f"navigator test: {time.monotonic() - t0:.1f} s wall")
