@@ -350,7 +350,7 @@ def duration(seconds: float) -> Duration:
 
 
 def main(argv: list[str] | None = None) -> int:
-    return run_node("navigator", NavigatorNode, argv, coroutines=True)
+    return run_node("navigator", NavigatorNode, argv)
 
 
 if __name__ == "__main__":

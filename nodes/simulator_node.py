@@ -19,6 +19,7 @@ import math
 import sys
 import time
 from array import array
+from pathlib import Path
 
 from geometry_msgs.msg import Pose2D, PoseStamped, Twist
 from hybridnav_msgs.msg import EpisodeResult, FailureAnalysis, SubGoal
@@ -35,10 +36,11 @@ from hybridnav.evaluation.failure_analysis import FailureReport, Trace, analyse
 from hybridnav.sim.episode import EpisodeEngine, SimConfig, StepResult, sanitize_command
 from hybridnav.sim.lidar import LidarSpec
 from hybridnav.task.reward import Outcome
+from hybridnav.world.map_file import MapError, load_map, world_from_map
 from hybridnav.world.occupancy import rasterize
 from hybridnav.world.robot import LIDAR_HEIGHT, LIDAR_OFFSET_X, WHEEL_RADIUS
 from hybridnav.world.scenario import SpawnError, episode_seed, unplaceable_episodes
-from hybridnav.world.world_file import WorldError, load_world
+from hybridnav.world.world_file import WorldError, load_world, parse_world
 from hybridnav_ros.conversions import grid_message, to_time, transform, yaw_quaternion
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.obstacle_markers import obstacle_markers
@@ -46,6 +48,11 @@ from hybridnav_ros.parameters import declare_parameters
 
 PARAMS: dict[str, tuple[object, str]] = {
     "world": ("worlds/static_4x4.yaml", "world file (hybridnav-world/1)"),
+    "map": (
+        "",
+        "a map_server map (YAML + PGM/PNG) instead of `world`: its occupied cells become "
+        "walls and it is published on /map as map_server publishes it",
+    ),
     "mode": ("lockstep", "lockstep: one control period per /cmd_vel; realtime: timer-driven"),
     "real_time_factor": (1.0, "realtime mode: sim seconds per wall second"),
     "seed": (0, "scenario seed of the first episode (episode 0 of this seed)"),
@@ -108,7 +115,12 @@ class SimulatorNode(Node):
     def __init__(self) -> None:
         super().__init__("simulator")
         p = declare_parameters(self, PARAMS)
-        self.world = load_world(p["world"])  # WorldError is handled in main()
+        self.map_file = load_map(p["map"]) if p["map"] else None  # MapError: main()
+        if self.map_file is not None:
+            doc = world_from_map(self.map_file.grid, Path(p["map"]).stem)
+            self.world = parse_world(doc, p["map"])
+        else:
+            self.world = load_world(p["world"])  # WorldError is handled in main()
         if p["mode"] not in ("lockstep", "realtime"):
             raise ValueError(f"parameter mode: expected lockstep or realtime, got {p['mode']!r}")
         accel = float(p["wheel_accel_limit"])
@@ -128,7 +140,8 @@ class SimulatorNode(Node):
         if bad:
             self.engine.close()
             raise SpawnError(
-                f"world {p['world']}: of the first {n} episodes of scenario seed {p['seed']}, "
+                f"world {p['map'] or p['world']}: of the first {n} episodes of scenario seed "
+                f"{p['seed']}, "
                 f"some cannot be placed (episode {bad[0].episode}: {bad[0].error}); "
                 "scripts/check_world.py lists them"
             )
@@ -166,7 +179,10 @@ class SimulatorNode(Node):
         self._warned: dict[str, float] = {}
         self._scan = self._scan_template()
 
-        grid = rasterize(self.world, self.engine.scene.fixed, float(p["map_resolution"]))
+        if self.map_file is not None:
+            grid = self.map_file.grid
+        else:
+            grid = rasterize(self.world, self.engine.scene.fixed, float(p["map_resolution"]))
         self.pub_map.publish(grid_message(grid, "map", to_time(0.0)))
         self.publish_static_tf()
         first = episode_seed(int(p["seed"]), 0)
@@ -176,7 +192,7 @@ class SimulatorNode(Node):
             period = self.cfg.control_period / max(float(p["real_time_factor"]), 1e-6)
             self.create_timer(period, self.on_timer)
         self.get_logger().info(
-            f"world '{self.world.name}' ({p['world']}), mode {self.mode}, "
+            f"world '{self.world.name}' ({p['map'] or p['world']}), mode {self.mode}, "
             f"lidar {self.cfg.lidar.beams} beams ({self.cfg.lidar_backend}), drive {self.cfg.drive}"
         )
 
@@ -365,7 +381,7 @@ def main(argv: list[str] | None = None) -> int:
         "simulator",
         SimulatorNode,
         argv,
-        fatal=(WorldError, ValueError),
+        fatal=(WorldError, MapError, ValueError),
         on_exit=lambda node: node.engine.close(),
     )
 

@@ -258,6 +258,8 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
     sim_time = {"use_sim_time": bool(realtime)}
     sim = {"world": args.world, "seed": args.seed, "mode": "realtime" if realtime else "lockstep",
            "min_linear": -args.reverse or 0.0}  # fmt: skip
+    if getattr(args, "map", None):
+        sim["map"] = str(Path(args.map).resolve())
     sim["publish_goal"] = False  # goals come from the navigator
     if bringup:
         sim.update({"real_time_factor": args.rate, "end_episodes": False})
@@ -862,7 +864,14 @@ def build_parser() -> argparse.ArgumentParser:
     up = sub.add_parser(
         "bringup", help="the stack up, the simulator free-running in real time, waiting for goals"
     )
-    up.add_argument("--world", default=str(REPO / "worlds/dynamic_8x8.yaml"))
+    where = up.add_mutually_exclusive_group()
+    where.add_argument("--world", default=str(REPO / "worlds/dynamic_8x8.yaml"))
+    where.add_argument(
+        "--map", metavar="MAP.yaml",
+        help="a map_server map (YAML + PGM/PNG) instead of --world: its occupied cells become "
+        "walls, it is published on map as map_server does; scripts/map_to_world.py writes "
+        "the same as a world file to add movers to",
+    )  # fmt: skip
     up.add_argument("--seed", type=int, default=0, help="scenario seed: the start (and boxes)")
     up.add_argument(
         "--start", type=float, nargs=3, metavar=("X", "Y", "YAW"),

@@ -20,7 +20,6 @@ def run_node(
     fatal: tuple[type[Exception], ...] = (ValueError,),
     on_exit: Callable[[Node], None] | None = None,
     spin_node: Callable[[Node], None] | None = None,
-    coroutines: bool = False,
 ) -> int:
     """Exit code 2 with one line naming the problem when `make` raises one of `fatal`.
     `spin_node` replaces `spin`; it then handles SIGINT and SIGTERM itself. rclpy's own
@@ -36,10 +35,7 @@ def run_node(
         rclpy.try_shutdown()
         return 2
     try:
-        if spin_node is not None:
-            spin_node(node)
-        else:
-            spin(node, coroutines)
+        (spin_node or spin)(node)
     finally:
         if on_exit is not None:
             on_exit(node)

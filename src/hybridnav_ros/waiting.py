@@ -6,7 +6,8 @@ rclpy's EventsExecutor: a two-process ping-pong answers 1.35x faster than with t
 default SingleThreadedExecutor at half the CPU. In this rclpy it delivers nothing
 through `rclpy.spin` or `spin()` / `spin_once()` without a timeout (and then ignores
 SIGINT), so it is only ever driven by `spin_once(timeout_sec=...)` loops, as here.
-Its callbacks must be plain functions (no `async def`).
+An action server's `async def` execute callback runs on it (the navigator's, tested in
+test_navigator.py); other callbacks here are plain functions.
 
 Its `spin_once` holds Ctrl-C until the dispatch is over (see `interrupts`).
 """
@@ -20,7 +21,7 @@ from typing import Any
 
 from rclpy.client import Client
 from rclpy.context import Context
-from rclpy.executors import Executor, ExternalShutdownException, SingleThreadedExecutor
+from rclpy.executors import Executor, ExternalShutdownException
 from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
 
@@ -30,13 +31,10 @@ SPIN_PERIOD = 0.1  # [s] the longest a spin loop sleeps before it looks at shutd
 
 
 class SpinExecutor:
-    """The EventsExecutor (or, with `coroutines`, rclpy's SingleThreadedExecutor, which runs
-    `async def` callbacks such as an action server's), with interrupts held while it
-    dispatches."""
+    """The EventsExecutor, with interrupts held while it dispatches."""
 
-    def __init__(self, context: Context, coroutines: bool = False) -> None:
-        kind = SingleThreadedExecutor if coroutines else EventsExecutor
-        self.inner: Executor = kind(context=context)
+    def __init__(self, context: Context) -> None:
+        self.inner: Executor = EventsExecutor(context=context)
 
     def add_node(self, node: Node) -> None:
         self.inner.add_node(node)
@@ -52,14 +50,14 @@ class SpinExecutor:
             self.inner.spin_once(timeout_sec=timeout_sec)
 
 
-def make_executor(context: Context, coroutines: bool = False) -> SpinExecutor:
+def make_executor(context: Context) -> SpinExecutor:
     """The executor of every node and client here (see the module docstring)."""
-    return SpinExecutor(context, coroutines)
+    return SpinExecutor(context)
 
 
-def spin(node: Node, coroutines: bool = False) -> None:
+def spin(node: Node) -> None:
     """Run `node`'s callbacks until its context shuts down (SIGINT, SIGTERM) or Ctrl-C."""
-    ex = make_executor(node.context, coroutines)
+    ex = make_executor(node.context)
     ex.add_node(node)
     try:
         while node.context.ok():

@@ -23,6 +23,11 @@ RATE = 2.0  # sim seconds per wall second
 
 @pytest.fixture
 def bringup(tmp_path: Path, monkeypatch: pytest.MonkeyPatch):
+    yield from bring_up(tmp_path, monkeypatch, ["--world", str(REPO / "worlds/static_4x4.yaml"),
+                                               "--start", *map(str, START)])  # fmt: skip
+
+
+def bring_up(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, where: list[str]):
     """The bring-up on a free domain (leased, let go, then taken by the launcher), and the
     test's own node on it."""
     import rclpy
@@ -34,8 +39,7 @@ def bringup(tmp_path: Path, monkeypatch: pytest.MonkeyPatch):
     ros_domain = lease.domain_id
     lease.release()
     monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-    cmd = [sys.executable, str(REPO / "scripts/launch.py"), "bringup",
-           "--world", str(REPO / "worlds/static_4x4.yaml"), "--start", *map(str, START),
+    cmd = [sys.executable, str(REPO / "scripts/launch.py"), "bringup", *where,
            "--rate", str(RATE), "--domain-id", str(ros_domain),
            "--log-dir", str(tmp_path / "logs")]  # fmt: skip
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -208,3 +212,44 @@ def test_a_nav2_client_and_an_rviz_goal_drive_the_robot(bringup) -> None:
     assert before > 1.0
     assert proc.poll() is None, "bringup must still run"
     print(f"navigator test: {time.monotonic() - t0:.1f} s wall")
+
+
+def test_bringup_on_a_users_map_server_map_in_its_own_frame(tmp_path, monkeypatch) -> None:
+    """A map made by the test (static_4x4's occupancy as map_saver writes it, its origin
+    moved to (10, -5)): the simulator extrudes it, publishes it as map_server does, and a
+    goal in that frame is reached."""
+    from action_msgs.msg import GoalStatus
+    from nav_msgs.msg import OccupancyGrid
+    from rclpy.qos import DurabilityPolicy, QoSProfile
+
+    from hybridnav.world.map_file import save_map
+    from hybridnav.world.occupancy import Grid, rasterize
+    from hybridnav.world.scene import static_shapes
+    from hybridnav.world.world_file import load_world
+
+    world = load_world(REPO / "worlds/static_4x4.yaml")
+    grid = rasterize(world, static_shapes(world), 0.05)
+    dx, dy = 10.0 - grid.origin[0], -5.0 - grid.origin[1]  # map frame = world frame + (dx, dy)
+    moved = Grid(grid.data, grid.resolution, (10.0, -5.0))
+    path = save_map(moved, tmp_path / "my_map.yaml")
+    start = (START[0] + dx, START[1] + dy, 0.0)
+    gen = bring_up(tmp_path, monkeypatch, ["--map", str(path), "--start", *map(str, start)])
+    _, node = next(gen)
+    try:
+        c = Client(node)
+        assert c.to_pose.wait_for_server(timeout_sec=10)
+        maps: list = []
+        latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        node.create_subscription(OccupancyGrid, "map", maps.append, latched)
+        c.spin_until(lambda: bool(maps) and c.odom is not None, 10, "map and odometry")
+        m = maps[0]
+        assert (m.info.origin.position.x, m.info.origin.position.y) == (10.0, -5.0)
+        assert (m.info.width, m.info.height) == (moved.width, moved.height)
+        assert list(m.data) == moved.data.ravel().tolist()
+        assert distance(c.odom, start[0], start[1]) < 0.05  # the start in the map's frame
+        res = c.result(c.send(1.0 + dx, -0.6 + dy), 120)
+        assert res.status == GoalStatus.STATUS_SUCCEEDED, res.result.error_msg
+        inside = c.result(c.send(0.0 + dx, 0.0 + dy), 10)  # the centre cylinder, moved too
+        assert inside.status == GoalStatus.STATUS_ABORTED and inside.result.error_code == 206
+    finally:
+        gen.close()

@@ -16,7 +16,7 @@ import numpy as np
 
 from hybridnav.sim.lidar import LidarSpec
 from hybridnav.world.robot import FOOTPRINT_RADIUS, LIDAR_HEIGHT, lidar_origin
-from hybridnav.world.scene import Scene, moving_position, shape_row, shape_set
+from hybridnav.world.scene import Scene, arena_walls, moving_position, shape_row, shape_set
 from hybridnav.world.shapes import ShapeSet, ray_distances, segment_box, signed_distance
 
 ARENA_WALL, INTERIOR_WALL, STATIC, MOVING, BOX = (
@@ -83,16 +83,10 @@ class FailureReport:
 def obstacles_at(scene: Scene, t: float, appeared_at: dict[int, float]) -> list[Obstacle]:
     """Every obstacle present at sim time t, one by one with its kind, id and velocity."""
     world = scene.world
-    hx, hy = world.half_extent
-    th, h = world.arena.wall_thickness, world.arena.wall_height
+    h = world.arena.wall_height
     out = [
-        Obstacle(ARENA_WALL, name, shape_set([(False, np.array(row), h)]))
-        for name, row in (
-            ("east", [hx + th / 2, 0.0, th / 2, hy + th, 0.0]),
-            ("west", [-hx - th / 2, 0.0, th / 2, hy + th, 0.0]),
-            ("north", [0.0, hy + th / 2, hx + th, th / 2, 0.0]),
-            ("south", [0.0, -hy - th / 2, hx + th, th / 2, 0.0]),
-        )
+        Obstacle(ARENA_WALL, name, shape_set([(False, row, h)]))
+        for name, row in arena_walls(world).items()
     ]
     out += [
         Obstacle(

@@ -58,11 +58,11 @@ def rasterize(world: World, shapes: ShapeSet, resolution: float = 0.05) -> Grid:
     its centre or comes within half a cell of it."""
     if resolution <= 0:
         raise ValueError(f"map resolution must be positive, got {resolution}")
-    hx, hy = world.half_extent
+    x0, x1, y0, y1 = world.bounds
     t = world.arena.wall_thickness
-    width = int(np.ceil(2 * (hx + t) / resolution))
-    height = int(np.ceil(2 * (hy + t) / resolution))
-    grid = Grid(np.zeros((height, width), np.int8), resolution, (-hx - t, -hy - t))
+    width = int(np.ceil((x1 - x0 + 2 * t) / resolution))
+    height = int(np.ceil((y1 - y0 + 2 * t) / resolution))
+    grid = Grid(np.zeros((height, width), np.int8), resolution, (x0 - t, y0 - t))
     cx, cy = grid.cell_centers()
     sd = signed_distance(shapes, cx, cy)
     grid.data[sd <= resolution / 2] = OCCUPIED

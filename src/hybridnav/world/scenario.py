@@ -44,8 +44,8 @@ def _sample_point(rng: np.random.Generator, regions: list[RectRegion]) -> tuple[
 
 
 def _inside_arena(world: World, x: float, y: float) -> bool:
-    hx, hy = world.half_extent
-    return -hx < x < hx and -hy < y < hy
+    x0, x1, y0, y1 = world.bounds
+    return x0 < x < x1 and y0 < y < y1
 
 
 def check_pose(
@@ -55,10 +55,10 @@ def check_pose(
     if not (math.isfinite(x) and math.isfinite(y)):
         raise SpawnError(f"{what} ({x}, {y}) is not finite")
     if not _inside_arena(world, x, y):
-        hx, hy = world.half_extent
+        x0, x1, y0, y1 = world.bounds
         raise SpawnError(
             f"{what} ({x:.3f}, {y:.3f}) is outside the arena "
-            f"[{-hx}, {hx}] x [{-hy}, {hy}] of world '{world.name}'"
+            f"[{x0:g}, {x1:g}] x [{y0:g}, {y1:g}] of world '{world.name}'"
         )
     d = float(signed_distance(shapes, np.array([x]), np.array([y]))[0])
     if d < clearance:

@@ -76,17 +76,22 @@ def shape_set(rows: list[tuple[bool, F, float]]) -> ShapeSet:
     )
 
 
+def arena_walls(world: World) -> dict[str, F]:
+    """The four arena walls as box rows by side, inner faces exactly on the arena boundary."""
+    (cx, cy), (hx, hy) = world.arena.center, world.half_extent
+    t = world.arena.wall_thickness
+    return {
+        "east": np.array([cx + hx + t / 2, cy, t / 2, hy + t, 0.0]),
+        "west": np.array([cx - hx - t / 2, cy, t / 2, hy + t, 0.0]),
+        "north": np.array([cx, cy + hy + t / 2, hx + t, t / 2, 0.0]),
+        "south": np.array([cx, cy - hy - t / 2, hx + t, t / 2, 0.0]),
+    }
+
+
 def static_shapes(world: World) -> ShapeSet:
     """Arena walls (inner faces exactly on the arena boundary), interior walls, fixed obstacles."""
-    hx, hy = world.half_extent
-    t, h = world.arena.wall_thickness, world.arena.wall_height
-    arena = [
-        [hx + t / 2, 0.0, t / 2, hy + t, 0.0],
-        [-hx - t / 2, 0.0, t / 2, hy + t, 0.0],
-        [0.0, hy + t / 2, hx + t, t / 2, 0.0],
-        [0.0, -hy - t / 2, hx + t, t / 2, 0.0],
-    ]
-    rows = [(False, np.array(b), h) for b in arena]
+    h = world.arena.wall_height
+    rows = [(False, b, h) for b in arena_walls(world).values()]
     rows += [(False, segment_box(w.from_, w.to, w.thickness), w.height) for w in world.walls]
     rows += [(*shape_row(o, *o.center), o.height) for o in world.static_obstacles]
     return shape_set(rows)

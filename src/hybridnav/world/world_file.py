@@ -36,6 +36,9 @@ class _Strict(BaseModel):
 
 class Arena(_Strict):
     size: tuple[Positive, Positive]
+    # where the arena's centre lies in the map frame: (0, 0) for the worlds written by hand;
+    # a world made from a map_server map (scripts/map_to_world.py) keeps the map's frame
+    center: Vec2 = (0.0, 0.0)
     wall_thickness: Positive = 0.15
     wall_height: Positive = 0.5
 
@@ -177,6 +180,12 @@ class World(_Strict):
     def half_extent(self) -> tuple[float, float]:
         return self.arena.size[0] / 2.0, self.arena.size[1] / 2.0
 
+    @property
+    def bounds(self) -> tuple[float, float, float, float]:
+        """The arena's inside in the map frame: (x_min, x_max, y_min, y_max)."""
+        (cx, cy), (hx, hy) = self.arena.center, self.half_extent
+        return cx - hx, cx + hx, cy - hy, cy + hy
+
 
 def _key(loc: tuple[int | str, ...]) -> str:
     parts: list[str] = []
@@ -192,16 +201,16 @@ def _key(loc: tuple[int | str, ...]) -> str:
 
 
 def _check_inside(world: World, path: str | Path) -> None:
-    hx, hy = world.half_extent
+    x0, x1, y0, y1 = world.bounds
     spawns = (("robot", world.spawn.robot.regions), ("goal", world.spawn.goal.regions))
     for who, regions in spawns:
         for i, r in enumerate(regions):
-            if r.x[0] < -hx or r.x[1] > hx or r.y[0] < -hy or r.y[1] > hy:
+            if r.x[0] < x0 or r.x[1] > x1 or r.y[0] < y0 or r.y[1] > y1:
                 raise WorldError(
                     path,
                     f"spawn.{who}.regions[{i}]",
                     f"region x={list(r.x)} y={list(r.y)} lies outside the arena "
-                    f"[{-hx}, {hx}] x [{-hy}, {hy}]",
+                    f"[{x0:g}, {x1:g}] x [{y0:g}, {y1:g}]",
                 )
     ids = [o.id for o in world.static_obstacles] + [o.id for o in world.moving_obstacles]
     ids += [o.id for o in world.random_obstacles]
