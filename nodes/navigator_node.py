@@ -31,7 +31,7 @@ import itertools
 import math
 import sys
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from builtin_interfaces.msg import Duration
 from geometry_msgs.msg import PoseStamped
@@ -41,9 +41,9 @@ from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.action.server import ServerGoalHandle
 from rclpy.clock import Clock, ClockType
+from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
-from rclpy.task import Future
 from std_msgs.msg import Header
 
 from hybridnav.planning.goal_validation import goal_problem, path_remaining
@@ -91,7 +91,7 @@ class Job:
     outcome: str | None = None
     error_code: int = 0
     error_msg: str = ""
-    finished: Future = field(default_factory=Future)
+    reported: bool = False  # its action result has been sent
     plans: int = 0
     recoveries: int = 0
     start_remaining: float | None = None  # distance remaining when the robot was first seen
@@ -116,7 +116,8 @@ class NavigatorNode(Node):
         self.last_end_ns = -1
         self.plan: list[tuple[float, float]] = []
         self.job: Job | None = None
-        self.finishing: list[Job] = []  # ended, their action results not yet sent
+        self.finishing: list[Job] = []  # cancelled, their action results not yet sent
+        self.reporting: dict[int, Job] = {}  # by goal handle: results being sent
         self.stopping = False  # the collision monitor stopped or reversed on the last command
         self.waiting = False  # the last sub-goal said wait
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
@@ -137,16 +138,19 @@ class NavigatorNode(Node):
         # world's verdict on the running goal: it ends it (ABORTED unless already reached)
         self.create_subscription(EpisodeResult, "navigation/result", self.on_world_end, 10)
         self.world_end: EpisodeResult | None = None  # waiting for its final odometry
-        for action, name in ((NavigateToPose, "navigate_to_pose"),
-                             (NavigateThroughPoses, "navigate_through_poses")):  # fmt: skip
-            ActionServer(
+        self.servers = {
+            action: ActionServer(
                 self,
                 action,
                 name,
-                execute_callback=self.execute,
+                execute_callback=self.report,
                 goal_callback=lambda _req: GoalResponse.ACCEPT,
+                handle_accepted_callback=self.on_accepted,
                 cancel_callback=self.on_cancel,
             )
+            for action, name in ((NavigateToPose, "navigate_to_pose"),
+                                 (NavigateThroughPoses, "navigate_through_poses"))
+        }  # fmt: skip
         steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.create_timer(float(p["feedback_period"]), self.on_timer, clock=steady)
         self.get_logger().info(
@@ -245,7 +249,7 @@ class NavigatorNode(Node):
                   start, time.monotonic())  # fmt: skip
         if code:
             job.outcome, job.error_code, job.error_msg = ABORTED, code, why
-            job.finished.set_result(job)
+            self.finish(job)
             return job
         if self.job is not None and self.job.outcome is None:
             self.end(self.job, ABORTED, 0, "preempted by a newer goal", announce=False)
@@ -270,8 +274,8 @@ class NavigatorNode(Node):
         job.outcome, job.error_code, job.error_msg = outcome, code, why
         if outcome == CANCELED:  # the cancel request's state change comes after this call
             self.finishing.append(job)
-        elif not job.finished.done():
-            job.finished.set_result(job)
+        else:
+            self.finish(job)
         if announce:
             h = Header(frame_id=outcome)
             self.last_end_ns = max(self.odom_ns, self.last_end_ns + 1)
@@ -285,27 +289,42 @@ class NavigatorNode(Node):
             self.end(job, CANCELED, 0, "")
         return CancelResponse.ACCEPT
 
-    async def execute(self, handle: ServerGoalHandle):
+    # An action goal is executing from its acceptance to its end, but no callback waits
+    # for it: a coroutine awaiting the end would be resumed on every turn of the executor
+    # (rclpy's Future.__await__ polls), which cost a whole core in lockstep. So the goal
+    # is put in EXECUTING when accepted (the first half of ServerGoalHandle.execute()), and
+    # its execute callback (`report`) is scheduled only once the job has an outcome (the
+    # second half), and returns at once.
+    def on_accepted(self, handle: ServerGoalHandle) -> None:
+        handle._update_state(_rclpy.GoalEvent.EXECUTE)
         request = handle.request
         through = isinstance(request, NavigateThroughPoses.Goal)
-        poses = list(request.poses) if through else [request.pose]
-        job = self.begin(poses, handle, through)
-        await job.finished  # resolved by the feedback timer once the job has an outcome
-        action = NavigateThroughPoses if through else NavigateToPose
-        result = action.Result(error_code=job.error_code, error_msg=job.error_msg)
+        self.begin(list(request.poses) if through else [request.pose], handle, through)
+
+    def finish(self, job: Job) -> None:
+        """Send `job`'s result (its action's execute callback, `report`, runs next)."""
+        if job.handle is None or job.reported:
+            return
+        job.reported = True
+        action = NavigateThroughPoses if job.through else NavigateToPose
+        self.reporting[id(job.handle)] = job
+        self.servers[action].notify_execute(job.handle, None)
+
+    def report(self, handle: ServerGoalHandle):
+        job = self.reporting.pop(id(handle))
+        action = NavigateThroughPoses if job.through else NavigateToPose
         if job.outcome == SUCCEEDED:
             handle.succeed()
         elif job.outcome == CANCELED and handle.is_cancel_requested:
             handle.canceled()
         else:
             handle.abort()
-        return result
+        return action.Result(error_code=job.error_code, error_msg=job.error_msg)
 
     # -- feedback --------------------------------------------------------------------------
     def on_timer(self) -> None:
         for ended in self.finishing:  # now: the cancel request has reached its state
-            if not ended.finished.done():
-                ended.finished.set_result(ended)
+            self.finish(ended)
         self.finishing = []
         job = self.job
         if job is None or job.outcome is not None or job.handle is None or self.odom is None:
