@@ -231,6 +231,7 @@ def test_the_extra_rows_have_every_shipped_policy_when_seeds_outnumber_them(
         seeds=3,
         fig9_episode=0,
         in_process=False,
+        world=mod.DEFAULT_WORLD,
     )
     names = {j.name for j in mod.campaign(args, tmp_path)}
     shipped = len(mod.DEFAULT_POLICIES)
@@ -241,7 +242,7 @@ def test_the_extra_rows_have_every_shipped_policy_when_seeds_outnumber_them(
 def test_in_process_trains_every_run_in_process_and_evaluates_through_ros(tmp_path: Path) -> None:
     mod = load_script("reproduce")
     args = argparse.Namespace(preset="paper", steps=600, transfer_steps=300, scenarios=1, seeds=1,
-                              fig9_episode=0, in_process=True)  # fmt: skip
+                              fig9_episode=0, in_process=True, world=mod.DEFAULT_WORLD)  # fmt: skip
     jobs = mod.campaign(args, tmp_path)
     assert sum(j.cmd[2] == "train" for j in jobs) == 5  # TD3+RRT, TD3, DDPG, SAC, from scratch
     for job in jobs:
