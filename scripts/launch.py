@@ -244,6 +244,14 @@ def report_bag(path: Path, code: int | None) -> None:
     print(f"bag: {path} recovered from {partial} ({count} messages; recorder exit code {code})")
 
 
+def chain_readers(args: argparse.Namespace, recording: bool) -> tuple[int, int]:
+    """How many subscriptions of /navigation/goal and (at least) of /scan the graph that
+    `start_stack` starts has: the controller, the re-planning monitor and sub-goal manager
+    (hybrid), the collision monitor (guarded), the recorder."""
+    hybrid, guarded = args.planner != "none", args.safety == "monitor"
+    return 1 + 2 * hybrid + guarded + recording, 1 + hybrid + guarded + recording
+
+
 def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
     """Start the navigation graph of `navigate` (or, with `bringup`, of `bringup`: a
     free-running simulator in real time, the navigator, the goal checker's stop); returns
@@ -385,8 +393,7 @@ def cmd_navigate(args: argparse.Namespace) -> int:
             names = {c.name for c in group.children}
             recorded = {t for t, _, _ in TOPICS}
             # controller, re-planning monitor and sub-goal manager, collision monitor, recorder
-            goal_readers = 1 + 2 * hybrid + guarded + (recorder is not None)
-            scan_readers = 1 + hybrid + guarded + (recorder is not None)  # at least these
+            goal_readers, scan_readers = chain_readers(args, recorder is not None)
 
             def recording() -> bool:
                 """The recorder's name shows before its subscriptions do (CI once recorded
@@ -503,8 +510,7 @@ def cmd_bringup(args: argparse.Namespace) -> int:
                 raise ChildDiedError(died(dead))
             return True
 
-        # the chain's goal readers: re-planning monitor, sub-goal manager, controller, monitor
-        readers = 1 + 2 * (args.planner != "none") + (args.safety == "monitor")
+        readers, _ = chain_readers(args, recorder is not None)
 
         def serving() -> bool:
             names = {n for n, _ in node.get_service_names_and_types()}
