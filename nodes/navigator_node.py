@@ -44,12 +44,14 @@ from rclpy.clock import Clock, ClockType
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.serialization import deserialize_message
 from std_msgs.msg import Header
 
 from hybridnav.planning.goal_validation import goal_problem, path_remaining
 from hybridnav.task.goal_checker import GoalChecker
 from hybridnav.task.reward import Outcome
 from hybridnav.world.occupancy import Grid
+from hybridnav_ros.cdr_fields import odom_fields, safety_fields, subgoal_fields
 from hybridnav_ros.conversions import grid_from_msg, stamp_ns
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import declare_parameters
@@ -111,7 +113,7 @@ class NavigatorNode(Node):
         self.frame = str(p["map_frame"])
         self.stamp_tolerance_ns = int(float(p["stamp_tolerance"]) * 1e9)
         self.grid: Grid | None = None
-        self.odom: Odometry | None = None
+        self.odom_raw: bytes | None = None  # the newest odometry, deserialized for feedback
         self.odom_ns = 0
         self.last_end_ns = -1
         self.plan: list[tuple[float, float]] = []
@@ -129,11 +131,13 @@ class NavigatorNode(Node):
         self.pub_goal = self.create_publisher(PoseStamped, "navigation/goal", latched)
         self.pub_ended = self.create_publisher(Header, "navigation/goal_ended", 10)
         self.create_subscription(OccupancyGrid, "map", self.on_map, latched)
-        self.create_subscription(Odometry, "odom", self.on_odom, 10)
+        # every step's odometry, safety state and sub-goal: read raw, a few fields each
+        # (hybridnav_ros.cdr_fields), which costs a third of rclpy's deserialisation
+        self.create_subscription(Odometry, "odom", self.on_odom, 10, raw=True)
         self.create_subscription(Path, "global_plan", self.on_plan, latched)
         self.create_subscription(PoseStamped, "goal_pose", self.on_goal_pose, rviz)
-        self.create_subscription(SafetyState, "safety/state", self.on_safety, 10)
-        self.create_subscription(SubGoal, "subgoal", self.on_subgoal, 10)
+        self.create_subscription(SafetyState, "safety/state", self.on_safety, 10, raw=True)
+        self.create_subscription(SubGoal, "subgoal", self.on_subgoal, 10, raw=True)
         # a simulator's episode end (collision, timeout, its own success judgement) is the
         # world's verdict on the running goal: it ends it (ABORTED unless already reached)
         self.create_subscription(EpisodeResult, "navigation/result", self.on_world_end, 10)
@@ -169,28 +173,30 @@ class NavigatorNode(Node):
             job.plans += 1
             job.recoveries += job.plans > 1  # a re-plan for the same goal
 
-    def on_safety(self, msg: SafetyState) -> None:
+    def on_safety(self, data: bytes) -> None:
+        msg = safety_fields(data)
         stopping = msg.decision == SafetyState.STOPPED or msg.v_out < 0.0
         if self.job is not None and stopping and not self.stopping:
             self.job.recoveries += 1
         self.stopping = stopping
 
-    def on_subgoal(self, msg: SubGoal) -> None:
-        if self.job is not None and msg.wait and not self.waiting:
+    def on_subgoal(self, data: bytes) -> None:
+        wait = subgoal_fields(data).wait
+        if self.job is not None and wait and not self.waiting:
             self.job.recoveries += 1
-        self.waiting = bool(msg.wait)
+        self.waiting = wait
 
-    def on_odom(self, msg: Odometry) -> None:
-        self.odom, self.odom_ns = msg, stamp_ns(msg.header.stamp)
+    def on_odom(self, data: bytes) -> None:
+        o = odom_fields(data)
+        self.odom_raw, self.odom_ns = data, o.stamp_ns
         job = self.job
-        if job is not None and job.outcome is None:
-            p, t = msg.pose.pose.position, msg.twist.twist
-            if self.checker.reached(p.x, p.y, job.waypoints[0], t.linear.x, t.angular.z):
-                if len(job.waypoints) > 1:  # through poses: on to the next one
-                    job.waypoints.pop(0)
-                    self.publish_goal(job.waypoints[0], self.odom_ns)
-                else:
-                    self.end(job, SUCCEEDED, 0, "")
+        running = job is not None and job.outcome is None
+        if running and self.checker.reached(o.x, o.y, job.waypoints[0], o.vx, o.wz):
+            if len(job.waypoints) > 1:  # through poses: on to the next one
+                job.waypoints.pop(0)
+                self.publish_goal(job.waypoints[0], self.odom_ns)
+            else:
+                self.end(job, SUCCEEDED, 0, "")
         self.apply_world_end()
 
     def on_world_end(self, msg: EpisodeResult) -> None:
@@ -327,17 +333,18 @@ class NavigatorNode(Node):
             self.finish(ended)
         self.finishing = []
         job = self.job
-        if job is None or job.outcome is not None or job.handle is None or self.odom is None:
+        if job is None or job.outcome is not None or job.handle is None or not self.odom_raw:
             return
-        p = self.odom.pose.pose.position
+        odom = deserialize_message(self.odom_raw, Odometry)
+        p = odom.pose.pose.position
         remaining = self.distance_remaining(job, (p.x, p.y))
         elapsed = max(self.odom_ns - job.started_ns, 0) * 1e-9
         travelled = self.travelled(job, remaining)
         speed = travelled / elapsed if elapsed > 1.0 and travelled > 0.1 else self.nominal_speed
         fb = (NavigateThroughPoses if job.through else NavigateToPose).Feedback()
-        fb.current_pose.header = self.odom.header
+        fb.current_pose.header = odom.header
         fb.current_pose.header.frame_id = self.frame
-        fb.current_pose.pose = self.odom.pose.pose
+        fb.current_pose.pose = odom.pose.pose
         fb.navigation_time = duration(elapsed)
         fb.estimated_time_remaining = duration(remaining / speed)
         fb.number_of_recoveries = min(job.recoveries, 32767)
