@@ -8,6 +8,13 @@ command itself when its time to collision is at least `min_ttc`, otherwise the c
 twist that stays clear. It sees only what a robot has (/scan, /odom); /navigation/goal and
 /navigation/result only mark the episodes for its account. Per command it publishes
 /safety/state (hybridnav_msgs/SafetyState); per episode /safety/stats (SafetyStats).
+
+It fails safe, as Nav2's collision monitor does: while it has no scan or odometry, or the
+newest is older than `source_timeout` by its clock (sim time from /clock under a simulator,
+in lockstep too), every command becomes a stop, and the state's `reason` says which
+source is how old. Scans are read as real drivers send them: `scan_qos` (sensor data by
+default), the odometry nearest each scan's stamp within `transform_tolerance`, any beam
+layout and REP 117 values (`hybridnav.task.laser_scan`: a "no return" is no point).
 """
 
 from __future__ import annotations
@@ -15,6 +22,7 @@ from __future__ import annotations
 import math
 import sys
 import time
+from dataclasses import replace
 
 import numpy as np
 from geometry_msgs.msg import PoseStamped, Twist
@@ -26,9 +34,11 @@ from sensor_msgs.msg import LaserScan
 
 from hybridnav.safety.collision_monitor import Decision, SafetyConfig
 from hybridnav.safety.safety_layer import SafetyLayer
-from hybridnav_ros.conversions import quaternion_yaw, stamp_ns
+from hybridnav.task.stamp_history import StampHistory
+from hybridnav_ros.conversions import quaternion_yaw, scan_ranges, stamp_ns
 from hybridnav_ros.node_main import run_node
-from hybridnav_ros.parameters import declare_parameters
+from hybridnav_ros.parameters import SENSOR_PARAMS, declare_parameters
+from hybridnav_ros.qos import scan_qos, subscribe
 
 DEFAULTS = SafetyConfig()
 PARAMS: dict[str, tuple[object, str]] = {
@@ -58,6 +68,12 @@ PARAMS: dict[str, tuple[object, str]] = {
         "> 0: a tracked mover may turn back, and its points moved at minus its velocity must "
         "stay clear this long [s] too; 0: off",
     ),
+    "source_timeout": (
+        0.5,
+        "[s] a newest scan or odometry older than this (by this node's clock: sim time under "
+        "a simulator) stops the robot, as Nav2's collision monitor does",
+    ),
+    **SENSOR_PARAMS,
     "turn_back_min_recede": (
         DEFAULTS.turn_back_min_recede,
         "only a mover moving away from the robot at least this fast [m/s] may turn back (the "
@@ -84,20 +100,24 @@ class CollisionMonitorNode(Node):
             turn_back_min_recede=float(p["turn_back_min_recede"]),
         )
         self.layer = SafetyLayer(cfg)
-        self.odom: dict[int, Odometry] = {}
+        self.odom: StampHistory[Odometry] = StampHistory()
+        self.tolerance_ns = int(float(p["transform_tolerance"]) * 1e9)
+        self.source_timeout_ns = int(float(p["source_timeout"]) * 1e9)
+        self.newest_scan = -1  # stamp [ns] of the newest scan, for the fail-safe stop
+        self.stale_stops = 0  # commands of this episode stopped by it
         self.scan: LaserScan | None = None  # waiting for its odometry
         self.checked_stamp = None
         self.last_observed: tuple | None = None  # (stamp ns, what layer.observe took)
         self.compute: list[float] = []
-        self.pub = self.create_publisher(Twist, "/cmd_vel", 10)
-        self.pub_state = self.create_publisher(SafetyState, "/safety/state", 10)
-        self.pub_stats = self.create_publisher(SafetyStats, "/safety/stats", 10)
+        self.pub = self.create_publisher(Twist, "cmd_vel", 10)
+        self.pub_state = self.create_publisher(SafetyState, "safety/state", 10)
+        self.pub_stats = self.create_publisher(SafetyStats, "safety/stats", 10)
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
-        self.create_subscription(LaserScan, "/scan", self.on_scan, 10)
-        self.create_subscription(Odometry, "/odom", self.on_odom, 10)
-        self.create_subscription(Twist, "/cmd_vel_nav", self.on_command, 10)
-        self.create_subscription(PoseStamped, "/navigation/goal", self.on_goal, latched)
-        self.create_subscription(EpisodeResult, "/navigation/result", self.on_result, 10)
+        subscribe(self, LaserScan, "scan", self.on_scan, scan_qos(str(p["scan_qos"])))
+        self.create_subscription(Odometry, "odom", self.on_odom, 10)
+        self.create_subscription(Twist, "cmd_vel_nav", self.on_command, 10)
+        self.create_subscription(PoseStamped, "navigation/goal", self.on_goal, latched)
+        self.create_subscription(EpisodeResult, "navigation/result", self.on_result, 10)
         self.get_logger().info(
             f"horizon {cfg.horizon} s, min time to collision {cfg.min_ttc} s, "
             f"stop distance {cfg.stop_distance} m"
@@ -117,7 +137,9 @@ class CollisionMonitorNode(Node):
         c = self.layer.counts
         stats = SafetyStats(header=msg.header, commands=sum(c.values()))
         stats.passed, stats.slowed = c[Decision.PASS], c[Decision.SLOWED]
-        stats.steered, stats.stopped = c[Decision.STEERED], c[Decision.STOPPED]
+        stats.steered = c[Decision.STEERED]
+        stats.stopped = c[Decision.STOPPED] + self.stale_stops
+        self.stale_stops = 0
         stats.compute_median = float(np.median(self.compute)) if self.compute else math.nan
         stats.compute_max = float(max(self.compute)) if self.compute else math.nan
         self.pub_stats.publish(stats)
@@ -125,30 +147,29 @@ class CollisionMonitorNode(Node):
         self.compute = []
 
     def on_odom(self, msg: Odometry) -> None:
-        self.odom[stamp_ns(msg.header.stamp)] = msg
-        while len(self.odom) > 16:
-            del self.odom[min(self.odom)]
+        self.odom.add(stamp_ns(msg.header.stamp), msg)
         self.observe()
 
     def on_scan(self, msg: LaserScan) -> None:
         self.scan = msg
+        self.newest_scan = max(self.newest_scan, stamp_ns(msg.header.stamp))
         self.observe()
 
     def observe(self, fallback: bool = False) -> None:
-        """Feed the waiting scan to the tracker once the odometry of its stamp is in (or,
+        """Feed the waiting scan to the tracker once the odometry nearest its stamp is in (or,
         with `fallback`, the newest odometry there is)."""
         if self.scan is None:
             return
-        odom = self.odom.get(stamp_ns(self.scan.header.stamp))
-        if odom is None and fallback and self.odom:
-            odom = self.odom[max(self.odom)]
-        if odom is None:
+        paired = self.odom.nearest(stamp_ns(self.scan.header.stamp), self.tolerance_ns)
+        if paired is None and fallback:
+            paired = self.odom.newest()
+        if paired is None:
             return
-        o = odom.pose.pose
+        o = paired[1].pose.pose
         pose = (o.position.x, o.position.y, quaternion_yaw(o.orientation))
         s = self.scan
         t = stamp_ns(s.header.stamp) * 1e-9
-        observation = (t, pose, np.asarray(s.ranges, float), s.angle_increment)
+        observation = (t, pose, *scan_ranges(s))
         self.layer.observe(*observation)
         self.last_observed = (stamp_ns(s.header.stamp), *observation)
         self.checked_stamp, self.scan = s.header.stamp, None
@@ -161,17 +182,39 @@ class CollisionMonitorNode(Node):
             self.get_logger().warning(f"/cmd_vel_nav ({v}, {w}) is not finite: sending a stop")
             v, w = 0.0, 0.0
         out = self.layer.check(v, w)
+        stale = self.stale_source()
+        if stale:
+            out = replace(out, v=0.0, w=0.0, decision=Decision.STOPPED, ttc_out=math.inf)
+            self.stale_stops += 1
+            self.get_logger().warning(f"stopping the robot: {stale}", throttle_duration_sec=2.0)
         cmd = Twist()
         cmd.linear.x, cmd.angular.z = out.v, out.w
         self.pub.publish(cmd)
         self.compute.append(time.perf_counter() - t0)
         state = SafetyState(decision=int(out.decision), v_in=v, w_in=w, v_out=out.v, w_out=out.w)
+        state.reason = stale
         if self.checked_stamp is not None:
             state.header.stamp = self.checked_stamp
         state.header.frame_id = "base_footprint"
         state.ttc_in, state.ttc_out, state.clearance = out.ttc, out.ttc_out, out.clearance
         state.tracks = len(self.layer.moving)
         self.pub_state.publish(state)
+
+    def stale_source(self) -> str:
+        """Why the sources cannot be trusted now ("" when they can)."""
+        now = self.get_clock().now().nanoseconds
+        newest_odom = self.odom.newest()
+        for name, stamp in (("scan", self.newest_scan),
+                            ("odom", newest_odom[0] if newest_odom else -1)):  # fmt: skip
+            topic = self.resolve_topic_name(f"/{name}")
+            if stamp < 0:
+                return f"no message on '{topic}' yet"
+            if now - stamp > self.source_timeout_ns:
+                return (
+                    f"the newest on '{topic}' is {(now - stamp) * 1e-9:.2f} s old "
+                    f"(source_timeout {self.source_timeout_ns * 1e-9:g} s)"
+                )
+        return ""
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -83,7 +83,8 @@ class FoxgloveBridgeNode(Node):
             depth=10, durability=DurabilityPolicy.TRANSIENT_LOCAL,
             reliability=ReliabilityPolicy.RELIABLE,
         )  # fmt: skip
-        for topic, msgtype, is_latched in TOPICS:
+        for relative, msgtype, is_latched in TOPICS:
+            topic = self.resolve_topic_name(relative)  # under its namespace, after remaps
             text, _ = store.generate_msgdef(msgtype, ros_version=2)
             schema = foxglove.Schema(name=msgtype, encoding="ros2msg", data=text.encode())
             self.channels[topic] = foxglove.Channel(topic, schema=schema, message_encoding="cdr")

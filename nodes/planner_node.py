@@ -72,10 +72,10 @@ class PlannerNode(Node):
         self.frame = "map"
         self.from_costmap = False
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
-        self.create_subscription(OccupancyGrid, "/map", self.on_map, latched)
-        self.create_subscription(OccupancyGrid, "/global_costmap", self.on_costmap, latched)
-        self.pub_plan = self.create_publisher(Path, "/global_plan", latched)
-        self.create_service(GetPlan, "/plan_path", self.on_plan)
+        self.create_subscription(OccupancyGrid, "map", self.on_map, latched)
+        self.create_subscription(OccupancyGrid, "global_costmap", self.on_costmap, latched)
+        self.pub_plan = self.create_publisher(Path, "global_plan", latched)
+        self.create_service(GetPlan, "plan_path", self.on_plan)
         self.calls = 0
         self.get_logger().info(
             f"planner '{algo}', timeout {self.timeout:.2f} s, re-plans {self.replan_timeout:.2f} s"

@@ -29,13 +29,15 @@ class RecorderNode(Node):
     def __init__(self) -> None:
         super().__init__("recorder")
         p = declare_parameters(self, PARAMS)
-        self.bag = BagWriter(str(p["output"]))
+        # the names as this node resolves them: under its namespace, after its remaps
+        topics = [(self.resolve_topic_name(t), kind, latched) for t, kind, latched in TOPICS]
+        self.bag = BagWriter(str(p["output"]), topics)
         latched = QoSProfile(
             depth=10,
             durability=DurabilityPolicy.TRANSIENT_LOCAL,
             reliability=ReliabilityPolicy.RELIABLE,
         )
-        for topic, msgtype, is_latched in TOPICS:
+        for topic, msgtype, is_latched in topics:
             self.create_subscription(
                 message_class(msgtype),
                 topic,

@@ -45,10 +45,18 @@ from std_msgs.msg import Float64, Header, UInt32
 from hybridnav.planning.costmap import Costmap, CostmapConfig
 from hybridnav.planning.obstacle_tracker import ObstacleTracker
 from hybridnav.planning.subgoals import ReplanTriggers
+from hybridnav.task.stamp_history import StampHistory
 from hybridnav.world.robot import LIDAR_OFFSET_X, lidar_origin
-from hybridnav_ros.conversions import grid_from_msg, grid_message, quaternion_yaw, stamp_ns
+from hybridnav_ros.conversions import (
+    grid_from_msg,
+    grid_message,
+    quaternion_yaw,
+    scan_ranges,
+    stamp_ns,
+)
 from hybridnav_ros.node_main import run_node
-from hybridnav_ros.parameters import declare_parameters
+from hybridnav_ros.parameters import SENSOR_PARAMS, declare_parameters
+from hybridnav_ros.qos import scan_qos, subscribe
 
 PARAMS: dict[str, tuple[object, str]] = {
     "max_deviation": (0.5, "re-plan when the robot is farther than this [m] from the plan"),
@@ -67,6 +75,7 @@ PARAMS: dict[str, tuple[object, str]] = {
         "follow small scan clusters from scan to scan and leave those that move unmarked "
         "(off: alone it routes through the cylinders' ring; see NOTES.md)",
     ),
+    **SENSOR_PARAMS,
 }
 
 
@@ -87,7 +96,9 @@ class ReplanningMonitorNode(Node):
         self.tracker = ObstacleTracker() if bool(p["track_moving"]) else None
         self.costmap: Costmap | None = None
         self.frame = "map"
-        self.odom: Odometry | None = None
+        self.odom: Odometry | None = None  # the newest
+        self.odoms: StampHistory[Odometry] = StampHistory()
+        self.tolerance_ns = int(float(p["transform_tolerance"]) * 1e9)
         self.goal: tuple[float, float] | None = None
         self.goal_stamp = -1  # ns
         self.ended_at = -1  # stamp [ns] of the last episode result: older goals are stale
@@ -112,20 +123,20 @@ class ReplanningMonitorNode(Node):
         self.goalless_scan: LaserScan | None = None
 
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
-        self.create_subscription(OccupancyGrid, "/map", self.on_map, latched)
-        self.create_subscription(PoseStamped, "/navigation/goal", self.on_goal, latched)
-        self.create_subscription(Header, "/navigation/goal_ended", self.on_goal_ended, 10)
-        self.create_subscription(Path, "/global_plan", self.on_plan, latched)
-        self.create_subscription(Odometry, "/odom", self.on_odom, 10)
-        self.create_subscription(LaserScan, "/scan", self.on_scan, 10)
-        self.create_subscription(EpisodeResult, "/navigation/result", self.on_result, 10)
-        self.pub_costmap = self.create_publisher(OccupancyGrid, "/global_costmap", latched)
-        self.pub_plan = self.create_publisher(Path, "/global_plan", latched)
-        self.pub_replans = self.create_publisher(UInt32, "/navigation/replans", 10)
-        self.pub_time = self.create_publisher(Float64, "/navigation/planning_time", 10)
-        self.pub_tick = self.create_publisher(Header, "/navigation/monitor_tick", 10)
-        self.pub_stats = self.create_publisher(PlanningStats, "/navigation/planning_stats", 10)
-        self.client = self.create_client(GetPlan, "/plan_path")
+        self.create_subscription(OccupancyGrid, "map", self.on_map, latched)
+        self.create_subscription(PoseStamped, "navigation/goal", self.on_goal, latched)
+        self.create_subscription(Header, "navigation/goal_ended", self.on_goal_ended, 10)
+        self.create_subscription(Path, "global_plan", self.on_plan, latched)
+        self.create_subscription(Odometry, "odom", self.on_odom, 10)
+        subscribe(self, LaserScan, "scan", self.on_scan, scan_qos(str(p["scan_qos"])))
+        self.create_subscription(EpisodeResult, "navigation/result", self.on_result, 10)
+        self.pub_costmap = self.create_publisher(OccupancyGrid, "global_costmap", latched)
+        self.pub_plan = self.create_publisher(Path, "global_plan", latched)
+        self.pub_replans = self.create_publisher(UInt32, "navigation/replans", 10)
+        self.pub_time = self.create_publisher(Float64, "navigation/planning_time", 10)
+        self.pub_tick = self.create_publisher(Header, "navigation/monitor_tick", 10)
+        self.pub_stats = self.create_publisher(PlanningStats, "navigation/planning_stats", 10)
+        self.client = self.create_client(GetPlan, "plan_path")
         # wall clock: in lockstep sim time stands still while a call is in flight
         self.create_timer(0.2, self.check_call, clock=Clock(clock_type=ClockType.STEADY_TIME))
 
@@ -168,6 +179,7 @@ class ReplanningMonitorNode(Node):
 
     def on_odom(self, msg: Odometry) -> None:
         self.odom = msg
+        self.odoms.add(stamp_ns(msg.header.stamp), msg)
 
     def on_result(self, msg: EpisodeResult) -> None:
         """Episode over: report its planning, forget its obstacles, plan and count; the next goal
@@ -211,25 +223,26 @@ class ReplanningMonitorNode(Node):
             self.untold = []
 
     def process_scan(self, msg: LaserScan) -> None:
-        odom = self.odom
         if self.goal is None:
             self.goalless_scan = msg
-        if self.costmap is None or odom is None or self.goal is None:
+        # the odometry nearest the scan (a simulator publishes a step's /odom just before its
+        # /scan, with the same stamp; real drivers stamp each their own way)
+        paired = self.odoms.nearest(stamp_ns(msg.header.stamp), self.tolerance_ns)
+        if self.costmap is None or paired is None or self.goal is None:
             return
-        if stamp_ns(odom.header.stamp) != stamp_ns(msg.header.stamp):
-            return  # lockstep and realtime both publish /odom just before its /scan
+        odom = paired[1]
         x, y = odom.pose.pose.position.x, odom.pose.pose.position.y
         yaw = quaternion_yaw(odom.pose.pose.orientation)
-        ranges = np.asarray(msg.ranges, float)
+        ranges, increment = scan_ranges(msg)
         unmarked = None
         if self.tracker is not None:
             t = stamp_ns(msg.header.stamp) * 1e-9
-            self.tracker.update(t, (*lidar_origin(x, y, yaw), yaw), ranges, msg.angle_increment)
+            self.tracker.update(t, (*lidar_origin(x, y, yaw), yaw), ranges, increment)
             unmarked = np.zeros(len(ranges), bool)
             for _, beams in self.tracker.moving_beams():
                 unmarked[beams] = True
         self.costmap.update_from_scan(
-            x, y, yaw, ranges, msg.angle_min, msg.angle_increment, (LIDAR_OFFSET_X, 0.0), unmarked
+            x, y, yaw, ranges, 0.0, increment, (LIDAR_OFFSET_X, 0.0), unmarked
         )
         now = stamp_ns(msg.header.stamp) * 1e-9
         if now - self.last_costmap >= self.costmap_period:

@@ -157,19 +157,19 @@ class SimulatorNode(Node):
             reliability=ReliabilityPolicy.RELIABLE,
         )
         self.pub_clock = self.create_publisher(Clock, "/clock", 10)
-        self.pub_scan = self.create_publisher(LaserScan, "/scan", 10)
-        self.pub_odom = self.create_publisher(Odometry, "/odom", 10)
+        self.pub_scan = self.create_publisher(LaserScan, "scan", 10)
+        self.pub_odom = self.create_publisher(Odometry, "odom", 10)
         self.pub_tf = self.create_publisher(TFMessage, "/tf", 10)
         self.pub_tf_static = self.create_publisher(TFMessage, "/tf_static", latched)
-        self.pub_map = self.create_publisher(OccupancyGrid, "/map", latched)
-        self.pub_result = self.create_publisher(EpisodeResult, "/navigation/result", 10)
-        self.pub_goal = self.create_publisher(PoseStamped, "/navigation/goal", latched)
+        self.pub_map = self.create_publisher(OccupancyGrid, "map", latched)
+        self.pub_result = self.create_publisher(EpisodeResult, "navigation/result", 10)
+        self.pub_goal = self.create_publisher(PoseStamped, "navigation/goal", latched)
         self.publish_obstacles = bool(p["publish_obstacles"])
-        self.pub_obstacles = self.create_publisher(MarkerArray, "/sim/obstacles", 10)
+        self.pub_obstacles = self.create_publisher(MarkerArray, "sim/obstacles", 10)
         self.boxes_shown = -1  # appeared boxes in the last /sim/obstacles
-        self.create_subscription(Twist, "/cmd_vel", self.on_cmd_vel, 10)
-        self.create_subscription(SubGoal, "/subgoal", self.on_subgoal, 10)
-        self.create_service(ResetEpisode, "/sim/reset", self.on_reset)
+        self.create_subscription(Twist, "cmd_vel", self.on_cmd_vel, 10)
+        self.create_subscription(SubGoal, "subgoal", self.on_subgoal, 10)
+        self.create_service(ResetEpisode, "sim/reset", self.on_reset)
 
         self.clock_offset = 0.0  # sim time at the start of the current episode
         self.episode_id = 0

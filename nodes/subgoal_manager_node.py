@@ -10,9 +10,11 @@ answered when the plan comes, never with the previous episode's plan.
 With `mover_horizon` > 0 it also follows the scan's moving clusters (the same
 `ObstacleTracker` as the re-planning and collision monitors, from /scan alone) and
 passes over a waypoint whose segment crosses a mover's path within that horizon
-(`SubGoalSelector`). An /odom is answered with the tracks of the scans before it
+(`SubGoalSelector`); each scan is seen from the odometry nearest its stamp within
+`transform_tolerance`. An /odom is answered with the tracks of the scans before it
 (lockstep publishes a step's /odom just before its /scan, and with `wait_for_monitor`
-the answer waits for the monitor, which has seen that scan).
+the answer waits for the monitor's tick of a scan at most `transform_tolerance` older
+than the odometry: the scan of the same step).
 
 With `yield_horizon` > 0 a sub-goal also says `wait` while the robot, driven along the
 plan at `yield_speed`, would meet a tracked mover within that horizon and its own spot is
@@ -25,7 +27,6 @@ from __future__ import annotations
 import math
 import sys
 
-import numpy as np
 from geometry_msgs.msg import PoseStamped
 from hybridnav_msgs.msg import EpisodeResult, SubGoal
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
@@ -39,10 +40,18 @@ from hybridnav.planning.obstacle_tracker import ObstacleTracker
 from hybridnav.planning.subgoals import SubGoalSelector
 from hybridnav.planning.yielding import WallDistance, YieldRule
 from hybridnav.task.observation import relative_target
+from hybridnav.task.stamp_history import StampHistory
 from hybridnav.world.robot import lidar_origin
-from hybridnav_ros.conversions import costmap_from_msg, grid_from_msg, quaternion_yaw, stamp_ns
+from hybridnav_ros.conversions import (
+    costmap_from_msg,
+    grid_from_msg,
+    quaternion_yaw,
+    scan_ranges,
+    stamp_ns,
+)
 from hybridnav_ros.node_main import run_node
-from hybridnav_ros.parameters import declare_parameters
+from hybridnav_ros.parameters import SENSOR_PARAMS, declare_parameters
+from hybridnav_ros.qos import scan_qos, subscribe
 
 PARAMS: dict[str, tuple[object, str]] = {
     "lookahead": (1.5, "farthest distance [m] of a sub-goal along the plan"),
@@ -74,6 +83,7 @@ PARAMS: dict[str, tuple[object, str]] = {
         False,
         "answer an /odom only after the re-planning monitor's tick for it (and the plan it made)",
     ),
+    **SENSOR_PARAMS,
 }
 
 
@@ -98,7 +108,8 @@ class SubGoalManagerNode(Node):
         self.walls: WallDistance | None = None  # from /map, for `yield_room`
         tracked = self.selector.mover_horizon > 0 or self.yielding.horizon > 0
         self.tracker = ObstacleTracker() if tracked else None
-        self.pose: tuple[int, float, float, float] | None = None  # stamp, x, y, yaw of /odom
+        self.tolerance_ns = int(float(p["transform_tolerance"]) * 1e9)
+        self.poses: StampHistory[tuple[float, float, float]] = StampHistory()  # x, y, yaw
         # this episode's sub-goals, those held back, and those that said wait
         self.held_back = self.answered = self.waits = 0
         self.tolerance = float(p["goal_tolerance"])
@@ -116,27 +127,27 @@ class SubGoalManagerNode(Node):
         self.plan_stamp = -1  # stamp of the plan in use
         self.plan_needed = -1  # the monitor re-planned at this stamp: need a plan this new
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
-        self.create_subscription(Path, "/global_plan", self.on_plan, latched)
-        self.create_subscription(PoseStamped, "/navigation/goal", self.on_goal, latched)
-        self.create_subscription(Header, "/navigation/goal_ended", self.on_goal_ended, 10)
-        self.create_subscription(OccupancyGrid, "/map", self.on_map, latched)
-        self.create_subscription(OccupancyGrid, "/global_costmap", self.on_costmap, latched)
-        self.create_subscription(Odometry, "/odom", self.on_odom, 10)
-        self.create_subscription(EpisodeResult, "/navigation/result", self.on_result, 10)
-        self.create_subscription(Header, "/navigation/monitor_tick", self.on_tick, 10)
+        self.create_subscription(Path, "global_plan", self.on_plan, latched)
+        self.create_subscription(PoseStamped, "navigation/goal", self.on_goal, latched)
+        self.create_subscription(Header, "navigation/goal_ended", self.on_goal_ended, 10)
+        self.create_subscription(OccupancyGrid, "map", self.on_map, latched)
+        self.create_subscription(OccupancyGrid, "global_costmap", self.on_costmap, latched)
+        self.create_subscription(Odometry, "odom", self.on_odom, 10)
+        self.create_subscription(EpisodeResult, "navigation/result", self.on_result, 10)
+        self.create_subscription(Header, "navigation/monitor_tick", self.on_tick, 10)
         if self.tracker is not None:
-            self.create_subscription(LaserScan, "/scan", self.on_scan, 10)
-        self.pub = self.create_publisher(SubGoal, "/subgoal", 10)
+            subscribe(self, LaserScan, "scan", self.on_scan, scan_qos(str(p["scan_qos"])))
+        self.pub = self.create_publisher(SubGoal, "subgoal", 10)
 
     def on_scan(self, msg: LaserScan) -> None:
-        """Track movers from the scan of the newest /odom's stamp (seen from the LiDAR)."""
+        """Track movers from the scan, seen from the LiDAR at the odometry nearest its stamp."""
         stamp = stamp_ns(msg.header.stamp)
-        if self.tracker is None or self.pose is None or self.pose[0] != stamp:
+        paired = self.poses.nearest(stamp, self.tolerance_ns)
+        if self.tracker is None or paired is None:
             return
-        _, x, y, yaw = self.pose
-        ranges = np.asarray(msg.ranges, float)
-        origin = (*lidar_origin(x, y, yaw), yaw)
-        self.tracker.update(stamp * 1e-9, origin, ranges, msg.angle_increment)
+        x, y, yaw = paired[1]
+        ranges, increment = scan_ranges(msg)
+        self.tracker.update(stamp * 1e-9, (*lidar_origin(x, y, yaw), yaw), ranges, increment)
 
     def on_map(self, msg: OccupancyGrid) -> None:
         if self.yielding.room > 0:
@@ -206,11 +217,11 @@ class SubGoalManagerNode(Node):
     def on_odom(self, msg: Odometry) -> None:
         yaw = quaternion_yaw(msg.pose.pose.orientation)
         stamp = stamp_ns(msg.header.stamp)
-        self.pose = (stamp, msg.pose.pose.position.x, msg.pose.pose.position.y, yaw)
+        self.poses.add(stamp, (msg.pose.pose.position.x, msg.pose.pose.position.y, yaw))
         if stamp < self.goal_stamp:
             return
         if not self.plan_is_current() or (
-            self.wait_for_monitor and self.ticked < stamp_ns(msg.header.stamp)
+            self.wait_for_monitor and self.ticked + self.tolerance_ns < stamp
         ):
             self.held = msg
             return

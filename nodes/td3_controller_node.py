@@ -7,16 +7,21 @@ Within `goal_approach` metres of the final goal a go-to-goal law replaces the po
 that says `wait` (the sub-goal manager's yielding to a mover) gets a zero twist instead
 of the policy's, outside that radius.
 
-Acts once per observation: when the /scan, /odom and (with `use_subgoals`) the
-/subgoal of one stamp are all in, it builds the observation with the same
-`ObservationBuilder` training used (the spec is read from the policy file) and
-publishes /cmd_vel. With `watchdog` (for a realtime simulator; a lockstep one waits for
-the command anyway) a sim-time timer publishes a zero twist and warns when the scan or
-sub-goal is older than `input_timeout`. When an episode ends it publishes its account
-on /navigation/control_stats (hybridnav_msgs/ControlStats): commands sent, the median
-latency from the scan's arrival to /cmd_vel, and the controller's own compute (from the
-last input's arrival, scan, odometry or sub-goal, to /cmd_vel). In the hybrid the
-difference is the wait for the planning chain's sub-goal.
+Acts once per scan: when the odometry and (with `use_subgoals`) the sub-goal nearest the
+scan's stamp within `transform_tolerance` are in (a simulator stamps all three alike, real
+drivers do not), it builds the observation with the same `ObservationBuilder` training
+used (the spec is read from the policy file; the scan brought to its layout by
+`hybridnav.task.laser_scan`: REP 117 values, any beam count and angle_min) and
+publishes the command. The scan is subscribed with `scan_qos` (sensor data by default, as
+LiDAR drivers publish). Fail safe: when the scan or sub-goal is older than
+`input_timeout` it publishes a zero twist and warns, on every odometry (so also in
+lockstep, where that zero twist steps the simulator on with the robot stopped) and, with
+`watchdog`, on a sim-time timer (a realtime simulator, or a robot, keeps running).
+When an episode ends it publishes its account on /navigation/control_stats
+(hybridnav_msgs/ControlStats): commands sent, the median latency from the scan's arrival
+to /cmd_vel, and the controller's own compute (from the last input's arrival, scan,
+odometry or sub-goal, to /cmd_vel). In the hybrid the difference is the wait for the
+planning chain's sub-goal.
 """
 
 from __future__ import annotations
@@ -41,16 +46,19 @@ from hybridnav.task.actions import from_command, to_command
 from hybridnav.task.goal_approach import GoalApproach
 from hybridnav.task.goal_checker import GoalChecker
 from hybridnav.task.observation import ObservationBuilder, relative_target
-from hybridnav_ros.conversions import quaternion_yaw, stamp_ns
+from hybridnav.task.stamp_history import StampHistory
+from hybridnav_ros.conversions import quaternion_yaw, scan_ranges, stamp_ns
 from hybridnav_ros.node_main import run_node
-from hybridnav_ros.parameters import declare_parameters
+from hybridnav_ros.parameters import SENSOR_PARAMS, declare_parameters
+from hybridnav_ros.qos import scan_qos, subscribe
 
 PARAMS: dict[str, tuple[object, str]] = {
     "policy": ("models/td3_rrt_default.pt", "trained policy file (scripts/launch.py train)"),
     "use_subgoals": (True, "act towards /subgoal (false: towards /navigation/goal, TD3 alone)"),
     "input_timeout": (0.5, "sim seconds after which a stale scan or sub-goal stops the robot"),
-    "watchdog": (True, "stop the robot on stale inputs (needs /clock); off in lockstep"),
-    "cmd_topic": ("/cmd_vel", "where commands go: /cmd_vel, or /cmd_vel_nav behind the monitor"),
+    "watchdog": (True, "also check stale inputs on a 0.1 s sim-time timer (needs /clock)"),
+    **SENSOR_PARAMS,
+    "cmd_topic": ("cmd_vel", "where commands go: /cmd_vel, or /cmd_vel_nav behind the monitor"),
     "publish_stop": (
         True,
         "on the navigator's goal end publish a zero twist (false in lockstep, where no command "
@@ -84,8 +92,10 @@ class ControllerNode(Node):
         self.checker = GoalChecker(tolerance) if tolerance > 0 else None
         self.scan: LaserScan | None = None
         self.scan_wall = 0.0
-        self.odom: dict[int, Odometry] = {}
-        self.subgoals: dict[int, SubGoal] = {}
+        self.tolerance_ns = int(float(p["transform_tolerance"]) * 1e9)
+        self.odom: StampHistory[Odometry] = StampHistory()
+        self.subgoals: StampHistory[SubGoal] = StampHistory()
+        self.stopped_at = -1  # stamp of the last odometry the fail-safe stop answered
         self.goal: tuple[float, float] | None = None
         self.goal_stamp = -1
         self.ended_at = -1
@@ -95,16 +105,16 @@ class ControllerNode(Node):
         self.compute: list[float] = []
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.pub = self.create_publisher(Twist, str(p["cmd_topic"]), 10)
-        self.pub_stats = self.create_publisher(ControlStats, "/navigation/control_stats", 10)
+        self.pub_stats = self.create_publisher(ControlStats, "navigation/control_stats", 10)
         self.episode_latencies: list[float] = []
         self.episode_compute: list[float] = []
         self.episode_waits = 0
-        self.create_subscription(LaserScan, "/scan", self.on_scan, 10)
-        self.create_subscription(Odometry, "/odom", self.on_odom, 10)
-        self.create_subscription(SubGoal, "/subgoal", self.on_subgoal, 10)
-        self.create_subscription(PoseStamped, "/navigation/goal", self.on_goal, latched)
-        self.create_subscription(Header, "/navigation/goal_ended", self.on_goal_ended, 10)
-        self.create_subscription(EpisodeResult, "/navigation/result", self.on_result, 10)
+        subscribe(self, LaserScan, "scan", self.on_scan, scan_qos(str(p["scan_qos"])))
+        self.create_subscription(Odometry, "odom", self.on_odom, 10)
+        self.create_subscription(SubGoal, "subgoal", self.on_subgoal, 10)
+        self.create_subscription(PoseStamped, "navigation/goal", self.on_goal, latched)
+        self.create_subscription(Header, "navigation/goal_ended", self.on_goal_ended, 10)
+        self.create_subscription(EpisodeResult, "navigation/result", self.on_result, 10)
         if bool(p["watchdog"]):
             self.create_timer(0.1, self.watchdog)  # sim time: ticks with /clock
         self.get_logger().info(
@@ -139,51 +149,47 @@ class ControllerNode(Node):
         self.episode_latencies, self.episode_compute, self.episode_waits = [], [], 0
 
     def on_odom(self, msg: Odometry) -> None:
-        self.odom[stamp_ns(msg.header.stamp)] = msg
-        self._trim(self.odom)
-        self.try_act()
+        stamp = stamp_ns(msg.header.stamp)
+        self.odom.add(stamp, msg)
+        if not self.try_act():
+            self.check_inputs(stamp, odom_stamp=stamp)
 
     def on_subgoal(self, msg: SubGoal) -> None:
-        self.subgoals[stamp_ns(msg.header.stamp)] = msg
-        self._trim(self.subgoals)
+        self.subgoals.add(stamp_ns(msg.header.stamp), msg)
         self.try_act()
 
     def on_scan(self, msg: LaserScan) -> None:
         self.scan, self.scan_wall = msg, time.perf_counter()
         self.try_act()
 
-    @staticmethod
-    def _trim(d: dict) -> None:
-        while len(d) > 16:
-            del d[min(d)]
-
     # -- acting ----------------------------------------------------------------------------
-    def try_act(self) -> None:
+    def try_act(self) -> bool:
+        """Act on the newest scan if its inputs are in; True when a command went out."""
         t_ready = time.perf_counter()  # called as each input arrives: the last one is now
         scan, goal = self.scan, self.goal
         if scan is None or goal is None:
-            return
+            return False
         stamp = stamp_ns(scan.header.stamp)
         if stamp <= self.acted or stamp < self.goal_stamp or stamp <= self.ended_at:
-            return
-        odom = self.odom.get(stamp)
-        if odom is None:
-            return
-        o = odom.pose.pose
+            return False
+        paired = self.odom.nearest(stamp, self.tolerance_ns)
+        if paired is None or paired[0] <= self.stopped_at:
+            return False  # no odometry yet, or the fail-safe stop answered this step's
+        o = paired[1].pose.pose
         x, y, yaw = o.position.x, o.position.y, quaternion_yaw(o.orientation)
         wait = False
         if self.use_subgoals:
-            sg = self.subgoals.get(stamp)
-            if sg is None:
-                return
+            found = self.subgoals.nearest(stamp, self.tolerance_ns)
+            if found is None or found[0] < self.goal_stamp:
+                return False
+            sg = found[1]
             target, wait = (sg.target.x, sg.target.y), sg.wait
         else:
             target = goal
         d, a = relative_target(x, y, yaw, *target)
         to_goal = relative_target(x, y, yaw, *goal)
-        obs = self.builder.build(
-            np.asarray(scan.ranges, float), scan.angle_increment, d, a, to_goal, self.action
-        )
+        ranges, increment = scan_ranges(scan)
+        obs = self.builder.build(ranges, increment, d, a, to_goal, self.action)
         v, w = (0.0, 0.0) if wait else to_command(self.policy.act(obs))
         v, w = self.approach.command(*to_goal, v, w)
         if self.checker is not None and self.checker.within(x, y, goal):
@@ -200,16 +206,25 @@ class ControllerNode(Node):
         self.compute.append(compute)
         self.episode_latencies.append(latency)
         self.episode_compute.append(compute)
+        return True
 
     def watchdog(self) -> None:
-        """Zero twist when the inputs are stale (a realtime simulator keeps running)."""
-        if self.goal is None or self.scan is None:
+        self.check_inputs(self.get_clock().now().nanoseconds)
+
+    def check_inputs(self, now: int, odom_stamp: int | None = None) -> None:
+        """Zero twist when the scan or sub-goal is older than `input_timeout` at `now`; from
+        an odometry (`odom_stamp`), it answers that step, so the scan of the same step, if
+        it comes after all, is not acted on as well (in lockstep each command is a step)."""
+        if self.goal is None or now <= self.ended_at:
             return
-        now = self.get_clock().now().nanoseconds
-        newest_sg = max(self.subgoals, default=-1) if self.use_subgoals else now
+        scan = stamp_ns(self.scan.header.stamp) if self.scan is not None else -1
+        newest_sg = self.subgoals.newest() if self.use_subgoals else (now, None)
+        sg = newest_sg[0] if newest_sg is not None else -1
         # an episode's inputs are never older than its start
-        age = now - max(min(stamp_ns(self.scan.header.stamp), newest_sg), self.goal_stamp)
+        age = now - max(min(scan, sg), self.goal_stamp)
         if age > self.timeout_ns:
+            if odom_stamp is not None:
+                self.stopped_at = odom_stamp
             self.pub.publish(Twist())
             self.get_logger().warning(
                 f"inputs {age * 1e-9:.2f} s old (> {self.timeout_ns * 1e-9:.2f} s): "

@@ -76,7 +76,42 @@ SUBGOAL_SET = {
     "help": "set a parameter of the sub-goal manager (nodes/subgoal_manager_node.py), e.g. "
     "mover_horizon=2.0; repeatable",
 }
+
+
+def remap(text: str) -> str:
+    src, sep, dst = text.partition(":=")
+    if not sep or not src.strip("/") or not dst.strip("/") or " " in text:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected FROM:=TO (e.g. scan:=base_scan)")
+    return text
+
+
+REMAP = {
+    "action": "append",
+    "default": [],
+    "type": remap,
+    "metavar": "FROM:=TO",
+    "help": "remap a topic of the navigation nodes (not of the simulator), as ROS's -r does, "
+    "e.g. scan:=scan_filtered to read another LiDAR topic; repeatable",
+}
 sys.path.insert(0, str(REPO / "src"))
+
+
+def namespace(args: argparse.Namespace) -> str:
+    """`--namespace` as a ROS namespace: "/" or "/NS"."""
+    ns = (getattr(args, "namespace", "") or "").strip("/")
+    if ns and not all(part.isidentifier() for part in ns.split("/")):
+        raise SystemExit(f"launch.py: --namespace {ns!r}: expected names like robot1 or a/b")
+    return "/" + ns
+
+
+def stack_topic(args: argparse.Namespace, name: str) -> str:
+    """The name, relative to `--namespace`, the navigation nodes use for topic `name` (after
+    `--remap`): what the launcher's node, in the same namespace, counts readers of."""
+    for pair in getattr(args, "remap", []):
+        src, _, dst = pair.partition(":=")
+        if src.strip("/") == name.strip("/"):
+            return dst.strip("/")
+    return name.strip("/")
 
 
 def number_params(pairs: list[str], flag: str = "--monitor-set") -> dict[str, str]:
@@ -209,12 +244,14 @@ def died(child) -> str:
 
 
 @contextmanager
-def domain_group(log_dir: Path, domain_id: int | None):
-    """The run's process group on `--domain-id` (or a leased free one), the domain printed
-    so that a user can attach their own nodes and tools."""
+def domain_group(log_dir: Path, domain_id: int | None, ns: str = "/"):
+    """The run's process group on `--domain-id` (or a leased free one; with a namespace `ns`
+    shared with runs in other namespaces), the domain printed so that a user can attach
+    their own nodes and tools."""
     from hybridnav_ros.process_group import process_group
 
-    with process_group(log_dir, domain_id, exact=domain_id is not None) as group:
+    exact = domain_id is not None
+    with process_group(log_dir, domain_id, exact=exact, namespace=ns) as group:
         print(
             f"domain: ROS_DOMAIN_ID={group.domain_id} (attach with ROS_DOMAIN_ID="
             f"{group.domain_id} ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST)",
@@ -244,21 +281,28 @@ def report_bag(path: Path, code: int | None) -> None:
     print(f"bag: {path} recovered from {partial} ({count} messages; recorder exit code {code})")
 
 
-def chain_readers(args: argparse.Namespace, recording: bool) -> tuple[int, int]:
-    """How many subscriptions of /navigation/goal and (at least) of /scan the graph that
-    `start_stack` starts has: the controller, the re-planning monitor and sub-goal manager
-    (hybrid), the collision monitor (guarded), the recorder."""
+def chain_readers(args: argparse.Namespace, recording: bool) -> dict[str, int]:
+    """How many subscriptions (at least) of /navigation/goal and of the scan the graph that
+    `start_stack` starts has, by topic: the controller, the re-planning monitor and sub-goal
+    manager (hybrid), the collision monitor (guarded), the recorder (of the simulator's
+    /scan, which `--remap scan:=X` leaves to whoever relays it to X)."""
     hybrid, guarded = args.planner != "none", args.safety == "monitor"
-    return 1 + 2 * hybrid + guarded + recording, 1 + hybrid + guarded + recording
+    readers = {"navigation/goal": 1 + 2 * hybrid + guarded + recording}
+    readers[stack_topic(args, "scan")] = 1 + hybrid + guarded
+    readers["scan"] = readers.get("scan", 0) + recording
+    return readers
 
 
 def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
     """Start the navigation graph of `navigate` (or, with `bringup`, of `bringup`: a
     free-running simulator in real time, the navigator, the goal checker's stop); returns
     the recorder's child, or None."""
-    from hybridnav_ros.process_group import ros_args
+    from hybridnav_ros.process_group import namespace_remaps, ros_args
 
     hybrid = args.planner != "none"
+    every = namespace_remaps(namespace(args))  # every node's, for --namespace
+    remaps = every + list(getattr(args, "remap", []))  # the navigation nodes'
+
     lookahead = float(policy.meta.get("preset", {}).get("lookahead", 1.5))
     realtime = bringup or args.realtime
     # in lockstep every message carries its stamp and the simulator waits for each command:
@@ -272,12 +316,16 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
     if bringup:
         sim.update({"real_time_factor": args.rate, "end_episodes": False})
     group.start("simulator", REPO / "nodes/simulator_node.py",
-                ros_args(sim, REPO / "config/simulator.yaml"))  # fmt: skip
+                ros_args(sim, REPO / "config/simulator.yaml", remaps=every))  # fmt: skip
     if hybrid:
         group.start(
             "planner",
             REPO / "nodes/planner_node.py",
-            ros_args({"algorithm": args.planner, **sim_time}, REPO / "config/planner.yaml"),
+            ros_args(
+                {"algorithm": args.planner, **sim_time},
+                REPO / "config/planner.yaml",
+                remaps=remaps,
+            ),
         )
         group.start(
             "subgoal_manager",
@@ -290,11 +338,14 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
                     "yield_room": YIELD_ROOM,
                     **sim_time,
                     **number_params(args.subgoal_set, "--subgoal-set"),
-                }
+                },
+                remaps=remaps,
             ),
         )
         group.start(
-            "replanning_monitor", REPO / "nodes/replanning_monitor_node.py", ros_args(sim_time)
+            "replanning_monitor",
+            REPO / "nodes/replanning_monitor_node.py",
+            ros_args(sim_time, remaps=remaps),
         )
     guarded = args.safety == "monitor"
     group.start(
@@ -302,27 +353,38 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
         REPO / "nodes/td3_controller_node.py",
         ros_args({"policy": str(Path(args.policy).resolve()), "use_subgoals": hybrid,
                   "watchdog": bool(realtime), **sim_time,
-                  "cmd_topic": "/cmd_vel_nav" if guarded else "/cmd_vel",
+                  "cmd_topic": "cmd_vel_nav" if guarded else "cmd_vel",
                   "goal_approach": args.goal_approach, "publish_stop": bool(realtime),
-                  "xy_goal_tolerance": args.xy_goal_tolerance if bringup else 0.0}),
+                  "xy_goal_tolerance": args.xy_goal_tolerance if bringup else 0.0},
+                 remaps=remaps),
     )  # fmt: skip
     if guarded:
         group.start(
             "collision_monitor",
             REPO / "nodes/collision_monitor_node.py",
             ros_args(
-                {**sim_time, "min_linear": -args.reverse or 0.0, **number_params(args.monitor_set)},
+                # sim time in lockstep too: its fail-safe stop ages the sources by /clock
+                {
+                    "use_sim_time": True,
+                    "min_linear": -args.reverse or 0.0,
+                    **number_params(args.monitor_set),
+                },
                 REPO / "config/collision_monitor.yaml",
+                remaps=remaps,
             ),
         )
     # the experiments' goal checker judges as the simulator does: 0.2 m, at any speed
     checker = {"xy_goal_tolerance": args.xy_goal_tolerance} if bringup else EXPERIMENT_CHECKER
-    group.start("navigator", REPO / "nodes/navigator_node.py", ros_args({**sim_time, **checker}))
+    group.start(
+        "navigator",
+        REPO / "nodes/navigator_node.py",
+        ros_args({**sim_time, **checker}, remaps=remaps),
+    )
     if args.foxglove is not None:
         group.start(
             "foxglove_bridge",
             REPO / "nodes/foxglove_bridge_node.py",
-            ros_args({"port": args.foxglove, "use_sim_time": True}),
+            ros_args({"port": args.foxglove, "use_sim_time": True}, remaps=every),
         )
         print(f"live view: Foxglove, Open connection, ws://127.0.0.1:{args.foxglove}, "
               f"layout {REPO / 'config/foxglove_layout.json'}", flush=True)  # fmt: skip
@@ -331,7 +393,7 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
     return group.start(
         "recorder",
         REPO / "nodes/recorder_node.py",
-        ros_args({"output": str(Path(args.record).resolve()), "use_sim_time": True}),
+        ros_args({"output": str(Path(args.record).resolve()), "use_sim_time": True}, remaps=every),
     )
 
 
@@ -365,7 +427,7 @@ def cmd_navigate(args: argparse.Namespace) -> int:
     guarded = args.safety == "monitor"
     run_dir = Path(args.summary).parent if args.summary else Path("runs/navigate")
     log_dir = Path(args.log_dir) if args.log_dir else run_dir / "logs"
-    with domain_group(log_dir, args.domain_id) as group:
+    with domain_group(log_dir, args.domain_id, namespace(args)) as group:
         recorder = start_stack(group, args, policy)
         print("nodes: " + ", ".join(f"{c.name} (pid {c.pid})" for c in group.children), flush=True)
 
@@ -383,24 +445,24 @@ def cmd_navigate(args: argparse.Namespace) -> int:
 
         os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
         ctx = Context()
-        rclpy.init(context=ctx, domain_id=group.domain_id)
-        node = rclpy.create_node("launcher", context=ctx)
+        rclpy.init(args=[], context=ctx, domain_id=group.domain_id)  # not our CLI
+        node = rclpy.create_node("launcher", context=ctx, namespace=namespace(args))
         records: list[dict] = []
         rc = 0
         try:
             mon = EpisodeMonitor(node, planning=hybrid, safety=guarded)
             mon.client.wait_connected(60, alive)
             names = {c.name for c in group.children}
-            recorded = {t for t, _, _ in TOPICS}
+            recorded = {node.resolve_topic_name(t) for t, _, _ in TOPICS}
             # controller, re-planning monitor and sub-goal manager, collision monitor, recorder
-            goal_readers, scan_readers = chain_readers(args, recorder is not None)
+            readers = chain_readers(args, recorder is not None)
 
             def recording() -> bool:
                 """The recorder's name shows before its subscriptions do (CI once recorded
                 no /odom of a 1 s episode): wait for every one of them."""
                 if recorder is None:
                     return True
-                subs = node.get_subscriber_names_and_types_by_node("recorder", "/")
+                subs = node.get_subscriber_names_and_types_by_node("recorder", namespace(args))
                 return recorded <= {t for t, _ in subs}
 
             spin_until(
@@ -408,12 +470,11 @@ def cmd_navigate(args: argparse.Namespace) -> int:
                 lambda: (
                     (alive() or True)
                     and names <= set(node.get_node_names())
-                    and node.count_publishers("/cmd_vel") >= 2  # the controller's and ours
+                    and node.count_publishers("cmd_vel") >= 2  # the controller's and ours
                     # every goal reader is up (the controller's name shows before it has
                     # loaded its policy and subscribed: it would miss the first observation)
-                    and node.count_subscribers("/navigation/goal") >= goal_readers
-                    and node.count_subscribers("/scan") >= scan_readers
-                    and (not guarded or node.count_publishers("/cmd_vel_nav") >= 1)
+                    and all(node.count_subscribers(t) >= n for t, n in readers.items())
+                    and (not guarded or node.count_publishers("cmd_vel_nav") >= 1)
                     and mon.publishers_ready()
                     and recording()
                 ),
@@ -487,7 +548,9 @@ def cmd_bringup(args: argparse.Namespace) -> int:
     if policy is None:
         return 2
     rc = 0
-    with domain_group(Path(args.log_dir or "runs/bringup/logs"), args.domain_id) as group:
+    with domain_group(
+        Path(args.log_dir or "runs/bringup/logs"), args.domain_id, namespace(args)
+    ) as group:
         recorder = start_stack(group, args, policy, bringup=True)
         print("nodes: " + ", ".join(f"{c.name} (pid {c.pid})" for c in group.children), flush=True)
         import rclpy
@@ -499,8 +562,8 @@ def cmd_bringup(args: argparse.Namespace) -> int:
 
         os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
         ctx = Context()
-        rclpy.init(context=ctx, domain_id=group.domain_id)
-        node = rclpy.create_node("launcher", context=ctx)
+        rclpy.init(args=[], context=ctx, domain_id=group.domain_id)  # not our CLI
+        node = rclpy.create_node("launcher", context=ctx, namespace=namespace(args))
         ex = make_executor(ctx)
         ex.add_node(node)
 
@@ -510,15 +573,15 @@ def cmd_bringup(args: argparse.Namespace) -> int:
                 raise ChildDiedError(died(dead))
             return True
 
-        readers, _ = chain_readers(args, recorder is not None)
+        goal_readers = chain_readers(args, recorder is not None)["navigation/goal"]
 
         def serving() -> bool:
             names = {n for n, _ in node.get_service_names_and_types()}
             return (
                 alive()
-                and "/navigate_to_pose/_action/send_goal" in names
-                and node.count_subscribers("/navigation/goal") >= readers
-                and node.count_publishers("/subgoal") >= (args.planner != "none")
+                and node.resolve_service_name("navigate_to_pose") + "/_action/send_goal" in names
+                and node.count_subscribers("navigation/goal") >= goal_readers
+                and node.count_publishers("subgoal") >= (args.planner != "none")
             )
 
         try:
@@ -526,17 +589,19 @@ def cmd_bringup(args: argparse.Namespace) -> int:
             if args.start is not None:
                 req = ResetEpisode.Request(seed=args.seed, use_start=True)
                 req.start = Pose2D(x=args.start[0], y=args.start[1], theta=args.start[2])
-                client = node.create_client(ResetEpisode, "/sim/reset")
+                client = node.create_client(ResetEpisode, "sim/reset")
                 res = call_service(node, client, req, 30.0, ex)
                 if not res.success:
                     raise RuntimeError(
                         f"--start {args.start}: the simulator refused: {res.message}"
                     )
+            name = node.resolve_topic_name
             print(
-                "ready: send a nav2_msgs/action/NavigateToPose goal to navigate_to_pose (or "
-                "NavigateThroughPoses to navigate_through_poses), or publish a "
-                "geometry_msgs/PoseStamped in frame map on goal_pose (RViz's 2D Goal Pose, "
-                "Foxglove's 3D panel); Ctrl-C stops",
+                f"ready: send a nav2_msgs/action/NavigateToPose goal to "
+                f"{name('navigate_to_pose')} (or NavigateThroughPoses to "
+                f"{name('navigate_through_poses')}), or publish a geometry_msgs/PoseStamped in "
+                f"frame map on {name('goal_pose')} (RViz's 2D Goal Pose, Foxglove's 3D panel); "
+                "Ctrl-C stops",
                 flush=True,
             )
             while alive():
@@ -576,6 +641,8 @@ def run_settings(args: argparse.Namespace) -> dict:
         "yield_horizon": args.yield_horizon,
         "monitor_set": number_params(args.monitor_set),
         "subgoal_set": number_params(args.subgoal_set, "--subgoal-set"),
+        "remap": list(getattr(args, "remap", [])),
+        "namespace": namespace(args),
     }
 
 
@@ -599,6 +666,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
            "--yield", str(args.yield_horizon),
            *(f"--monitor-set={kv}" for kv in args.monitor_set),
            *(f"--subgoal-set={kv}" for kv in args.subgoal_set),
+           *(f"--remap={kv}" for kv in getattr(args, "remap", [])),
+           f"--namespace={namespace(args)}",
            "--seed", str(args.scenario_seed)]  # fmt: skip
     logs = out / "shards"
     shards = [
@@ -712,7 +781,7 @@ def train_stage_ros(
             group.start(
                 "collision_monitor",
                 REPO / "nodes/collision_monitor_node.py",
-                ros_args({}, REPO / "config/collision_monitor.yaml"),
+                ros_args({"use_sim_time": True}, REPO / "config/collision_monitor.yaml"),
             )
         params = {
             "algorithm": args.algorithm,
@@ -837,6 +906,13 @@ def add_stack_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--monitor-set", **MONITOR_SET)
     p.add_argument("--yield", **YIELD)
     p.add_argument("--subgoal-set", **SUBGOAL_SET)
+    p.add_argument("--remap", **REMAP)
+    p.add_argument(
+        "--namespace", default="", metavar="NS",
+        help="run the whole stack under the ROS namespace NS (its topics, services and "
+        "actions, e.g. /NS/scan and /NS/navigate_to_pose; /tf and /tf_static become NS/tf and "
+        "NS/tf_static, as Nav2's bring-up remaps them); /clock stays global",
+    )  # fmt: skip
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -26,30 +26,31 @@ from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
 from hybridnav.records.atomic_write import write_text_atomic
 
-# design section 4, plus the monitor's and controller's metrics: (topic, type, latched)
+# design section 4, plus the monitor's and controller's metrics: (topic, type, latched), the
+# names relative as the nodes use them (a recorder resolves them in its namespace)
 TOPICS: list[tuple[str, str, bool]] = [
-    ("/scan", "sensor_msgs/msg/LaserScan", False),
-    ("/odom", "nav_msgs/msg/Odometry", False),
+    ("scan", "sensor_msgs/msg/LaserScan", False),
+    ("odom", "nav_msgs/msg/Odometry", False),
     ("/tf", "tf2_msgs/msg/TFMessage", False),
     ("/tf_static", "tf2_msgs/msg/TFMessage", True),
     ("/clock", "rosgraph_msgs/msg/Clock", False),
-    ("/map", "nav_msgs/msg/OccupancyGrid", True),
-    ("/cmd_vel", "geometry_msgs/msg/Twist", False),
-    ("/cmd_vel_nav", "geometry_msgs/msg/Twist", False),
-    ("/safety/state", "hybridnav_msgs/msg/SafetyState", False),
-    ("/safety/stats", "hybridnav_msgs/msg/SafetyStats", False),
-    ("/sim/obstacles", "visualization_msgs/msg/MarkerArray", False),
-    ("/navigation/goal", "geometry_msgs/msg/PoseStamped", True),
-    ("/navigation/goal_ended", "std_msgs/msg/Header", False),
-    ("/global_costmap", "nav_msgs/msg/OccupancyGrid", True),
-    ("/global_plan", "nav_msgs/msg/Path", True),
-    ("/subgoal", "hybridnav_msgs/msg/SubGoal", False),
-    ("/navigation/result", "hybridnav_msgs/msg/EpisodeResult", False),
-    ("/navigation/replans", "std_msgs/msg/UInt32", False),
-    ("/navigation/planning_time", "std_msgs/msg/Float64", False),
-    ("/navigation/planning_stats", "hybridnav_msgs/msg/PlanningStats", False),
-    ("/navigation/control_stats", "hybridnav_msgs/msg/ControlStats", False),
-    ("/navigation/monitor_tick", "std_msgs/msg/Header", False),
+    ("map", "nav_msgs/msg/OccupancyGrid", True),
+    ("cmd_vel", "geometry_msgs/msg/Twist", False),
+    ("cmd_vel_nav", "geometry_msgs/msg/Twist", False),
+    ("safety/state", "hybridnav_msgs/msg/SafetyState", False),
+    ("safety/stats", "hybridnav_msgs/msg/SafetyStats", False),
+    ("sim/obstacles", "visualization_msgs/msg/MarkerArray", False),
+    ("navigation/goal", "geometry_msgs/msg/PoseStamped", True),
+    ("navigation/goal_ended", "std_msgs/msg/Header", False),
+    ("global_costmap", "nav_msgs/msg/OccupancyGrid", True),
+    ("global_plan", "nav_msgs/msg/Path", True),
+    ("subgoal", "hybridnav_msgs/msg/SubGoal", False),
+    ("navigation/result", "hybridnav_msgs/msg/EpisodeResult", False),
+    ("navigation/replans", "std_msgs/msg/UInt32", False),
+    ("navigation/planning_time", "std_msgs/msg/Float64", False),
+    ("navigation/planning_stats", "hybridnav_msgs/msg/PlanningStats", False),
+    ("navigation/control_stats", "hybridnav_msgs/msg/ControlStats", False),
+    ("navigation/monitor_tick", "std_msgs/msg/Header", False),
 ]
 
 
@@ -131,7 +132,7 @@ class BagWriter:
     def __init__(
         self,
         path: str | Path,
-        topics: list[tuple[str, str, bool]] = TOPICS,
+        topics: list[tuple[str, str, bool]],
         flush_period: float = 1.0,
         chunk_size: int = 1 << 20,
     ) -> None:

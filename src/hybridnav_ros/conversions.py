@@ -11,6 +11,7 @@ from geometry_msgs.msg import Quaternion, TransformStamped
 from nav_msgs.msg import OccupancyGrid
 
 from hybridnav.planning.costmap import INFLATED, Costmap, CostmapConfig
+from hybridnav.task.laser_scan import canonical_scan
 from hybridnav.world.occupancy import OCCUPIED, Grid
 
 
@@ -73,3 +74,11 @@ def costmap_from_msg(msg: OccupancyGrid) -> tuple[Costmap, np.ndarray]:
     grid.data[:] = 0
     grid.data[blocked] = OCCUPIED
     return Costmap(grid, CostmapConfig(inflation_radius=0.0)), hard
+
+
+def scan_ranges(msg) -> tuple[np.ndarray, float]:
+    """A sensor_msgs/LaserScan in the core's layout (`hybridnav.task.laser_scan`): REP 117
+    ranges on 360 beams from 0 rad, and the increment to read them with."""
+    return canonical_scan(
+        msg.ranges, msg.angle_min, msg.angle_increment, msg.range_min, msg.range_max
+    )

@@ -113,10 +113,10 @@ class EpisodeMonitor:
         self.goal_handle = None
         self.planning_stats: dict[int, PlanningStats] = {}
         self.control_stats: dict[int, ControlStats] = {}
-        node.create_subscription(PlanningStats, "/navigation/planning_stats", self._on_plan, 10)
-        node.create_subscription(ControlStats, "/navigation/control_stats", self._on_control, 10)
+        node.create_subscription(PlanningStats, "navigation/planning_stats", self._on_plan, 10)
+        node.create_subscription(ControlStats, "navigation/control_stats", self._on_control, 10)
         if safety:
-            node.create_subscription(SafetyStats, "/safety/stats", self._on_safety, 10)
+            node.create_subscription(SafetyStats, "safety/stats", self._on_safety, 10)
 
     def _on_plan(self, msg: PlanningStats) -> None:
         self.planning_stats[stamp_ns(msg.header.stamp)] = msg
@@ -129,11 +129,11 @@ class EpisodeMonitor:
 
     def publishers_ready(self) -> bool:
         """Every node whose account the launcher reads is there."""
-        topics = ["/navigation/control_stats"]
+        topics = ["navigation/control_stats"]
         if self.planning:
-            topics += ["/navigation/planning_stats", "/subgoal"]
+            topics += ["navigation/planning_stats", "subgoal"]
         if self.safety:
-            topics += ["/safety/stats"]
+            topics += ["safety/stats"]
         ready = all(self.node.count_publishers(t) > 0 for t in topics)
         return ready and self.navigator.server_is_ready()
 
@@ -218,7 +218,7 @@ class EpisodeMonitor:
         at start-up, never sees it and the lockstep chain would wait for it)."""
         end = time.monotonic() + timeout
         while True:
-            want = (self.node.count_subscribers("/scan"), self.node.count_subscribers("/odom"))
+            want = (self.node.count_subscribers("scan"), self.node.count_subscribers("odom"))
             res = self.client.reset(seed, timeout=30.0)
             if not res.success:
                 raise RuntimeError(f"/sim/reset refused seed {seed}: {res.message}")

@@ -27,22 +27,22 @@ class EpisodeEndedError(RuntimeError):
 class LockstepClient:
     """`with_scan=False` (a watcher such as the launcher, which only needs to know that the
     episode moves on): /odom alone marks a new observation, and no scan is delivered to it.
-    `command_topic` "/cmd_vel_nav" sends the commands through the collision monitor."""
+    `command_topic` "cmd_vel_nav" sends the commands through the collision monitor."""
 
-    def __init__(self, node: Node, with_scan: bool = True, command_topic: str = "/cmd_vel") -> None:
+    def __init__(self, node: Node, with_scan: bool = True, command_topic: str = "cmd_vel") -> None:
         self.node = node
         self.with_scan = with_scan
         self.executor = make_executor(node.context)
         self.executor.add_node(node)
         self.pub_cmd = node.create_publisher(Twist, command_topic, 10)
-        self.reset_client = node.create_client(ResetEpisode, "/sim/reset")
+        self.reset_client = node.create_client(ResetEpisode, "sim/reset")
         self.scan: LaserScan | None = None
         self.odom: Odometry | None = None
         self.results: list[EpisodeResult] = []
         if with_scan:
-            node.create_subscription(LaserScan, "/scan", self._on_scan, 10)
-        node.create_subscription(Odometry, "/odom", self._on_odom, 10)
-        node.create_subscription(EpisodeResult, "/navigation/result", self.results.append, 10)
+            node.create_subscription(LaserScan, "scan", self._on_scan, 10)
+        node.create_subscription(Odometry, "odom", self._on_odom, 10)
+        node.create_subscription(EpisodeResult, "navigation/result", self.results.append, 10)
 
     def _on_scan(self, msg: LaserScan) -> None:
         self.scan = msg
@@ -90,9 +90,9 @@ class LockstepClient:
             node = self.node
             return (
                 self.pub_cmd.get_subscription_count() > 0
-                and node.count_publishers("/scan") > 0
-                and node.count_publishers("/odom") > 0
-                and node.count_publishers("/navigation/result") > 0
+                and node.count_publishers("scan") > 0
+                and node.count_publishers("odom") > 0
+                and node.count_publishers("navigation/result") > 0
                 and self.reset_client.service_is_ready()
             )
 

@@ -32,23 +32,56 @@ class DomainInUseError(RuntimeError):
 
 @dataclass
 class DomainLease:
-    """A `ROS_DOMAIN_ID` held exclusively (across processes) until released."""
+    """A `ROS_DOMAIN_ID` held (across processes) until released: exclusively, or shared with
+    runs in other namespaces (each namespace of it then held exclusively)."""
 
     domain_id: int
     _fd: int
+    _namespace_fd: int = -1
 
     def release(self) -> None:
-        if self._fd >= 0:
-            fcntl.flock(self._fd, fcntl.LOCK_UN)
-            os.close(self._fd)
-            self._fd = -1
+        for fd in (self._namespace_fd, self._fd):
+            if fd >= 0:
+                fcntl.flock(fd, fcntl.LOCK_UN)
+                os.close(fd)
+        self._fd = self._namespace_fd = -1
 
 
-def lease_domain_id(preferred: int | None = None, exact: bool = False) -> DomainLease:
+def _lock(path: Path, mode: int) -> int | None:
+    fd = os.open(path, os.O_CREAT | os.O_RDWR, 0o644)
+    try:
+        fcntl.flock(fd, mode | fcntl.LOCK_NB)
+    except BlockingIOError:
+        os.close(fd)
+        return None
+    return fd
+
+
+def lease_domain_id(
+    preferred: int | None = None, exact: bool = False, namespace: str = ""
+) -> DomainLease:
     """Take the first free domain id (starting at `preferred` or a PID-based offset); with
-    `exact`, `preferred` itself or an error that says who holds it."""
+    `exact`, `preferred` itself or an error that says who holds it. With `exact` and a
+    `namespace`, the domain is shared with runs in other namespaces (stacks under their own
+    names, e.g. two robots), and only that namespace of it is held alone."""
     LOCK_DIR.mkdir(parents=True, exist_ok=True)
     ids = list(DOMAIN_IDS)
+    ns = namespace.strip("/")
+    if exact and ns:
+        if preferred not in ids:
+            raise ValueError(f"ROS_DOMAIN_ID {preferred}: use 1..{ids[-1]} with a namespace")
+        fd = _lock(LOCK_DIR / f"{preferred}.lock", fcntl.LOCK_SH)
+        own = _lock(LOCK_DIR / f"{preferred}-{ns.replace('/', '.')}.lock", fcntl.LOCK_EX)
+        if fd is None or own is None:
+            for f in (fd, own):
+                if f is not None:
+                    os.close(f)
+            raise DomainInUseError(
+                f"ROS_DOMAIN_ID {preferred} is in use by a hybridnav run "
+                f"{'outside any namespace' if fd is None else f'in namespace /{ns}'}; "
+                "choose another --domain-id or --namespace"
+            )
+        return DomainLease(preferred, fd, own)
     if exact:
         if preferred not in ids and preferred != 0:
             raise ValueError(
@@ -126,17 +159,33 @@ def ros_args(
     params: dict[str, object] | None = None,
     params_file: str | Path | None = None,
     node_name: str | None = None,
+    remaps: Sequence[str] = (),
 ) -> list[str]:
-    """`--ros-args` for a node: `-p NAME:=VALUE` for each parameter, an optional params file."""
+    """`--ros-args` for a node: `-p NAME:=VALUE` for each parameter, an optional params file,
+    `-r FROM:=TO` for each remap."""
     args = ["--ros-args"]
     if node_name:
         args += ["-r", f"__node:={node_name}"]
+    for remap in remaps:
+        args += ["-r", remap]
     if params_file is not None:
         args += ["--params-file", str(params_file)]
     for key, value in (params or {}).items():
         text = ("true" if value else "false") if isinstance(value, bool) else str(value)
         args += ["-p", f"{key}:={text}"]
     return args
+
+
+def namespace_remaps(namespace: str, own_clock: bool = True) -> list[str]:
+    """A node's remaps to run under `namespace` ("" or "/": none), as Nav2's bring-up writes
+    them: its relative names move under the namespace with the node, and /tf and /tf_static,
+    absolute in every TF publisher and listener, become the namespace's tf and tf_static.
+    With `own_clock` (the stack has its own simulator) /clock becomes the namespace's clock
+    too, so that two simulators on one domain do not mix their times."""
+    ns = namespace.strip("/")
+    if not ns:
+        return []
+    return [f"__ns:=/{ns}", "/tf:=tf", "/tf_static:=tf_static"] + ["/clock:=clock"] * own_clock
 
 
 @dataclass
@@ -197,11 +246,11 @@ class ProcessGroup:
 
 @contextmanager
 def process_group(
-    log_dir: Path, domain_id: int | None = None, exact: bool = False
+    log_dir: Path, domain_id: int | None = None, exact: bool = False, namespace: str = ""
 ) -> Iterator[ProcessGroup]:
-    """A `ProcessGroup` on a leased domain (exactly `domain_id` with `exact`); on exit every
-    child is stopped, even on error."""
-    lease = lease_domain_id(domain_id, exact)
+    """A `ProcessGroup` on a leased domain (exactly `domain_id` with `exact`, shared with
+    other namespaces with a `namespace`); on exit every child is stopped, even on error."""
+    lease = lease_domain_id(domain_id, exact, namespace)
     group = ProcessGroup(lease.domain_id, log_dir)
     try:
         yield group

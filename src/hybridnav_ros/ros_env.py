@@ -27,7 +27,7 @@ from hybridnav.learning.training import Step
 from hybridnav.task.actions import from_command, to_command
 from hybridnav.task.observation import ObservationBuilder, ObservationSpec, relative_target
 from hybridnav.task.reward import Outcome, RewardConfig, ends_at_intervention, step_reward
-from hybridnav_ros.conversions import quaternion_yaw, stamp_ns
+from hybridnav_ros.conversions import quaternion_yaw, scan_ranges, stamp_ns
 from hybridnav_ros.lockstep import LockstepClient
 from hybridnav_ros.waiting import spin_until
 
@@ -51,13 +51,13 @@ class RosNavigationEnv:
             timeout,
         )
         self.safety = safety
-        self.client = LockstepClient(node, command_topic="/cmd_vel_nav" if safety else "/cmd_vel")
+        self.client = LockstepClient(node, command_topic="cmd_vel_nav" if safety else "cmd_vel")
         self.states: list[SafetyState] = []
         if safety:
-            node.create_subscription(SafetyState, "/safety/state", self.states.append, 10)
+            node.create_subscription(SafetyState, "safety/state", self.states.append, 10)
         self.builder = ObservationBuilder(spec)
         self.subgoals: dict[int, SubGoal] = {}
-        node.create_subscription(SubGoal, "/subgoal", self._on_subgoal, 10)
+        node.create_subscription(SubGoal, "subgoal", self._on_subgoal, 10)
         self.goal = (0.0, 0.0)
         self.target = (0.0, 0.0)  # the sub-goal in force for the next step
         self.action = np.zeros(2, np.float32)
@@ -76,9 +76,12 @@ class RosNavigationEnv:
             spin_until(
                 self.node,
                 lambda: (
-                    self.node.count_publishers("/subgoal") > 0
-                    and self.node.count_publishers("/global_costmap") > 0
-                    and any(n == "/plan_path" for n, _ in self.node.get_service_names_and_types())
+                    self.node.count_publishers("subgoal") > 0
+                    and self.node.count_publishers("global_costmap") > 0
+                    and any(
+                        n == self.node.resolve_service_name("plan_path")
+                        for n, _ in self.node.get_service_names_and_types()
+                    )
                 ),
                 timeout,
                 self.client.executor,
@@ -112,10 +115,9 @@ class RosNavigationEnv:
             else:
                 self.target = self.goal
         d, a = relative_target(x, y, yaw, *self.target)
-        scan = self.client.scan
-        ranges = np.asarray(scan.ranges, float)
+        ranges, increment = scan_ranges(self.client.scan)
         goal = relative_target(x, y, yaw, *self.goal)
-        return self.builder.build(ranges, scan.angle_increment, d, a, goal, self.action)
+        return self.builder.build(ranges, increment, d, a, goal, self.action)
 
     def reset(self, seed: int) -> np.ndarray:
         """Start episode `seed`; in hybrid mode wait for its first sub-goal. A reset whose

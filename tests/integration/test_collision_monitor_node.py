@@ -1,5 +1,7 @@
 """The collision monitor node on its own: one /cmd_vel per /cmd_vel_nav, a wall ahead slows
-it, a NaN command becomes a stop with a warning naming the values."""
+it, a NaN command becomes a stop with a warning naming the values; scans as real drivers
+send them (0.0 "no return", 270 beams from -135 degrees) read right; a scan older than
+`source_timeout` by /clock stops the robot and says why."""
 
 from __future__ import annotations
 
@@ -21,13 +23,17 @@ def test_commands_are_checked_one_for_one_and_a_nan_becomes_a_stop(
     from geometry_msgs.msg import Twist
     from hybridnav_msgs.msg import SafetyState
     from nav_msgs.msg import Odometry
+    from rosgraph_msgs.msg import Clock
     from sensor_msgs.msg import LaserScan
 
     from hybridnav_ros.waiting import spin_until
 
     mon = node_procs.start(
-        "collision_monitor", REPO / "nodes/collision_monitor_node.py", ros_args({})
+        "collision_monitor",
+        REPO / "nodes/collision_monitor_node.py",
+        ros_args({"use_sim_time": True, "source_timeout": 0.5}),
     )
+    clock = ros_node.create_publisher(Clock, "/clock", 10)
     odom = ros_node.create_publisher(Odometry, "/odom", 10)
     scan = ros_node.create_publisher(LaserScan, "/scan", 10)
     nav = ros_node.create_publisher(Twist, "/cmd_vel_nav", 10)
@@ -60,6 +66,7 @@ def test_commands_are_checked_one_for_one_and_a_nan_becomes_a_stop(
     commands = 0
     for k in range(1, 20):  # /scan, /odom and /cmd_vel_nav are separate topics: the first
         s.header.stamp = o.header.stamp = Time(sec=k)  # commands may come before the scan
+        clock.publish(Clock(clock=Time(sec=k)))
         odom.publish(o)
         scan.publish(s)
         full, state = command(0.5, 0.0)  # would reach the wall within 1 s
@@ -74,3 +81,39 @@ def test_commands_are_checked_one_for_one_and_a_nan_becomes_a_stop(
     assert (bad.linear.x, bad.angular.z) == (0.0, 0.0)
     spin_until(ros_node, lambda: "is not finite" in mon.log_tail(), 5, what="the warning")
     assert len(sent) == len(states) == commands  # one /cmd_vel per /cmd_vel_nav
+
+    def observe(scan_msg: LaserScan, sec: int, v: float) -> tuple[Twist, SafetyState]:
+        """The scan and odometry of time `sec` in, then a command: what the monitor sent."""
+        scan_msg.header.stamp = o.header.stamp = Time(sec=sec)
+        clock.publish(Clock(clock=Time(sec=sec)))
+        odom.publish(o)
+        scan.publish(scan_msg)
+        for _ in range(20):  # until it has them: the topics are separate
+            out = command(v, 0.0)
+            if out[1].header.stamp.sec == sec:
+                return out
+        raise AssertionError(f"the monitor never took the scan of {sec} s")
+
+    # the LDS driver's "no return" everywhere: nothing is near, not a point at the LiDAR
+    blank = LaserScan(angle_increment=s.angle_increment, range_min=0.12, range_max=3.5)
+    blank.ranges = [0.0] * 360
+    full, state = observe(blank, 30, 0.5)
+    assert full.linear.x == 0.5 and state.decision == SafetyState.PASS
+    assert not math.isfinite(state.clearance) and state.reason == ""
+    # a 270-degree LiDAR from -135 degrees, the same wall 0.5 m ahead: read where it is
+    wide = LaserScan(angle_min=math.radians(-135), angle_increment=math.radians(1),
+                     range_min=0.12, range_max=3.5)  # fmt: skip
+    wide.ranges = [0.5 / math.cos(math.radians(a)) if abs(a) < 60 else math.inf
+                   for a in range(-135, 135)]  # fmt: skip
+    slowed, state = observe(wide, 31, 0.5)  # would reach the wall within 1 s
+    assert slowed.linear.x < 0.5 and state.decision != SafetyState.PASS
+    assert state.clearance == pytest.approx(0.5, abs=0.01)
+    # the clock goes on, the scans do not: older than source_timeout, every command stops
+    clock.publish(Clock(clock=Time(sec=31, nanosec=600_000_000)))
+    for _ in range(20):  # until the clock is in
+        stopped, state = command(0.3, 0.0)
+        if state.reason:
+            break
+    assert (stopped.linear.x, stopped.angular.z) == (0.0, 0.0)
+    assert state.decision == SafetyState.STOPPED
+    assert "'/scan' is 0.60 s old (source_timeout 0.5 s)" in state.reason

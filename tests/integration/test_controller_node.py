@@ -123,12 +123,13 @@ def test_a_subgoal_that_says_wait_gets_a_zero_twist_and_is_counted(
     spin_until(ros_node, lambda: ros_node.count_subscribers("/cmd_vel") >= 1, 30, ex,
                what="its /cmd_vel")  # fmt: skip
     g = PoseStamped()
-    g.header.stamp, g.header.frame_id = Time(sec=1), "map"
-    g.pose.position.x = 2.0
+    g.header.stamp, g.header.frame_id = Time(sec=2), "map"  # as the navigator stamps it:
+    g.pose.position.x = 2.0  # with the newest odometry's time
     goal.publish(g)
 
-    def observe(sec: int, wait: bool) -> Twist:
-        t = Time(sec=sec)
+    def observe(step: int, wait: bool) -> Twist:
+        """The inputs of control step `step` (0.1 s apart from 2 s on), then the command."""
+        t = Time(sec=2, nanosec=step * 100_000_000)
         o = Odometry()
         o.header.stamp = t
         o.pose.pose.orientation.w = 1.0
@@ -145,14 +146,14 @@ def test_a_subgoal_that_says_wait_gets_a_zero_twist_and_is_counted(
                 spin_until(ros_node, lambda: len(twists) > n, 0.5, ex, what="a /cmd_vel")
             if len(twists) > n:
                 return twists[-1]
-        raise TimeoutError(f"no /cmd_vel for the observation at {sec} s")
+        raise TimeoutError(f"no /cmd_vel for the observation of step {step}")
 
-    waited = observe(2, wait=True)
+    waited = observe(0, wait=True)
     assert (waited.linear.x, waited.angular.z) == (0.0, 0.0)
-    driven = observe(3, wait=False)  # the untrained policy's own command
+    driven = observe(1, wait=False)  # the untrained policy's own command
     assert (driven.linear.x, driven.angular.z) != (0.0, 0.0)
     end = EpisodeResult()
-    end.header.stamp = Time(sec=4)
+    end.header.stamp = Time(sec=2, nanosec=200_000_000)
     result.publish(end)
     spin_until(ros_node, lambda: bool(stats), 10, ex, what="/navigation/control_stats")
     assert (stats[-1].steps, stats[-1].waits) == (2, 1)

@@ -21,7 +21,8 @@ def test_the_committed_layout_is_the_generated_one() -> None:
 
 def test_every_topic_in_the_layout_is_recorded_and_bridged() -> None:
     bag = (REPO / "src/hybridnav_ros/bag.py").read_text()  # TOPICS, without importing rclpy
-    carried = set(re.findall(r'\("(/[^"]+)", "[a-z_]+/msg/', bag))
+    # relative names (resolved at the root namespace), and /clock, /tf, /tf_static
+    carried = {"/" + t.lstrip("/") for t in re.findall(r'\("(/?[^"]+)", "[a-z_]+/msg/', bag)}
     data = json.loads((REPO / "config/foxglove_layout.json").read_text())
     shown = set(re.findall(r'"(/[a-z_/]+)', json.dumps(data)))
     shown = {t.split(".")[0] for t in shown}

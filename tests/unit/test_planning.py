@@ -157,6 +157,20 @@ def test_costmap_marks_scan_hits_and_clears_them_again() -> None:
     assert cm.is_free(1.0, 0.0) and not cm.marks.any()
 
 
+def test_a_beam_with_no_return_neither_marks_nor_clears() -> None:
+    cm = Costmap(
+        Grid(np.zeros((80, 80), np.int8), 0.05, (-2.0, -2.0)), CostmapConfig(inflation_radius=0.2)
+    )
+    ranges = np.full(360, np.inf)
+    ranges[0] = 1.0
+    cm.update_from_scan(0.0, 0.0, 0.0, ranges, 0.0, math.radians(1))
+    # REP 117 "no return" (hybridnav.task.laser_scan) on every beam: nothing known
+    cm.update_from_scan(0.0, 0.0, 0.0, np.full(360, np.nan), 0.0, math.radians(1))
+    assert not cm.is_free(1.0, 0.0)
+    cm.update_from_scan(0.0, 0.0, 0.0, np.full(360, np.inf), 0.0, math.radians(1))
+    assert cm.is_free(1.0, 0.0)  # free to range: cleared
+
+
 def test_beams_of_a_moving_obstacle_clear_but_do_not_mark() -> None:
     cm = Costmap(
         Grid(np.zeros((80, 80), np.int8), 0.05, (-2.0, -2.0)), CostmapConfig(inflation_radius=0.2)

@@ -18,3 +18,6 @@ float64 ttc_out
 float64 clearance
 # Moving obstacles tracked in the scan.
 uint32 tracks
+# Why the command was stopped whatever it was: "" normally; else the source that cannot be
+# trusted (no scan or odometry yet, or the newest older than source_timeout).
+string reason

@@ -192,7 +192,9 @@ class Costmap:
         unmarked: NDArray[np.bool_] | None = None,
     ) -> None:
         """Clear along each beam, then mark each hit (static cells are never cleared);
-        beams flagged in `unmarked` (a moving obstacle's) clear but mark nothing."""
+        beams flagged in `unmarked` (a moving obstacle's) clear but mark nothing. REP 117:
+        +inf clears as far as `clear_max_range`; -inf (too close) and NaN (no return) clear
+        nothing and mark nothing."""
         c, s = math.cos(yaw), math.sin(yaw)
         ox = x + c * sensor_offset[0] - s * sensor_offset[1]
         oy = y + s * sensor_offset[0] + c * sensor_offset[1]
@@ -200,7 +202,9 @@ class Costmap:
         angles = yaw + angle_min + angle_increment * np.arange(len(r))
         hit = np.isfinite(r) & (r > 0)
         length = np.where(hit, r, self.cfg.clear_max_range)
-        length = np.where(r == -np.inf, 0.0, np.minimum(length, self.cfg.clear_max_range))
+        length = np.where(
+            (r == -np.inf) | np.isnan(r), 0.0, np.minimum(length, self.cfg.clear_max_range)
+        )
         res = self.resolution
         h, w = self.marks.shape
         marks = self.marks.copy()
