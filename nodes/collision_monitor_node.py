@@ -37,7 +37,7 @@ from hybridnav.safety.safety_layer import SafetyLayer
 from hybridnav.task.stamp_history import StampHistory
 from hybridnav_ros.conversions import quaternion_yaw, scan_ranges, stamp_ns
 from hybridnav_ros.node_main import run_node
-from hybridnav_ros.parameters import SENSOR_PARAMS, declare_parameters
+from hybridnav_ros.parameters import SENSOR_PARAMS, declare_parameters, nonnegative
 from hybridnav_ros.qos import scan_qos, subscribe
 
 DEFAULTS = SafetyConfig()
@@ -85,7 +85,7 @@ PARAMS: dict[str, tuple[object, str]] = {
 class CollisionMonitorNode(Node):
     def __init__(self) -> None:
         super().__init__("collision_monitor")
-        p = declare_parameters(self, PARAMS)
+        p = declare_parameters(self, PARAMS, live={"source_timeout": self.set_source_timeout})
         cfg = SafetyConfig(
             horizon=float(p["horizon"]),
             min_ttc=float(p["min_ttc"]),
@@ -102,7 +102,7 @@ class CollisionMonitorNode(Node):
         self.layer = SafetyLayer(cfg)
         self.odom: StampHistory[Odometry] = StampHistory()
         self.tolerance_ns = int(float(p["transform_tolerance"]) * 1e9)
-        self.source_timeout_ns = int(float(p["source_timeout"]) * 1e9)
+        self.set_source_timeout(p["source_timeout"])
         self.newest_scan = -1  # stamp [ns] of the newest scan, for the fail-safe stop
         self.stale_stops = 0  # commands of this episode stopped by it
         self.scan: LaserScan | None = None  # waiting for its odometry
@@ -199,6 +199,9 @@ class CollisionMonitorNode(Node):
         state.ttc_in, state.ttc_out, state.clearance = out.ttc, out.ttc_out, out.clearance
         state.tracks = len(self.layer.moving)
         self.pub_state.publish(state)
+
+    def set_source_timeout(self, seconds: object) -> None:
+        self.source_timeout_ns = int(nonnegative(seconds) * 1e9)
 
     def stale_source(self) -> str:
         """Why the sources cannot be trusted now ("" when they can)."""

@@ -31,7 +31,7 @@ import itertools
 import math
 import sys
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from builtin_interfaces.msg import Duration
 from geometry_msgs.msg import PoseStamped
@@ -54,7 +54,7 @@ from hybridnav.world.occupancy import Grid
 from hybridnav_ros.cdr_fields import odom_fields, safety_fields, subgoal_fields
 from hybridnav_ros.conversions import grid_from_msg, stamp_ns
 from hybridnav_ros.node_main import run_node
-from hybridnav_ros.parameters import declare_parameters
+from hybridnav_ros.parameters import declare_parameters, nonnegative
 
 # Nav2 Jazzy's ComputePathToPose error codes, which bt_navigator passes up as its own
 UNKNOWN, TF_ERROR, GOAL_OUTSIDE_MAP, GOAL_OCCUPIED, NO_VIAPOINTS_GIVEN = 200, 202, 204, 206, 209
@@ -102,7 +102,11 @@ class Job:
 class NavigatorNode(Node):
     def __init__(self) -> None:
         super().__init__("navigator")
-        p = declare_parameters(self, PARAMS)
+        live = {
+            name: lambda v, name=name: self.set_checker(**{name: nonnegative(v)})
+            for name in ("xy_goal_tolerance", "trans_stopped_velocity", "rot_stopped_velocity")
+        }
+        p = declare_parameters(self, PARAMS, live=live)
         self.checker = GoalChecker(
             float(p["xy_goal_tolerance"]),
             float(p["trans_stopped_velocity"]),
@@ -161,6 +165,10 @@ class NavigatorNode(Node):
             f"serving navigate_to_pose, navigate_through_poses and goal_pose; goal tolerance "
             f"{self.checker.xy_goal_tolerance} m"
         )
+
+    def set_checker(self, **change: float) -> None:
+        """A live change of the goal checker's tolerances (from the next odometry on)."""
+        self.checker = replace(self.checker, **change)
 
     # -- inputs ----------------------------------------------------------------------------
     def on_map(self, msg: OccupancyGrid) -> None:

@@ -49,7 +49,7 @@ from hybridnav.task.observation import ObservationBuilder, relative_target
 from hybridnav.task.stamp_history import StampHistory
 from hybridnav_ros.conversions import quaternion_yaw, scan_ranges, stamp_ns
 from hybridnav_ros.node_main import run_node
-from hybridnav_ros.parameters import SENSOR_PARAMS, declare_parameters
+from hybridnav_ros.parameters import SENSOR_PARAMS, declare_parameters, nonnegative
 from hybridnav_ros.qos import scan_qos, subscribe
 
 PARAMS: dict[str, tuple[object, str]] = {
@@ -80,12 +80,12 @@ PARAMS: dict[str, tuple[object, str]] = {
 class ControllerNode(Node):
     def __init__(self) -> None:
         super().__init__("td3_controller")
-        p = declare_parameters(self, PARAMS)
+        p = declare_parameters(self, PARAMS, live={"input_timeout": self.set_input_timeout})
         set_threads(1)
         self.policy = load_policy(str(p["policy"]))
         self.builder = ObservationBuilder(self.policy.spec)
         self.use_subgoals = bool(p["use_subgoals"])
-        self.timeout_ns = int(float(p["input_timeout"]) * 1e9)
+        self.set_input_timeout(p["input_timeout"])
         self.approach = GoalApproach(radius=float(p["goal_approach"]))
         self.publish_stop = bool(p["publish_stop"])
         tolerance = float(p["xy_goal_tolerance"])
@@ -121,6 +121,9 @@ class ControllerNode(Node):
             f"policy {p['policy']} ({self.policy.meta.get('algorithm')}, "
             f"{self.policy.spec.size} inputs), sub-goals {'on' if self.use_subgoals else 'off'}"
         )
+
+    def set_input_timeout(self, seconds: object) -> None:
+        self.timeout_ns = int(nonnegative(seconds) * 1e9)
 
     # -- inputs ----------------------------------------------------------------------------
     def on_goal(self, msg: PoseStamped) -> None:

@@ -1,7 +1,8 @@
 """The collision monitor node on its own: one /cmd_vel per /cmd_vel_nav, a wall ahead slows
 it, a NaN command becomes a stop with a warning naming the values; scans as real drivers
 send them (0.0 "no return", 270 beams from -135 degrees) read right; a scan older than
-`source_timeout` by /clock stops the robot and says why."""
+`source_timeout` by /clock stops the robot and says why; `ros2 param set` of
+`source_timeout` takes effect, of a parameter read at start-up is refused with the reason."""
 
 from __future__ import annotations
 
@@ -23,10 +24,12 @@ def test_commands_are_checked_one_for_one_and_a_nan_becomes_a_stop(
     from geometry_msgs.msg import Twist
     from hybridnav_msgs.msg import SafetyState
     from nav_msgs.msg import Odometry
+    from rcl_interfaces.srv import SetParameters
+    from rclpy.parameter import Parameter
     from rosgraph_msgs.msg import Clock
     from sensor_msgs.msg import LaserScan
 
-    from hybridnav_ros.waiting import spin_until
+    from hybridnav_ros.waiting import call_service, spin_until
 
     mon = node_procs.start(
         "collision_monitor",
@@ -117,3 +120,18 @@ def test_commands_are_checked_one_for_one_and_a_nan_becomes_a_stop(
     assert (stopped.linear.x, stopped.angular.z) == (0.0, 0.0)
     assert state.decision == SafetyState.STOPPED
     assert "'/scan' is 0.60 s old (source_timeout 0.5 s)" in state.reason
+
+    # ros2 param set: source_timeout applies at once, a parameter read at start is refused
+    def set_parameter(name: str, value: object):
+        req = SetParameters.Request(parameters=[Parameter(name, value=value).to_parameter_msg()])
+        return call_service(ros_node, params, req, 10.0).results[0]
+
+    params = ros_node.create_client(SetParameters, "/collision_monitor/set_parameters")
+    applied = set_parameter("source_timeout", 2.0)
+    assert applied.successful, applied.reason
+    passed, state = command(0.3, 0.0)  # the same 0.6 s old scan is young enough now
+    assert state.reason == "" and passed.linear.x > 0.0
+    refused = set_parameter("horizon", 3.0)
+    assert not refused.successful
+    assert "horizon is read when collision_monitor starts" in refused.reason
+    assert not set_parameter("source_timeout", -1.0).successful  # out of range
