@@ -209,12 +209,12 @@ class CollisionMonitorNode(Node):
         newest_odom = self.odom.newest()
         for name, stamp in (("scan", self.newest_scan),
                             ("odom", newest_odom[0] if newest_odom else -1)):  # fmt: skip
-            topic = self.resolve_topic_name(f"/{name}")
             if stamp < 0:
-                return f"no message on '{topic}' yet"
+                return f"no message on '{self.resolve_topic_name(name)}' yet"
             if now - stamp > self.source_timeout_ns:
                 return (
-                    f"the newest on '{topic}' is {(now - stamp) * 1e-9:.2f} s old "
+                    f"the newest on '{self.resolve_topic_name(name)}' is "
+                    f"{(now - stamp) * 1e-9:.2f} s old "
                     f"(source_timeout {self.source_timeout_ns * 1e-9:g} s)"
                 )
         return ""

@@ -19,6 +19,8 @@ from hybridnav_msgs.msg import SafetyState, SubGoal
 from nav_msgs.msg import Odometry
 from rclpy.serialization import deserialize_message
 
+from hybridnav_ros.conversions import stamp_ns
+
 CDR_LE = b"\x00\x01"
 _U32 = struct.Struct("<I")
 _STAMP = struct.Struct("<iI")
@@ -64,16 +66,12 @@ def _header(data: bytes) -> tuple[int, int]:
     return sec * 1_000_000_000 + nanosec, _after_string(data, 12)
 
 
-def _ns(stamp) -> int:  # builtin_interfaces/Time
-    return stamp.sec * 1_000_000_000 + stamp.nanosec
-
-
 def odom_fields(data: bytes) -> OdomFields:
     """nav_msgs/Odometry: stamp, position x and y, linear x and angular z speeds."""
     if data[:2] != CDR_LE:
         m = deserialize_message(data, Odometry)
         p, t = m.pose.pose.position, m.twist.twist
-        return OdomFields(_ns(m.header.stamp), p.x, p.y, t.linear.x, t.angular.z)
+        return OdomFields(stamp_ns(m.header.stamp), p.x, p.y, t.linear.x, t.angular.z)
     stamp, pos = _header(data)
     pos = _align(_after_string(data, pos), 8)  # child_frame_id, then the pose's doubles
     x, y = _POSITION_XY.unpack_from(data, pos)
@@ -85,7 +83,7 @@ def safety_fields(data: bytes) -> SafetyFields:
     """hybridnav_msgs/SafetyState: stamp, decision and the speed sent."""
     if data[:2] != CDR_LE:
         m = deserialize_message(data, SafetyState)
-        return SafetyFields(_ns(m.header.stamp), m.decision, m.v_out)
+        return SafetyFields(stamp_ns(m.header.stamp), m.decision, m.v_out)
     stamp, pos = _header(data)
     _, _, v_out = _SPEEDS.unpack_from(data, _align(pos + 1, 8))  # after the uint8 decision
     return SafetyFields(stamp, data[pos], v_out)
@@ -95,7 +93,7 @@ def subgoal_fields(data: bytes) -> SubGoalFields:
     """hybridnav_msgs/SubGoal: stamp and whether the robot should wait."""
     if data[:2] != CDR_LE:
         m = deserialize_message(data, SubGoal)
-        return SubGoalFields(_ns(m.header.stamp), bool(m.wait))
+        return SubGoalFields(stamp_ns(m.header.stamp), bool(m.wait))
     stamp, pos = _header(data)
     pos = _align(pos, 8) + 5 * 8  # target (3 doubles), distance, angle
     return SubGoalFields(stamp, _SUBGOAL_FLAGS.unpack_from(data, pos)[3])
