@@ -7,7 +7,9 @@ successive scans (`hybridnav.safety`), and exactly one /cmd_vel goes out for it:
 command itself when its time to collision is at least `min_ttc`, otherwise the closest
 twist that stays clear. It sees only what a robot has (/scan, /odom); /navigation/goal and
 /navigation/result only mark the episodes for its account. Per command it publishes
-/safety/state (hybridnav_msgs/SafetyState); per episode /safety/stats (SafetyStats).
+/safety/state (hybridnav_msgs/SafetyState); per episode /safety/stats (SafetyStats); when
+it begins to stop or to back the robot up, a STOP or REVERSE on /navigation/events
+(hybridnav_msgs/NavigationEvent: the recoveries the navigator's feedback counts).
 
 It fails safe, as Nav2's collision monitor does: while it has no scan or odometry, or the
 newest is older than `source_timeout` by its clock (sim time from /clock under a simulator,
@@ -26,7 +28,7 @@ from dataclasses import replace
 
 import numpy as np
 from geometry_msgs.msg import PoseStamped, Twist
-from hybridnav_msgs.msg import EpisodeResult, SafetyState, SafetyStats
+from hybridnav_msgs.msg import EpisodeResult, NavigationEvent, SafetyState, SafetyStats
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
@@ -109,7 +111,9 @@ class CollisionMonitorNode(Node):
         self.checked_stamp = None
         self.last_observed: tuple | None = None  # (stamp ns, what layer.observe took)
         self.compute: list[float] = []
+        self.stopping = False  # the last command was stopped or reversed
         self.pub = self.create_publisher(Twist, "cmd_vel", 10)
+        self.pub_event = self.create_publisher(NavigationEvent, "navigation/events", 10)
         self.pub_state = self.create_publisher(SafetyState, "safety/state", 10)
         self.pub_stats = self.create_publisher(SafetyStats, "safety/stats", 10)
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
@@ -128,6 +132,7 @@ class CollisionMonitorNode(Node):
         that came before the goal (the navigator's goal follows an episode's first
         observation) is observed again."""
         self.layer.reset()
+        self.stopping = False
         last = self.last_observed
         if last is not None and last[0] >= stamp_ns(msg.header.stamp):
             self.layer.observe(*last[1:])
@@ -199,6 +204,20 @@ class CollisionMonitorNode(Node):
         state.ttc_in, state.ttc_out, state.clearance = out.ttc, out.ttc_out, out.clearance
         state.tracks = len(self.layer.moving)
         self.pub_state.publish(state)
+        stopping = out.decision == Decision.STOPPED or out.v < 0.0
+        if stopping and not self.stopping:
+            self.publish_event(NavigationEvent.REVERSE if out.v < 0.0 else NavigationEvent.STOP)
+        self.stopping = stopping
+
+    def publish_event(self, event: int) -> None:
+        msg = NavigationEvent(event=event)
+        if self.checked_stamp is not None:
+            msg.header.stamp = self.checked_stamp
+        newest = self.odom.newest()
+        if newest is not None:
+            msg.header.frame_id = newest[1].header.frame_id
+            msg.position = newest[1].pose.pose.position
+        self.pub_event.publish(msg)
 
     def set_source_timeout(self, seconds: object) -> None:
         self.source_timeout_ns = int(nonnegative(seconds) * 1e9)

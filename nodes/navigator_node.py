@@ -8,10 +8,13 @@ Pose tool and Foxglove publish it: reliable, volatile, depth 5) is checked again
 handed to the planning chain on `navigation/goal` (latched), stamped with the newest
 odometry's time: a goal is "now" when it arrives, whatever clock stamped it. The chain
 (re-planning monitor, sub-goal manager, controller, collision monitor) plans and drives to
-it. On every odometry the goal checker (`hybridnav.task.goal_checker`: within
-`xy_goal_tolerance`, stopped) decides arrival; then, on cancel, and on preemption by a
+it. The controller's goal checker (`hybridnav.task.goal_checker`: within
+`xy_goal_tolerance`, stopped; Nav2's controller server hosts its goal checker too) says
+when the goal is reached, on `navigation/events`; then, on cancel, and on preemption by a
 newer goal, the navigator publishes `navigation/goal_ended` (std_msgs/Header, frame_id
-the outcome) and the controller stops.
+the outcome) and the controller stops. Nothing reaches the navigator per control step:
+the chain tells it of events (hybridnav_msgs/NavigationEvent), and it reads the newest
+odometry only when it needs the pose (`hybridnav_ros.latest_sample`).
 
 Results follow Nav2: SUCCEEDED with error_code 0; a goal it cannot take is ABORTED with
 one of Nav2 ComputePathToPose's codes, as bt_navigator passes them up (GOAL_OUTSIDE_MAP,
@@ -20,9 +23,13 @@ message naming the reason; a preempted goal is ABORTED ("preempted"), a cancelle
 CANCELED. Feedback every `feedback_period` s of wall time (lockstep sim time may stand
 still): current pose, navigation time and the estimate of what is left (sim time),
 distance remaining along `global_plan`, and number_of_recoveries: the collision monitor's
-stops and reverses (onsets, from `safety/state`), the yields to movers (onsets of a
-`subgoal` that says wait) and the re-plans (every `global_plan` for the goal after its
-first: the monitor re-plans on a blocked route or when the robot left the plan).
+stops and reverses (each onset, its STOP and REVERSE events), the yields to movers (the
+sub-goal manager's YIELD events) and the re-plans (every `global_plan` for the goal after
+its first: the monitor re-plans on a blocked route or when the robot left the plan).
+
+Under a simulator an episode's end (`navigation/result`) ends the running goal: once the
+controller's verdict on the episode's last odometry is in (REACHED: SUCCEEDED; NOT_REACHED:
+ABORTED with the simulator's outcome), or after `verdict_wait` s without one.
 """
 
 from __future__ import annotations
@@ -31,11 +38,11 @@ import itertools
 import math
 import sys
 import time
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 from builtin_interfaces.msg import Duration
 from geometry_msgs.msg import PoseStamped
-from hybridnav_msgs.msg import EpisodeResult, SafetyState, SubGoal
+from hybridnav_msgs.msg import EpisodeResult, NavigationEvent
 from nav2_msgs.action import NavigateThroughPoses, NavigateToPose
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
@@ -44,30 +51,24 @@ from rclpy.clock import Clock, ClockType
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
-from rclpy.serialization import deserialize_message
 from std_msgs.msg import Header
 
 from hybridnav.planning.goal_validation import goal_problem, path_remaining
-from hybridnav.task.goal_checker import GoalChecker
 from hybridnav.task.reward import Outcome
 from hybridnav.world.occupancy import Grid
-from hybridnav_ros.cdr_fields import odom_fields, safety_fields, subgoal_fields
 from hybridnav_ros.conversions import grid_from_msg, stamp_ns
+from hybridnav_ros.latest_sample import LatestSample
 from hybridnav_ros.node_main import run_node
-from hybridnav_ros.parameters import declare_parameters, nonnegative
+from hybridnav_ros.parameters import declare_parameters
 
 # Nav2 Jazzy's ComputePathToPose error codes, which bt_navigator passes up as its own
 UNKNOWN, TF_ERROR, GOAL_OUTSIDE_MAP, GOAL_OCCUPIED, NO_VIAPOINTS_GIVEN = 200, 202, 204, 206, 209
 SUCCEEDED, ABORTED, CANCELED = "succeeded", "aborted", "canceled"
 OUTCOMES = {o.value: o.name for o in Outcome}
+RECOVERIES = (NavigationEvent.STOP, NavigationEvent.REVERSE, NavigationEvent.YIELD)
+SAME_GOAL = 1e-6  # [m] an event's goal is the current waypoint when this near
 
 PARAMS: dict[str, tuple[object, str]] = {
-    "xy_goal_tolerance": (0.25, "[m] a goal this near counts as reached (Nav2's default)"),
-    "trans_stopped_velocity": (
-        0.25,
-        "[m/s] at or below: stopped, for the goal checker (the experiments: 1e9, any speed)",
-    ),
-    "rot_stopped_velocity": (0.25, "[rad/s] at or below: stopped, for the goal checker"),
     "goal_clearance": (0.2, "[m] a goal nearer than this to an occupied map cell is refused"),
     "feedback_period": (0.1, "[s] wall time between feedback messages (>= 5 Hz: <= 0.2)"),
     "nominal_speed": (0.3, "[m/s] for estimated_time_remaining before the robot has moved"),
@@ -77,6 +78,11 @@ PARAMS: dict[str, tuple[object, str]] = {
         "[s] a goal stamped with this stack's clock, up to this far ahead of the newest "
         "odometry, starts at its stamp (a lockstep client names the episode's first "
         "observation); any other stamp (system time, zero) means now",
+    ),
+    "verdict_wait": (
+        1.0,
+        "[s] wall time a simulator's episode end waits for the controller's goal-checker "
+        "verdict before it ends the goal without one",
     ),
 }
 
@@ -94,6 +100,7 @@ class Job:
     error_code: int = 0
     error_msg: str = ""
     reported: bool = False  # its action result has been sent
+    verdict_ns: int = -1  # the odometry stamp of the controller's NOT_REACHED verdict
     plans: int = 0
     recoveries: int = 0
     start_remaining: float | None = None  # distance remaining when the robot was first seen
@@ -102,30 +109,20 @@ class Job:
 class NavigatorNode(Node):
     def __init__(self) -> None:
         super().__init__("navigator")
-        live = {
-            name: lambda v, name=name: self.set_checker(**{name: nonnegative(v)})
-            for name in ("xy_goal_tolerance", "trans_stopped_velocity", "rot_stopped_velocity")
-        }
-        p = declare_parameters(self, PARAMS, live=live)
-        self.checker = GoalChecker(
-            float(p["xy_goal_tolerance"]),
-            float(p["trans_stopped_velocity"]),
-            float(p["rot_stopped_velocity"]),
-        )
+        p = declare_parameters(self, PARAMS)
         self.clearance = float(p["goal_clearance"])
         self.nominal_speed = max(float(p["nominal_speed"]), 1e-3)
         self.frame = str(p["map_frame"])
         self.stamp_tolerance_ns = int(float(p["stamp_tolerance"]) * 1e9)
+        self.verdict_wait = float(p["verdict_wait"])
         self.grid: Grid | None = None
-        self.odom_raw: bytes | None = None  # the newest odometry, deserialized for feedback
-        self.odom_ns = 0
+        self.odom: LatestSample[Odometry] = LatestSample(self, Odometry, "odom")
+        self.odom_ns = 0  # the stamp of the newest odometry taken
         self.last_end_ns = -1
         self.plan: list[tuple[float, float]] = []
         self.job: Job | None = None
         self.finishing: list[Job] = []  # cancelled, their action results not yet sent
         self.reporting: dict[int, Job] = {}  # by goal handle: results being sent
-        self.stopping = False  # the collision monitor stopped or reversed on the last command
-        self.waiting = False  # the last sub-goal said wait
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
         rviz = QoSProfile(
             depth=5,
@@ -135,17 +132,13 @@ class NavigatorNode(Node):
         self.pub_goal = self.create_publisher(PoseStamped, "navigation/goal", latched)
         self.pub_ended = self.create_publisher(Header, "navigation/goal_ended", 10)
         self.create_subscription(OccupancyGrid, "map", self.on_map, latched)
-        # every step's odometry, safety state and sub-goal: read raw, a few fields each
-        # (hybridnav_ros.cdr_fields), which costs a third of rclpy's deserialisation
-        self.create_subscription(Odometry, "odom", self.on_odom, 10, raw=True)
         self.create_subscription(Path, "global_plan", self.on_plan, latched)
         self.create_subscription(PoseStamped, "goal_pose", self.on_goal_pose, rviz)
-        self.create_subscription(SafetyState, "safety/state", self.on_safety, 10, raw=True)
-        self.create_subscription(SubGoal, "subgoal", self.on_subgoal, 10, raw=True)
+        self.create_subscription(NavigationEvent, "navigation/events", self.on_event, 50)
         # a simulator's episode end (collision, timeout, its own success judgement) is the
         # world's verdict on the running goal: it ends it (ABORTED unless already reached)
         self.create_subscription(EpisodeResult, "navigation/result", self.on_world_end, 10)
-        self.world_end: EpisodeResult | None = None  # waiting for its final odometry
+        self.world_end: tuple[EpisodeResult, float] | None = None  # and its wall arrival
         self.servers = {
             action: ActionServer(
                 self,
@@ -161,14 +154,17 @@ class NavigatorNode(Node):
         }  # fmt: skip
         steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.create_timer(float(p["feedback_period"]), self.on_timer, clock=steady)
-        self.get_logger().info(
-            f"serving navigate_to_pose, navigate_through_poses and goal_pose; goal tolerance "
-            f"{self.checker.xy_goal_tolerance} m"
-        )
+        self.get_logger().info("serving navigate_to_pose, navigate_through_poses and goal_pose")
 
-    def set_checker(self, **change: float) -> None:
-        """A live change of the goal checker's tolerances (from the next odometry on)."""
-        self.checker = replace(self.checker, **change)
+    def destroy_node(self) -> None:
+        self.odom.destroy()
+        super().destroy_node()
+
+    def newest_odom(self) -> Odometry | None:
+        msg = self.odom.take()
+        if msg is not None:
+            self.odom_ns = max(self.odom_ns, stamp_ns(msg.header.stamp))
+        return msg
 
     # -- inputs ----------------------------------------------------------------------------
     def on_map(self, msg: OccupancyGrid) -> None:
@@ -181,49 +177,55 @@ class NavigatorNode(Node):
             job.plans += 1
             job.recoveries += job.plans > 1  # a re-plan for the same goal
 
-    def on_safety(self, data: bytes) -> None:
-        msg = safety_fields(data)
-        stopping = msg.decision == SafetyState.STOPPED or msg.v_out < 0.0
-        if self.job is not None and stopping and not self.stopping:
-            self.job.recoveries += 1
-        self.stopping = stopping
-
-    def on_subgoal(self, data: bytes) -> None:
-        wait = subgoal_fields(data).wait
-        if self.job is not None and wait and not self.waiting:
-            self.job.recoveries += 1
-        self.waiting = wait
-
-    def on_odom(self, data: bytes) -> None:
-        o = odom_fields(data)
-        self.odom_raw, self.odom_ns = data, o.stamp_ns
-        job = self.job
-        running = job is not None and job.outcome is None
-        if running and self.checker.reached(o.x, o.y, job.waypoints[0], o.vx, o.wz):
+    def on_event(self, msg: NavigationEvent) -> None:
+        job, stamp = self.job, stamp_ns(msg.header.stamp)
+        if job is None or job.outcome is not None or stamp < job.started_ns:
+            return  # about a goal that has ended
+        if msg.event in RECOVERIES:
+            job.recoveries += 1
+            return
+        target = job.waypoints[0]
+        if math.dist((msg.position.x, msg.position.y), target) > SAME_GOAL:
+            return  # the verdict on a waypoint before this one
+        if msg.event == NavigationEvent.REACHED:
             if len(job.waypoints) > 1:  # through poses: on to the next one
                 job.waypoints.pop(0)
-                self.publish_goal(job.waypoints[0], self.odom_ns)
+                self.newest_odom()
+                self.publish_goal(job.waypoints[0], max(self.odom_ns, stamp))
             else:
                 self.end(job, SUCCEEDED, 0, "")
+        elif msg.event == NavigationEvent.NOT_REACHED:
+            job.verdict_ns = stamp
         self.apply_world_end()
 
     def on_world_end(self, msg: EpisodeResult) -> None:
-        self.world_end = msg
+        self.world_end = (msg, time.monotonic())
         self.apply_world_end()
 
     def apply_world_end(self) -> None:
-        """The simulator ended the episode: once the goal checker has seen its last
-        odometry (the result and that odometry come on two topics, in either order), a goal
-        still running ends ABORTED with the simulator's outcome."""
-        res = self.world_end
-        if res is None or self.odom_ns < stamp_ns(res.header.stamp):
+        """The simulator ended the episode: a goal still running ends ABORTED with the
+        simulator's outcome once the controller's goal checker said it was not reached at
+        the episode's last odometry (the result and the verdict come from two nodes, in
+        either order; a REACHED has ended the goal SUCCEEDED already), or after
+        `verdict_wait` s without a verdict."""
+        if self.world_end is None:
+            return
+        res, arrived = self.world_end
+        end_ns = stamp_ns(res.header.stamp)
+        job = self.job
+        running = job is not None and job.outcome is None and job.started_ns <= end_ns
+        late = time.monotonic() - arrived > self.verdict_wait
+        if running and job.verdict_ns < end_ns and not late:
             return
         self.world_end = None
-        self.last_end_ns = max(self.last_end_ns, stamp_ns(res.header.stamp))
-        job = self.job
-        if job is not None and job.outcome is None:
+        self.last_end_ns = max(self.last_end_ns, end_ns)
+        if running:
             outcome = OUTCOMES.get(res.outcome, str(res.outcome))
-            self.end(job, ABORTED, UNKNOWN, f"the simulator ended the episode: {outcome}")
+            why = f"the simulator ended the episode: {outcome}"
+            if job.verdict_ns < end_ns:
+                why += f" (no goal-checker verdict from the controller in {self.verdict_wait} s)"
+                self.get_logger().warning(why)
+            self.end(job, ABORTED, UNKNOWN, why)
 
     def on_goal_pose(self, msg: PoseStamped) -> None:
         """A goal as RViz sends it: a NavigateToPose goal without a client."""
@@ -255,6 +257,7 @@ class NavigatorNode(Node):
               through: bool) -> Job:  # fmt: skip
         """Take a new goal: refuse it with a reason, or preempt the running one with it."""
         code, why = self.validate(poses)
+        self.newest_odom()
         asked = stamp_ns(poses[0].header.stamp) if poses else 0
         start = max(self.odom_ns, self.last_end_ns + 1)  # now, after the last goal's end
         if start < asked <= self.odom_ns + self.stamp_tolerance_ns:
@@ -268,7 +271,6 @@ class NavigatorNode(Node):
         if self.job is not None and self.job.outcome is None:
             self.end(self.job, ABORTED, 0, "preempted by a newer goal", announce=False)
         self.job = job
-        self.stopping = self.waiting = False
         self.publish_goal(job.waypoints[0], job.started_ns)
         x, y = job.waypoints[-1]
         self.get_logger().info(f"goal ({x:.2f}, {y:.2f}) accepted ({len(poses)} pose(s))")
@@ -292,6 +294,7 @@ class NavigatorNode(Node):
             self.finish(job)
         if announce:
             h = Header(frame_id=outcome)
+            self.newest_odom()
             self.last_end_ns = max(self.odom_ns, self.last_end_ns + 1)
             h.stamp.sec, h.stamp.nanosec = divmod(self.last_end_ns, 1_000_000_000)
             self.pub_ended.publish(h)
@@ -340,10 +343,11 @@ class NavigatorNode(Node):
         for ended in self.finishing:  # now: the cancel request has reached its state
             self.finish(ended)
         self.finishing = []
+        self.apply_world_end()  # one whose verdict is late
         job = self.job
-        if job is None or job.outcome is not None or job.handle is None or not self.odom_raw:
+        odom = self.newest_odom()
+        if job is None or job.outcome is not None or job.handle is None or odom is None:
             return
-        odom = deserialize_message(self.odom_raw, Odometry)
         p = odom.pose.pose.position
         remaining = self.distance_remaining(job, (p.x, p.y))
         elapsed = max(self.odom_ns - job.started_ns, 0) * 1e-9

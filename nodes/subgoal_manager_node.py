@@ -20,6 +20,8 @@ With `yield_horizon` > 0 a sub-goal also says `wait` while the robot, driven alo
 plan at `yield_speed`, would meet a tracked mover within that horizon and its own spot is
 clear of it (`hybridnav.planning.yielding.YieldRule`), and with `yield_room` > 0 only for a
 meeting within that distance of a wall or still obstacle of /map: the controller then stops.
+The first sub-goal of each wait also goes out as a YIELD on /navigation/events
+(hybridnav_msgs/NavigationEvent: a recovery, for the navigator's feedback).
 """
 
 from __future__ import annotations
@@ -28,7 +30,7 @@ import math
 import sys
 
 from geometry_msgs.msg import PoseStamped
-from hybridnav_msgs.msg import EpisodeResult, SubGoal
+from hybridnav_msgs.msg import EpisodeResult, NavigationEvent, SubGoal
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
@@ -138,6 +140,8 @@ class SubGoalManagerNode(Node):
         if self.tracker is not None:
             subscribe(self, LaserScan, "scan", self.on_scan, scan_qos(str(p["scan_qos"])))
         self.pub = self.create_publisher(SubGoal, "subgoal", 10)
+        self.pub_event = self.create_publisher(NavigationEvent, "navigation/events", 10)
+        self.waiting = False  # the last sub-goal said wait
 
     def on_scan(self, msg: LaserScan) -> None:
         """Track movers from the scan, seen from the LiDAR at the odometry nearest its stamp."""
@@ -187,6 +191,7 @@ class SubGoalManagerNode(Node):
         self.goal, self.plan_end = None, None
         self.ended_at = max(self.ended_at or -1, stamp)
         self.yielding.reset()
+        self.waiting = False
         if self.tracker is not None:
             self.tracker.reset()
             self.get_logger().info(
@@ -200,6 +205,7 @@ class SubGoalManagerNode(Node):
             return  # the goal of an episode that has ended
         self.goal = (msg.pose.position.x, msg.pose.position.y)
         self.goal_stamp = stamp_ns(msg.header.stamp)
+        self.waiting = False
         if self.held is not None and self.plan_is_current():
             self.on_odom(self.held)
 
@@ -243,6 +249,11 @@ class SubGoalManagerNode(Node):
         out.index, out.count, out.is_final = sg.index, sg.count, sg.is_final
         out.wait = wait
         self.pub.publish(out)
+        if wait and not self.waiting:
+            event = NavigationEvent(header=out.header, event=NavigationEvent.YIELD)
+            event.position.x, event.position.y = x, y
+            self.pub_event.publish(event)
+        self.waiting = wait
 
 
 def main(argv: list[str] | None = None) -> int:

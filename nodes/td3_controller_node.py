@@ -7,6 +7,14 @@ Within `goal_approach` metres of the final goal a go-to-goal law replaces the po
 that says `wait` (the sub-goal manager's yielding to a mover) gets a zero twist instead
 of the policy's, outside that radius.
 
+The goal checker lives here, as in Nav2's controller server (`hybridnav.task.goal_checker`):
+within `xy_goal_tolerance` of the goal the command is a zero twist, and on the first
+odometry that finds the robot there and stopped (`trans_stopped_velocity`,
+`rot_stopped_velocity`) it publishes REACHED on `navigation/events`
+(hybridnav_msgs/NavigationEvent), where the navigator ends the goal. When a simulator ends
+the episode (`navigation/result`) first, the episode's last odometry gets a verdict either
+way: NOT_REACHED when it was not reached. The tolerances can be set live.
+
 Acts once per scan: when the odometry and (with `use_subgoals`) the sub-goal nearest the
 scan's stamp within `transform_tolerance` are in (a simulator stamps all three alike, real
 drivers do not), it builds the observation with the same `ObservationBuilder` training
@@ -29,10 +37,11 @@ from __future__ import annotations
 import math
 import sys
 import time
+from dataclasses import replace
 
 import numpy as np
 from geometry_msgs.msg import PoseStamped, Twist
-from hybridnav_msgs.msg import ControlStats, EpisodeResult, SubGoal
+from hybridnav_msgs.msg import ControlStats, EpisodeResult, NavigationEvent, SubGoal
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
@@ -65,10 +74,15 @@ PARAMS: dict[str, tuple[object, str]] = {
         "means no motion and a late one would step the next episode)",
     ),
     "xy_goal_tolerance": (
-        0.0,
-        "[m] within this of the final goal send a zero twist, so that the navigator's goal "
-        "checker sees the robot stopped there (0: never; bringup sets Nav2's 0.25)",
+        0.25,
+        "[m] the goal checker: a goal this near is reached once the robot is stopped, and "
+        "within it the command is a zero twist (Nav2's default; the experiments: 0.2)",
     ),
+    "trans_stopped_velocity": (
+        0.25,
+        "[m/s] at or below: stopped, for the goal checker (the experiments: 1e9, any speed)",
+    ),
+    "rot_stopped_velocity": (0.25, "[rad/s] at or below: stopped, for the goal checker"),
     "goal_approach": (
         GoalApproach.radius,
         "metres from the final goal within which a go-to-goal law replaces the policy "
@@ -80,7 +94,12 @@ PARAMS: dict[str, tuple[object, str]] = {
 class ControllerNode(Node):
     def __init__(self) -> None:
         super().__init__("td3_controller")
-        p = declare_parameters(self, PARAMS, live={"input_timeout": self.set_input_timeout})
+        live = {
+            name: lambda v, name=name: self.set_checker(**{name: nonnegative(v)})
+            for name in ("xy_goal_tolerance", "trans_stopped_velocity", "rot_stopped_velocity")
+        }
+        live["input_timeout"] = self.set_input_timeout
+        p = declare_parameters(self, PARAMS, live=live)
         set_threads(1)
         self.policy = load_policy(str(p["policy"]))
         self.builder = ObservationBuilder(self.policy.spec)
@@ -88,8 +107,14 @@ class ControllerNode(Node):
         self.set_input_timeout(p["input_timeout"])
         self.approach = GoalApproach(radius=float(p["goal_approach"]))
         self.publish_stop = bool(p["publish_stop"])
-        tolerance = float(p["xy_goal_tolerance"])
-        self.checker = GoalChecker(tolerance) if tolerance > 0 else None
+        self.checker = GoalChecker(
+            float(p["xy_goal_tolerance"]),
+            float(p["trans_stopped_velocity"]),
+            float(p["rot_stopped_velocity"]),
+        )
+        self.reached = False  # the goal checker has said REACHED for the goal
+        self.verdict_due: int | None = None  # an episode end's stamp, waiting for its odometry
+        self.newest_odom = -1
         self.scan: LaserScan | None = None
         self.scan_wall = 0.0
         self.tolerance_ns = int(float(p["transform_tolerance"]) * 1e9)
@@ -98,6 +123,7 @@ class ControllerNode(Node):
         self.stopped_at = -1  # stamp of the last odometry the fail-safe stop answered
         self.goal: tuple[float, float] | None = None
         self.goal_stamp = -1
+        self.goal_frame = "map"
         self.ended_at = -1
         self.acted = -1  # stamp of the last observation acted on
         self.action = np.zeros(2, np.float32)
@@ -106,6 +132,7 @@ class ControllerNode(Node):
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.pub = self.create_publisher(Twist, str(p["cmd_topic"]), 10)
         self.pub_stats = self.create_publisher(ControlStats, "navigation/control_stats", 10)
+        self.pub_event = self.create_publisher(NavigationEvent, "navigation/events", 10)
         self.episode_latencies: list[float] = []
         self.episode_compute: list[float] = []
         self.episode_waits = 0
@@ -125,11 +152,17 @@ class ControllerNode(Node):
     def set_input_timeout(self, seconds: object) -> None:
         self.timeout_ns = int(nonnegative(seconds) * 1e9)
 
+    def set_checker(self, **change: float) -> None:
+        """A live change of the goal checker's tolerances (from the next odometry on)."""
+        self.checker = replace(self.checker, **change)
+
     # -- inputs ----------------------------------------------------------------------------
     def on_goal(self, msg: PoseStamped) -> None:
         stamp = stamp_ns(msg.header.stamp)
         if stamp > self.ended_at:
             self.goal, self.goal_stamp = (msg.pose.position.x, msg.pose.position.y), stamp
+            self.reached, self.verdict_due = False, None
+            self.goal_frame = msg.header.frame_id or "map"
             self.builder.reset()
             self.approach.reset()
             self.action = np.zeros(2, np.float32)
@@ -138,11 +171,16 @@ class ControllerNode(Node):
     def on_goal_ended(self, msg: Header) -> None:
         """The navigator finished, cancelled or replaced the goal: stop now."""
         self.ended_at, self.goal = max(self.ended_at, stamp_ns(msg.stamp)), None
+        self.verdict_due = None
         if self.publish_stop:
             self.pub.publish(Twist())
 
     def on_result(self, msg: EpisodeResult) -> None:
-        self.ended_at, self.goal = stamp_ns(msg.header.stamp), None
+        self.ended_at = stamp_ns(msg.header.stamp)
+        if self.goal is not None:  # the goal checker's verdict on the episode's last odometry
+            self.verdict_due = self.ended_at
+            if self.newest_odom >= self.ended_at:
+                self.give_verdict()
         lat, comp = self.episode_latencies, self.episode_compute
         stats = ControlStats(header=msg.header, steps=len(lat), compute_total=float(sum(comp)))
         stats.latency_median = float(np.median(lat)) if lat else math.nan
@@ -154,8 +192,39 @@ class ControllerNode(Node):
     def on_odom(self, msg: Odometry) -> None:
         stamp = stamp_ns(msg.header.stamp)
         self.odom.add(stamp, msg)
+        self.newest_odom = max(self.newest_odom, stamp)
+        self.check_goal(stamp, msg)
+        if self.verdict_due is not None and stamp >= self.verdict_due:
+            self.give_verdict()
         if not self.try_act():
             self.check_inputs(stamp, odom_stamp=stamp)
+
+    # -- the goal checker ------------------------------------------------------------------
+    def check_goal(self, stamp: int, msg: Odometry) -> None:
+        """REACHED, once per goal, at the first odometry within the tolerance and stopped
+        (up to an ended episode's last one)."""
+        due = self.verdict_due
+        if self.goal is None or self.reached or stamp < self.goal_stamp:
+            return
+        if (due is not None and stamp > due) or (due is None and stamp <= self.ended_at):
+            return
+        p, t = msg.pose.pose.position, msg.twist.twist
+        if self.checker.reached(p.x, p.y, self.goal, t.linear.x, t.angular.z):
+            self.reached = True
+            self.publish_event(NavigationEvent.REACHED, stamp)
+
+    def give_verdict(self) -> None:
+        """The episode ended (a simulator's result) without REACHED: say so, and let the goal go."""
+        if not self.reached:
+            self.publish_event(NavigationEvent.NOT_REACHED, self.verdict_due)
+        self.goal, self.verdict_due = None, None
+
+    def publish_event(self, event: int, stamp: int) -> None:
+        msg = NavigationEvent(event=event)
+        msg.header.stamp.sec, msg.header.stamp.nanosec = divmod(stamp, 1_000_000_000)
+        msg.header.frame_id = self.goal_frame
+        msg.position.x, msg.position.y = self.goal
+        self.pub_event.publish(msg)
 
     def on_subgoal(self, msg: SubGoal) -> None:
         self.subgoals.add(stamp_ns(msg.header.stamp), msg)
@@ -195,8 +264,8 @@ class ControllerNode(Node):
         obs = self.builder.build(ranges, increment, d, a, to_goal, self.action)
         v, w = (0.0, 0.0) if wait else to_command(self.policy.act(obs))
         v, w = self.approach.command(*to_goal, v, w)
-        if self.checker is not None and self.checker.within(x, y, goal):
-            v, w = 0.0, 0.0  # arrived: stand still for the navigator's goal checker
+        if self.checker.within(x, y, goal):
+            v, w = 0.0, 0.0  # arrived: stand still for the goal checker
         self.episode_waits += wait and (v, w) == (0.0, 0.0)
         self.action = from_command(v, w)
         cmd = Twist()

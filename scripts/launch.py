@@ -49,7 +49,7 @@ REVERSE = {
     "/cmd_vel box then starts at -V; the policy itself never reverses); default 0.1; 0: "
     "v >= 0 as in design section 4",
 }
-# the navigator's goal checker in `navigate` and `evaluate`: the simulator's 0.2 m, any speed
+# the controller's goal checker in `navigate` and `evaluate`: the simulator's 0.2 m, any speed
 EXPERIMENT_CHECKER = {"xy_goal_tolerance": 0.2, "trans_stopped_velocity": 1e9,
                       "rot_stopped_velocity": 1e9}  # fmt: skip
 YIELD_ROOM = 0.8  # [m] a meeting this near a wall is waited for (the sub-goal manager's yield_room)
@@ -200,8 +200,9 @@ def print_summary(records: list[dict]) -> dict:
 
 
 def goal_checker_agreement(records: list[dict]) -> dict:
-    """Do the navigator's goal checker and the simulator's ground truth agree? An episode
-    agrees when both say arrived (SUCCESS and SUCCEEDED) or neither does."""
+    """Do the goal checker (the controller's, whose verdict the navigator reports) and the
+    simulator's ground truth agree? An episode agrees when both say arrived (SUCCESS and
+    SUCCEEDED) or neither does."""
     disagree = [r["episode"] for r in records
                 if (r["outcome"] == "SUCCESS") != (r.get("navigator") == "SUCCEEDED")]  # fmt: skip
     print(f"goal checker and simulator: {len(records) - len(disagree)} of {len(records)} "
@@ -348,6 +349,8 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
             ros_args(sim_time, remaps=remaps),
         )
     guarded = args.safety == "monitor"
+    # the experiments' goal checker judges as the simulator does: 0.2 m, at any speed
+    checker = {"xy_goal_tolerance": args.xy_goal_tolerance} if bringup else EXPERIMENT_CHECKER
     group.start(
         "td3_controller",
         REPO / "nodes/td3_controller_node.py",
@@ -355,7 +358,7 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
                   "watchdog": bool(realtime), **sim_time,
                   "cmd_topic": "cmd_vel_nav" if guarded else "cmd_vel",
                   "goal_approach": args.goal_approach, "publish_stop": bool(realtime),
-                  "xy_goal_tolerance": args.xy_goal_tolerance if bringup else 0.0},
+                  **checker},
                  remaps=remaps),
     )  # fmt: skip
     if guarded:
@@ -373,12 +376,10 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
                 remaps=remaps,
             ),
         )
-    # the experiments' goal checker judges as the simulator does: 0.2 m, at any speed
-    checker = {"xy_goal_tolerance": args.xy_goal_tolerance} if bringup else EXPERIMENT_CHECKER
     group.start(
         "navigator",
         REPO / "nodes/navigator_node.py",
-        ros_args({**sim_time, **checker}, remaps=remaps),
+        ros_args(sim_time, remaps=remaps),
     )
     if args.foxglove is not None:
         group.start(

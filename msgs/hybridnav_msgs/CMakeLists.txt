@@ -15,6 +15,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/ControlStats.msg"
   "msg/SafetyState.msg"
   "msg/SafetyStats.msg"
+  "msg/NavigationEvent.msg"
   "srv/ResetEpisode.srv"
   DEPENDENCIES builtin_interfaces std_msgs geometry_msgs
 )

@@ -42,6 +42,7 @@ TOPICS: list[tuple[str, str, bool]] = [
     ("sim/obstacles", "visualization_msgs/msg/MarkerArray", False),
     ("navigation/goal", "geometry_msgs/msg/PoseStamped", True),
     ("navigation/goal_ended", "std_msgs/msg/Header", False),
+    ("navigation/events", "hybridnav_msgs/msg/NavigationEvent", False),
     ("global_costmap", "nav_msgs/msg/OccupancyGrid", True),
     ("global_plan", "nav_msgs/msg/Path", True),
     ("subgoal", "hybridnav_msgs/msg/SubGoal", False),

@@ -83,9 +83,13 @@ class Client:
         self.node = node
         self.to_pose = ActionClient(node, NavigateToPose, "navigate_to_pose")
         self.through = ActionClient(node, NavigateThroughPoses, "navigate_through_poses")
+        from hybridnav_msgs.msg import NavigationEvent
+
         self.odom = None
         self.odoms = []
+        self.events: list = []  # the chain's word to the navigator
         node.create_subscription(Odometry, "odom", self.on_odom, 10)
+        node.create_subscription(NavigationEvent, "navigation/events", self.events.append, 50)
         self.ex = SingleThreadedExecutor(context=node.context)
         self.ex.add_node(node)
 
@@ -135,6 +139,7 @@ def distance(odom, x: float, y: float) -> float:
 def test_a_nav2_client_and_an_rviz_goal_drive_the_robot(bringup) -> None:
     from action_msgs.msg import GoalStatus
     from geometry_msgs.msg import PoseStamped
+    from hybridnav_msgs.msg import NavigationEvent
     from nav2_msgs.action import NavigateToPose
     from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
@@ -165,6 +170,9 @@ def test_a_nav2_client_and_an_rviz_goal_drive_the_robot(bringup) -> None:
     assert res.status == GoalStatus.STATUS_SUCCEEDED, res.result.error_msg
     assert res.result.error_code == NavigateToPose.Result.NONE
     assert distance(c.odom, *goal) < 0.25 + 0.05
+    # the controller's goal checker said so, once, at the goal (the navigator only reports it)
+    reached = [e for e in c.events if e.event == NavigationEvent.REACHED]
+    assert [(e.position.x, e.position.y) for e in reached] == [goal]
     stamps = [t for t, _ in feedback]
     assert len(stamps) >= 5
     gaps = [b - a for a, b in itertools.pairwise(stamps)]

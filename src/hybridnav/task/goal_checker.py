@@ -4,10 +4,10 @@ A robot has no simulator to tell it that it arrived: Nav2's controller server as
 checker plugin each cycle, and its `StoppedGoalChecker` says "reached" once the robot is
 within `xy_goal_tolerance` of the goal and slower than the stopped velocities. This is that
 rule without the heading (the task's goals are points, design section 6). The controller
-uses `within` to command a stop inside the tolerance; the navigator uses `reached` to
-finish the goal with SUCCEEDED. Defaults are Nav2's; the experiments set 0.2 m (the
-paper's) and no speed condition, so that they judge exactly the step the simulator's
-ground truth ends an episode on.
+uses both, as Nav2's controller server does: `within` to command a stop inside the
+tolerance, `reached` to tell the navigator, which then finishes the goal with SUCCEEDED.
+Defaults are Nav2's; the experiments set 0.2 m (the paper's) and no speed condition, so
+that they judge exactly the step the simulator's ground truth ends an episode on.
 """
 
 from __future__ import annotations
