@@ -18,3 +18,11 @@ simulator:
     cmd_timeout: 0.5                 # realtime: a command older than this [s] becomes zero
     check_episodes: 20               # episodes of the seed drawn at load time: an unplaceable world fails at once
     publish_goal: true               # each episode's goal on /goal_pose (latched), for the planner chain
+    publish_map_to_odom: true        # identity map -> odom on /tf_static; false when a localiser owns it
+    odom_origin_x: 0.0               # where the odom frame lies in the map [m] (odometry starts there)
+    odom_origin_y: 0.0
+    odom_origin_yaw: 0.0             # [rad]
+    map_frame: map                   # frame ids (REP 105)
+    odom_frame: odom
+    robot_base_frame: base_footprint # /odom's child_frame_id; a "robot1/" prefix carries to base_link
+    scan_frame: base_scan

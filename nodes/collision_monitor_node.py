@@ -37,6 +37,7 @@ from sensor_msgs.msg import LaserScan
 from hybridnav.safety.collision_monitor import Decision, SafetyConfig
 from hybridnav.safety.safety_layer import SafetyLayer
 from hybridnav.task.stamp_history import StampHistory
+from hybridnav_ros.cmd_vel import STAMPED_PARAMS, CmdVelPublisher, subscribe_cmd_vel
 from hybridnav_ros.conversions import quaternion_yaw, scan_ranges, stamp_ns
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import SENSOR_PARAMS, declare_parameters, nonnegative
@@ -76,6 +77,7 @@ PARAMS: dict[str, tuple[object, str]] = {
         "a simulator) stops the robot, as Nav2's collision monitor does",
     ),
     **SENSOR_PARAMS,
+    **STAMPED_PARAMS,
     "turn_back_min_recede": (
         DEFAULTS.turn_back_min_recede,
         "only a mover moving away from the robot at least this fast [m/s] may turn back (the "
@@ -112,14 +114,15 @@ class CollisionMonitorNode(Node):
         self.last_observed: tuple | None = None  # (stamp ns, what layer.observe took)
         self.compute: list[float] = []
         self.stopping = False  # the last command was stopped or reversed
-        self.pub = self.create_publisher(Twist, "cmd_vel", 10)
+        stamped = bool(p["enable_stamped_cmd_vel"])
+        self.pub = CmdVelPublisher(self, "cmd_vel", stamped)
         self.pub_event = self.create_publisher(NavigationEvent, "navigation/events", 10)
         self.pub_state = self.create_publisher(SafetyState, "safety/state", 10)
         self.pub_stats = self.create_publisher(SafetyStats, "safety/stats", 10)
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
         subscribe(self, LaserScan, "scan", self.on_scan, scan_qos(str(p["scan_qos"])))
         self.create_subscription(Odometry, "odom", self.on_odom, 10)
-        self.create_subscription(Twist, "cmd_vel_nav", self.on_command, 10)
+        subscribe_cmd_vel(self, "cmd_vel_nav", stamped, self.on_command)
         self.create_subscription(PoseStamped, "navigation/goal", self.on_goal, latched)
         self.create_subscription(EpisodeResult, "navigation/result", self.on_result, 10)
         self.get_logger().info(
@@ -192,9 +195,7 @@ class CollisionMonitorNode(Node):
             out = replace(out, v=0.0, w=0.0, decision=Decision.STOPPED, ttc_out=math.inf)
             self.stale_stops += 1
             self.get_logger().warning(f"stopping the robot: {stale}", throttle_duration_sec=2.0)
-        cmd = Twist()
-        cmd.linear.x, cmd.angular.z = out.v, out.w
-        self.pub.publish(cmd)
+        self.pub.publish(out.v, out.w, self.checked_stamp)
         self.compute.append(time.perf_counter() - t0)
         state = SafetyState(decision=int(out.decision), v_in=v, w_in=w, v_out=out.v, w_out=out.w)
         state.reason = stale

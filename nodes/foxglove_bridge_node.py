@@ -29,7 +29,8 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import deserialize_message
 from rosgraph_msgs.msg import Clock
 
-from hybridnav_ros.bag import TOPICS, message_class, typestore
+from hybridnav_ros.bag import message_class, topics, typestore
+from hybridnav_ros.cmd_vel import STAMPED_PARAMS
 from hybridnav_ros.conversions import stamp_ns
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import declare_parameters
@@ -38,6 +39,7 @@ HOST = "127.0.0.1"  # never another interface: the run's data stays on this mach
 PARAMS: dict[str, tuple[object, str]] = {
     "port": (8765, "WebSocket port on 127.0.0.1 (0: any free port, logged)"),
     "client_topics": (["goal_pose"], "topics a client may publish (PoseStamped only)"),
+    **STAMPED_PARAMS,
 }
 POSE = "geometry_msgs/msg/PoseStamped"
 
@@ -83,7 +85,8 @@ class FoxgloveBridgeNode(Node):
             depth=10, durability=DurabilityPolicy.TRANSIENT_LOCAL,
             reliability=ReliabilityPolicy.RELIABLE,
         )  # fmt: skip
-        for relative, msgtype, is_latched in TOPICS:
+        shown = topics(bool(p["enable_stamped_cmd_vel"]))
+        for relative, msgtype, is_latched in shown:
             topic = self.resolve_topic_name(relative)  # under its namespace, after remaps
             text, _ = store.generate_msgdef(msgtype, ros_version=2)
             schema = foxglove.Schema(name=msgtype, encoding="ros2msg", data=text.encode())
@@ -94,7 +97,7 @@ class FoxgloveBridgeNode(Node):
             )  # fmt: skip
         self.create_subscription(Clock, "/clock", self.on_clock, 10)
         self.get_logger().info(
-            f"Foxglove WebSocket on ws://{HOST}:{self.server.port}: {len(TOPICS)} topics"
+            f"Foxglove WebSocket on ws://{HOST}:{self.server.port}: {len(shown)} topics"
         )
 
     def forward(self, topic: str, data: bytes) -> None:

@@ -56,10 +56,11 @@ from std_msgs.msg import Header
 from hybridnav.planning.goal_validation import goal_problem, path_remaining
 from hybridnav.task.reward import Outcome
 from hybridnav.world.occupancy import Grid
-from hybridnav_ros.conversions import grid_from_msg, stamp_ns
+from hybridnav_ros.conversions import grid_from_msg, stamp_ns, yaw_quaternion
 from hybridnav_ros.latest_sample import LatestSample
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import declare_parameters
+from hybridnav_ros.tf_buffer import TfBuffer
 
 # Nav2 Jazzy's ComputePathToPose error codes, which bt_navigator passes up as its own
 UNKNOWN, TF_ERROR, GOAL_OUTSIDE_MAP, GOAL_OCCUPIED, NO_VIAPOINTS_GIVEN = 200, 202, 204, 206, 209
@@ -117,6 +118,7 @@ class NavigatorNode(Node):
         self.verdict_wait = float(p["verdict_wait"])
         self.grid: Grid | None = None
         self.odom: LatestSample[Odometry] = LatestSample(self, Odometry, "odom")
+        self.tf = TfBuffer(self)  # for the pose in the map frame
         self.odom_ns = 0  # the stamp of the newest odometry taken
         self.last_end_ns = -1
         self.plan: list[tuple[float, float]] = []
@@ -158,6 +160,7 @@ class NavigatorNode(Node):
 
     def destroy_node(self) -> None:
         self.odom.destroy()
+        self.tf.destroy()
         super().destroy_node()
 
     def newest_odom(self) -> Odometry | None:
@@ -348,15 +351,18 @@ class NavigatorNode(Node):
         odom = self.newest_odom()
         if job is None or job.outcome is not None or job.handle is None or odom is None:
             return
-        p = odom.pose.pose.position
-        remaining = self.distance_remaining(job, (p.x, p.y))
+        pose = self.tf.robot_pose(self.frame, odom)
+        if pose is None:
+            return
+        remaining = self.distance_remaining(job, pose[:2])
         elapsed = max(self.odom_ns - job.started_ns, 0) * 1e-9
         travelled = self.travelled(job, remaining)
         speed = travelled / elapsed if elapsed > 1.0 and travelled > 0.1 else self.nominal_speed
         fb = (NavigateThroughPoses if job.through else NavigateToPose).Feedback()
         fb.current_pose.header = odom.header
         fb.current_pose.header.frame_id = self.frame
-        fb.current_pose.pose = odom.pose.pose
+        fb.current_pose.pose.position.x, fb.current_pose.pose.position.y = pose[:2]
+        fb.current_pose.pose.orientation = yaw_quaternion(pose[2])
         fb.navigation_time = duration(elapsed)
         fb.estimated_time_remaining = duration(remaining / speed)
         fb.number_of_recoveries = min(job.recoveries, 32767)

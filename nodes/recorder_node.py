@@ -17,12 +17,16 @@ import time
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
-from hybridnav_ros.bag import TOPICS, BagWriter, message_class
+from hybridnav_ros.bag import BagWriter, message_class, topics
+from hybridnav_ros.cmd_vel import STAMPED_PARAMS
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import declare_parameters
 from hybridnav_ros.waiting import spin_then_drain
 
-PARAMS: dict[str, tuple[object, str]] = {"output": ("runs/bag", "bag directory to create")}
+PARAMS: dict[str, tuple[object, str]] = {
+    "output": ("runs/bag", "bag directory to create"),
+    **STAMPED_PARAMS,
+}
 
 
 class RecorderNode(Node):
@@ -30,14 +34,15 @@ class RecorderNode(Node):
         super().__init__("recorder")
         p = declare_parameters(self, PARAMS)
         # the names as this node resolves them: under its namespace, after its remaps
-        topics = [(self.resolve_topic_name(t), kind, latched) for t, kind, latched in TOPICS]
-        self.bag = BagWriter(str(p["output"]), topics)
+        chosen = topics(bool(p["enable_stamped_cmd_vel"]))
+        names = [(self.resolve_topic_name(t), kind, latched) for t, kind, latched in chosen]
+        self.bag = BagWriter(str(p["output"]), names)
         latched = QoSProfile(
             depth=10,
             durability=DurabilityPolicy.TRANSIENT_LOCAL,
             reliability=ReliabilityPolicy.RELIABLE,
         )
-        for topic, msgtype, is_latched in topics:
+        for topic, msgtype, is_latched in names:
             self.create_subscription(
                 message_class(msgtype),
                 topic,
@@ -46,7 +51,7 @@ class RecorderNode(Node):
                 raw=True,
             )
         self.last_arrival = time.monotonic()
-        self.get_logger().info(f"recording {len(TOPICS)} topics to {self.bag.path}")
+        self.get_logger().info(f"recording {len(names)} topics to {self.bag.path}")
 
     def on_message(self, topic: str, data: bytes) -> None:
         self.bag.write(topic, self.get_clock().now().nanoseconds, data)

@@ -23,6 +23,11 @@ it asked for is answered. A sub-goal manager with `wait_for_monitor` answers an 
 only after its tick, so in lockstep a box seen at step t is in the plan at step t. A call
 with no answer in `plan_call_timeout` wall seconds (a hung planner, a lost answer) counts
 as a plan not found, so the ticks, and a lockstep chain, go on.
+
+Poses come from TF (`hybridnav_ros.tf_buffer`): the robot's in the map's frame is its
+odometry brought over by `map -> odom` at the odometry's stamp, and the LiDAR's on the
+robot is `base_footprint -> <the scan's frame_id>` (REP 105); without them it waits and
+says which transform is missing.
 """
 
 from __future__ import annotations
@@ -46,17 +51,18 @@ from hybridnav.planning.costmap import Costmap, CostmapConfig
 from hybridnav.planning.obstacle_tracker import ObstacleTracker
 from hybridnav.planning.subgoals import ReplanTriggers
 from hybridnav.task.stamp_history import StampHistory
-from hybridnav.world.robot import LIDAR_OFFSET_X, lidar_origin
+from hybridnav.task.transform_tree import Transform2D
 from hybridnav_ros.conversions import (
     grid_from_msg,
     grid_message,
-    quaternion_yaw,
     scan_ranges,
     stamp_ns,
+    yaw_quaternion,
 )
 from hybridnav_ros.node_main import run_node
-from hybridnav_ros.parameters import SENSOR_PARAMS, declare_parameters
+from hybridnav_ros.parameters import FRAME_PARAMS, SENSOR_PARAMS, declare_parameters
 from hybridnav_ros.qos import scan_qos, subscribe
+from hybridnav_ros.tf_buffer import TfBuffer
 
 PARAMS: dict[str, tuple[object, str]] = {
     "max_deviation": (0.5, "re-plan when the robot is farther than this [m] from the plan"),
@@ -76,6 +82,7 @@ PARAMS: dict[str, tuple[object, str]] = {
         "(off: alone it routes through the cylinders' ring; see NOTES.md)",
     ),
     **SENSOR_PARAMS,
+    **FRAME_PARAMS,
 }
 
 
@@ -98,6 +105,9 @@ class ReplanningMonitorNode(Node):
         self.frame = "map"
         self.odom: Odometry | None = None  # the newest
         self.odoms: StampHistory[Odometry] = StampHistory()
+        self.tf = TfBuffer(self)
+        self.base_frame = str(p["robot_base_frame"])
+        self.tolerance = float(p["transform_tolerance"])
         self.tolerance_ns = int(float(p["transform_tolerance"]) * 1e9)
         self.goal: tuple[float, float] | None = None
         self.goal_stamp = -1  # ns
@@ -231,18 +241,22 @@ class ReplanningMonitorNode(Node):
         if self.costmap is None or paired is None or self.goal is None:
             return
         odom = paired[1]
-        x, y = odom.pose.pose.position.x, odom.pose.pose.position.y
-        yaw = quaternion_yaw(odom.pose.pose.orientation)
+        pose = self.tf.robot_pose(self.frame, odom, self.tolerance)
+        lidar = self.tf.sensor_pose(odom.child_frame_id or self.base_frame, msg.header.frame_id)
+        if pose is None or lidar is None:
+            return
+        x, y, yaw = pose
         ranges, increment = scan_ranges(msg)
         unmarked = None
         if self.tracker is not None:
             t = stamp_ns(msg.header.stamp) * 1e-9
-            self.tracker.update(t, (*lidar_origin(x, y, yaw), yaw), ranges, increment)
+            at = Transform2D(x, y, yaw).compose(lidar)  # the LiDAR's pose in the map
+            self.tracker.update(t, (at.x, at.y, at.yaw), ranges, increment)
             unmarked = np.zeros(len(ranges), bool)
             for _, beams in self.tracker.moving_beams():
                 unmarked[beams] = True
         self.costmap.update_from_scan(
-            x, y, yaw, ranges, 0.0, increment, (LIDAR_OFFSET_X, 0.0), unmarked
+            x, y, yaw, ranges, lidar.yaw, increment, (lidar.x, lidar.y), unmarked
         )
         now = stamp_ns(msg.header.stamp) * 1e-9
         if now - self.last_costmap >= self.costmap_period:
@@ -252,7 +266,7 @@ class ReplanningMonitorNode(Node):
             return
         reason = self.reason_to_plan((x, y), now)
         if reason is not None:
-            self.request_plan(odom, reason, now)
+            self.request_plan(odom, reason, now, pose)
 
     def reason_to_plan(self, robot: tuple[float, float], now: float) -> str | None:
         if self.planned_goal != (self.goal, self.goal_stamp):
@@ -262,16 +276,23 @@ class ReplanningMonitorNode(Node):
         )
         return reason
 
-    def request_plan(self, odom: Odometry, reason: str, now: float) -> None:
+    def request_plan(
+        self, odom: Odometry, reason: str, now: float, pose: tuple | None = None
+    ) -> None:
+        """Plan from the robot's pose in the map's frame at `odom` (`pose`, when known)."""
         if not self.client.service_is_ready() or self.costmap is None:
             self.get_logger().warning(f"cannot plan ({reason}): no /plan_path or /map yet")
+            return
+        pose = pose or self.tf.robot_pose(self.frame, odom, self.tolerance)
+        if pose is None:
             return
         self.publish_costmap(odom.header.stamp)  # plan on what the monitor knows now
         self.last_costmap = now
         req = GetPlan.Request()
         req.start.header.frame_id = req.goal.header.frame_id = self.frame
         req.start.header.stamp = req.goal.header.stamp = odom.header.stamp
-        req.start.pose = odom.pose.pose
+        req.start.pose.position.x, req.start.pose.position.y = pose[0], pose[1]
+        req.start.pose.orientation = yaw_quaternion(pose[2])
         req.goal.pose.position.x, req.goal.pose.position.y = self.goal
         req.goal.pose.orientation.w = 1.0
         first = reason == "new goal"

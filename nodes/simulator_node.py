@@ -36,11 +36,13 @@ from hybridnav.evaluation.failure_analysis import FailureReport, Trace, analyse
 from hybridnav.sim.episode import EpisodeEngine, SimConfig, StepResult, sanitize_command
 from hybridnav.sim.lidar import LidarSpec
 from hybridnav.task.reward import Outcome
+from hybridnav.task.transform_tree import Transform2D
 from hybridnav.world.map_file import MapError, load_map, world_from_map
 from hybridnav.world.occupancy import rasterize
 from hybridnav.world.robot import LIDAR_HEIGHT, LIDAR_OFFSET_X, WHEEL_RADIUS
 from hybridnav.world.scenario import SpawnError, episode_seed, unplaceable_episodes
 from hybridnav.world.world_file import WorldError, load_world, parse_world
+from hybridnav_ros.cmd_vel import STAMPED_PARAMS, subscribe_cmd_vel
 from hybridnav_ros.conversions import grid_message, to_time, transform, yaw_quaternion
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.obstacle_markers import obstacle_markers
@@ -91,6 +93,23 @@ PARAMS: dict[str, tuple[object, str]] = {
         True,
         "publish moving obstacles and appeared boxes on /sim/obstacles (ground truth)",
     ),
+    "publish_map_to_odom": (
+        True,
+        "publish an identity map -> odom on /tf_static (the simulator's odometry is exact); "
+        "false when a localiser (AMCL, slam_toolbox) owns that transform",
+    ),
+    "odom_origin_x": (
+        0.0,
+        "[m] where the odom frame lies in the map (a robot's odometry starts where it was "
+        "switched on): /odom and /tf give the pose from there, map -> odom says where it is",
+    ),
+    "odom_origin_y": (0.0, "[m] see odom_origin_x"),
+    "odom_origin_yaw": (0.0, "[rad] see odom_origin_x"),
+    **STAMPED_PARAMS,
+    "map_frame": ("map", "frame of /map and of the episodes' goals (REP 105)"),
+    "odom_frame": ("odom", "frame of /odom and the parent of the robot on /tf"),
+    "robot_base_frame": ("base_footprint", "the robot's frame: /odom's child_frame_id"),
+    "scan_frame": ("base_scan", "the LiDAR's frame: /scan's frame_id"),
 }
 
 OUTCOME_CODES = {
@@ -148,6 +167,14 @@ class SimulatorNode(Node):
         self.mode = p["mode"]
         self.cmd_timeout = float(p["cmd_timeout"])
         self.publish_goal = bool(p["publish_goal"])
+        self.publish_map_to_odom = bool(p["publish_map_to_odom"])
+        origin = Transform2D(*(float(p[f"odom_origin_{k}"]) for k in ("x", "y", "yaw")))
+        self.odom_origin = origin  # map -> odom
+        self.map_in_odom = None if origin == Transform2D() else origin.inverse()
+        base = str(p["robot_base_frame"])
+        prefix = base.rpartition("/")[0] + "/" if "/" in base else ""  # "robot1/": frame prefix
+        self.frames = {"map": str(p["map_frame"]), "odom": str(p["odom_frame"]), "base": base,
+                       "link": prefix + "base_link", "scan": str(p["scan_frame"])}  # fmt: skip
         self.analysis_inflation = float(p["analysis_inflation"])
         self.trace = Trace()
 
@@ -167,7 +194,7 @@ class SimulatorNode(Node):
         self.publish_obstacles = bool(p["publish_obstacles"])
         self.pub_obstacles = self.create_publisher(MarkerArray, "sim/obstacles", 10)
         self.boxes_shown = -1  # appeared boxes in the last /sim/obstacles
-        self.create_subscription(Twist, "cmd_vel", self.on_cmd_vel, 10)
+        subscribe_cmd_vel(self, "cmd_vel", bool(p["enable_stamped_cmd_vel"]), self.on_cmd_vel)
         self.create_subscription(SubGoal, "subgoal", self.on_subgoal, 10)
         self.create_service(ResetEpisode, "sim/reset", self.on_reset)
 
@@ -183,7 +210,7 @@ class SimulatorNode(Node):
             grid = self.map_file.grid
         else:
             grid = rasterize(self.world, self.engine.scene.fixed, float(p["map_resolution"]))
-        self.pub_map.publish(grid_message(grid, "map", to_time(0.0)))
+        self.pub_map.publish(grid_message(grid, self.frames["map"], to_time(0.0)))
         self.publish_static_tf()
         first = episode_seed(int(p["seed"]), 0)
         self.current_seed = first
@@ -205,7 +232,7 @@ class SimulatorNode(Node):
 
     def _scan_template(self) -> LaserScan:
         s = LaserScan()
-        s.header.frame_id = "base_scan"
+        s.header.frame_id = self.frames["scan"]
         spec = self.cfg.lidar
         s.angle_min, s.angle_increment = 0.0, spec.angle_increment
         s.angle_max = spec.angle_increment * (spec.beams - 1)
@@ -215,24 +242,19 @@ class SimulatorNode(Node):
         return s
 
     def publish_static_tf(self) -> None:
-        stamp = to_time(0.0)
-        self.pub_tf_static.publish(
-            TFMessage(
-                transforms=[
-                    transform("map", "odom", 0, 0, 0, 0, stamp),
-                    transform("base_footprint", "base_link", 0, 0, WHEEL_RADIUS, 0, stamp),
-                    transform(
-                        "base_link",
-                        "base_scan",
-                        LIDAR_OFFSET_X,
-                        0,
-                        LIDAR_HEIGHT - WHEEL_RADIUS,
-                        0,
-                        stamp,
-                    ),
-                ]
-            )
-        )
+        """The robot's fixed frames (base_footprint -> base_link -> base_scan, as the
+        TurtleBot3 description has them) and, with `publish_map_to_odom`, map -> odom."""
+        stamp, f = to_time(0.0), self.frames
+        fixed = [
+            transform(f["base"], f["link"], 0, 0, WHEEL_RADIUS, 0, stamp),
+            transform(
+                f["link"], f["scan"], LIDAR_OFFSET_X, 0, LIDAR_HEIGHT - WHEEL_RADIUS, 0, stamp
+            ),
+        ]
+        if self.publish_map_to_odom:
+            o = self.odom_origin
+            fixed.insert(0, transform(f["map"], f["odom"], o.x, o.y, 0, o.yaw, stamp))
+        self.pub_tf_static.publish(TFMessage(transforms=fixed))
 
     def publish(self, r: StepResult) -> None:
         """/clock first, the episode result if it ended, then /odom, /tf, /scan, one stamp."""
@@ -241,20 +263,20 @@ class SimulatorNode(Node):
         self.pub_clock.publish(Clock(clock=stamp))
         if r.done:
             self.publish_result(r, stamp)
+        x, y, yaw = r.pose.x, r.pose.y, r.pose.yaw  # in the map: the odom frame's origin
+        if self.map_in_odom is not None:  # lies elsewhere
+            at = self.map_in_odom.compose(Transform2D(x, y, yaw))
+            x, y, yaw = at.x, at.y, at.yaw
         odom = Odometry()
-        odom.header.stamp, odom.header.frame_id = stamp, "odom"
-        odom.child_frame_id = "base_footprint"
-        odom.pose.pose.position.x, odom.pose.pose.position.y = r.pose.x, r.pose.y
-        odom.pose.pose.orientation = yaw_quaternion(r.pose.yaw)
+        odom.header.stamp, odom.header.frame_id = stamp, self.frames["odom"]
+        odom.child_frame_id = self.frames["base"]
+        odom.pose.pose.position.x, odom.pose.pose.position.y = x, y
+        odom.pose.pose.orientation = yaw_quaternion(yaw)
         odom.twist.twist.linear.x, odom.twist.twist.angular.z = r.v, r.w
         self.pub_odom.publish(odom)
-        self.pub_tf.publish(
-            TFMessage(
-                transforms=[
-                    transform("odom", "base_footprint", r.pose.x, r.pose.y, 0.0, r.pose.yaw, stamp)
-                ]
-            )
-        )
+        f = self.frames
+        tf = transform(f["odom"], f["base"], x, y, 0.0, yaw, stamp)
+        self.pub_tf.publish(TFMessage(transforms=[tf]))
         scan = self._scan
         scan.header.stamp = stamp
         scan.ranges = array("f", r.ranges.astype("float32").tobytes())
@@ -277,7 +299,8 @@ class SimulatorNode(Node):
         self.trace.add(r.t, r.pose.x, r.pose.y, r.pose.yaw, r.v, r.w, None)
         if self.publish_goal:
             goal = PoseStamped()
-            goal.header.stamp, goal.header.frame_id = to_time(self.clock_offset + r.t), "map"
+            goal.header.stamp = to_time(self.clock_offset + r.t)
+            goal.header.frame_id = self.frames["map"]
             goal.pose.position.x, goal.pose.position.y = self.engine.scenario.goal
             goal.pose.orientation.w = 1.0
             self.pub_goal.publish(goal)
@@ -285,7 +308,7 @@ class SimulatorNode(Node):
 
     def publish_result(self, r: StepResult, stamp) -> None:
         msg = EpisodeResult()
-        msg.header.stamp, msg.header.frame_id = stamp, "map"
+        msg.header.stamp, msg.header.frame_id = stamp, self.frames["map"]
         msg.episode_id, msg.seed = self.episode_id, self.current_seed
         msg.outcome = OUTCOME_CODES[r.outcome]
         msg.steps, msg.sim_time = r.step, r.t

@@ -20,8 +20,11 @@ With `yield_horizon` > 0 a sub-goal also says `wait` while the robot, driven alo
 plan at `yield_speed`, would meet a tracked mover within that horizon and its own spot is
 clear of it (`hybridnav.planning.yielding.YieldRule`), and with `yield_room` > 0 only for a
 meeting within that distance of a wall or still obstacle of /map: the controller then stops.
-The first sub-goal of each wait also goes out as a YIELD on /navigation/events
-(hybridnav_msgs/NavigationEvent: a recovery, for the navigator's feedback).
+The robot's pose in the plan's frame is its odometry brought over by TF (`map -> odom`
+at the odometry's stamp), the LiDAR's on the robot `base_footprint -> <the scan's
+frame_id>` (`hybridnav_ros.tf_buffer`). The first sub-goal of each wait also goes out as
+a YIELD on /navigation/events (hybridnav_msgs/NavigationEvent: a recovery, for the
+navigator's feedback).
 """
 
 from __future__ import annotations
@@ -43,17 +46,17 @@ from hybridnav.planning.subgoals import SubGoalSelector
 from hybridnav.planning.yielding import WallDistance, YieldRule
 from hybridnav.task.observation import relative_target
 from hybridnav.task.stamp_history import StampHistory
-from hybridnav.world.robot import lidar_origin
+from hybridnav.task.transform_tree import Transform2D
 from hybridnav_ros.conversions import (
     costmap_from_msg,
     grid_from_msg,
-    quaternion_yaw,
     scan_ranges,
     stamp_ns,
 )
 from hybridnav_ros.node_main import run_node
-from hybridnav_ros.parameters import SENSOR_PARAMS, declare_parameters
+from hybridnav_ros.parameters import FRAME_PARAMS, SENSOR_PARAMS, declare_parameters
 from hybridnav_ros.qos import scan_qos, subscribe
+from hybridnav_ros.tf_buffer import TfBuffer
 
 PARAMS: dict[str, tuple[object, str]] = {
     "lookahead": (1.5, "farthest distance [m] of a sub-goal along the plan"),
@@ -86,6 +89,7 @@ PARAMS: dict[str, tuple[object, str]] = {
         "answer an /odom only after the re-planning monitor's tick for it (and the plan it made)",
     ),
     **SENSOR_PARAMS,
+    **FRAME_PARAMS,
 }
 
 
@@ -112,6 +116,9 @@ class SubGoalManagerNode(Node):
         self.tracker = ObstacleTracker() if tracked else None
         self.tolerance_ns = int(float(p["transform_tolerance"]) * 1e9)
         self.poses: StampHistory[tuple[float, float, float]] = StampHistory()  # x, y, yaw
+        self.tf = TfBuffer(self)
+        self.base_frame = str(p["robot_base_frame"])
+        self.transform_tolerance = float(p["transform_tolerance"])
         # this episode's sub-goals, those held back, and those that said wait
         self.held_back = self.answered = self.waits = 0
         self.tolerance = float(p["goal_tolerance"])
@@ -149,9 +156,12 @@ class SubGoalManagerNode(Node):
         paired = self.poses.nearest(stamp, self.tolerance_ns)
         if self.tracker is None or paired is None:
             return
-        x, y, yaw = paired[1]
+        lidar = self.tf.sensor_pose(self.base_frame, msg.header.frame_id)
+        if lidar is None:
+            return
+        at = Transform2D(*paired[1]).compose(lidar)  # the LiDAR's pose in the map
         ranges, increment = scan_ranges(msg)
-        self.tracker.update(stamp * 1e-9, (*lidar_origin(x, y, yaw), yaw), ranges, increment)
+        self.tracker.update(stamp * 1e-9, (at.x, at.y, at.yaw), ranges, increment)
 
     def on_map(self, msg: OccupancyGrid) -> None:
         if self.yielding.room > 0:
@@ -221,9 +231,13 @@ class SubGoalManagerNode(Node):
             self.on_odom(self.held)
 
     def on_odom(self, msg: Odometry) -> None:
-        yaw = quaternion_yaw(msg.pose.pose.orientation)
+        pose = self.tf.robot_pose(self.frame, msg, self.transform_tolerance)
+        if pose is None:
+            return
+        x, y, yaw = pose
         stamp = stamp_ns(msg.header.stamp)
-        self.poses.add(stamp, (msg.pose.pose.position.x, msg.pose.pose.position.y, yaw))
+        self.poses.add(stamp, pose)
+        self.base_frame = msg.child_frame_id or self.base_frame  # the scan's frame hangs on it
         if stamp < self.goal_stamp:
             return
         if not self.plan_is_current() or (
@@ -232,7 +246,6 @@ class SubGoalManagerNode(Node):
             self.held = msg
             return
         self.held = None
-        x, y = msg.pose.pose.position.x, msg.pose.pose.position.y
         movers = self.tracker.moving() if self.tracker is not None else ()
         sg = self.selector.select((x, y), self.costmap, movers)
         if sg is None:

@@ -7,6 +7,9 @@ Within `goal_approach` metres of the final goal a go-to-goal law replaces the po
 that says `wait` (the sub-goal manager's yielding to a mover) gets a zero twist instead
 of the policy's, outside that radius.
 
+The robot's pose in the goal's frame is its odometry brought over by TF (`map -> odom` at
+the odometry's stamp, `hybridnav_ros.tf_buffer`).
+
 The goal checker lives here, as in Nav2's controller server (`hybridnav.task.goal_checker`):
 within `xy_goal_tolerance` of the goal the command is a zero twist, and on the first
 odometry that finds the robot there and stopped (`trans_stopped_velocity`,
@@ -40,7 +43,8 @@ import time
 from dataclasses import replace
 
 import numpy as np
-from geometry_msgs.msg import PoseStamped, Twist
+from builtin_interfaces.msg import Time
+from geometry_msgs.msg import PoseStamped
 from hybridnav_msgs.msg import ControlStats, EpisodeResult, NavigationEvent, SubGoal
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
@@ -56,10 +60,12 @@ from hybridnav.task.goal_approach import GoalApproach
 from hybridnav.task.goal_checker import GoalChecker
 from hybridnav.task.observation import ObservationBuilder, relative_target
 from hybridnav.task.stamp_history import StampHistory
-from hybridnav_ros.conversions import quaternion_yaw, scan_ranges, stamp_ns
+from hybridnav_ros.cmd_vel import STAMPED_PARAMS, CmdVelPublisher
+from hybridnav_ros.conversions import scan_ranges, stamp_ns
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import SENSOR_PARAMS, declare_parameters, nonnegative
 from hybridnav_ros.qos import scan_qos, subscribe
+from hybridnav_ros.tf_buffer import TfBuffer
 
 PARAMS: dict[str, tuple[object, str]] = {
     "policy": ("models/td3_rrt_default.pt", "trained policy file (scripts/launch.py train)"),
@@ -67,6 +73,7 @@ PARAMS: dict[str, tuple[object, str]] = {
     "input_timeout": (0.5, "sim seconds after which a stale scan or sub-goal stops the robot"),
     "watchdog": (True, "also check stale inputs on a 0.1 s sim-time timer (needs /clock)"),
     **SENSOR_PARAMS,
+    **STAMPED_PARAMS,
     "cmd_topic": ("cmd_vel", "where commands go: /cmd_vel, or /cmd_vel_nav behind the monitor"),
     "publish_stop": (
         True,
@@ -117,7 +124,10 @@ class ControllerNode(Node):
         self.newest_odom = -1
         self.scan: LaserScan | None = None
         self.scan_wall = 0.0
-        self.tolerance_ns = int(float(p["transform_tolerance"]) * 1e9)
+        self.tolerance = float(p["transform_tolerance"])
+        self.tolerance_ns = int(self.tolerance * 1e9)
+        self.tf = TfBuffer(self)
+        self.last_pose: tuple[Odometry | None, tuple | None] = (None, None)
         self.odom: StampHistory[Odometry] = StampHistory()
         self.subgoals: StampHistory[SubGoal] = StampHistory()
         self.stopped_at = -1  # stamp of the last odometry the fail-safe stop answered
@@ -130,7 +140,7 @@ class ControllerNode(Node):
         self.latencies: list[float] = []
         self.compute: list[float] = []
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
-        self.pub = self.create_publisher(Twist, str(p["cmd_topic"]), 10)
+        self.pub = CmdVelPublisher(self, str(p["cmd_topic"]), bool(p["enable_stamped_cmd_vel"]))
         self.pub_stats = self.create_publisher(ControlStats, "navigation/control_stats", 10)
         self.pub_event = self.create_publisher(NavigationEvent, "navigation/events", 10)
         self.episode_latencies: list[float] = []
@@ -173,7 +183,7 @@ class ControllerNode(Node):
         self.ended_at, self.goal = max(self.ended_at, stamp_ns(msg.stamp)), None
         self.verdict_due = None
         if self.publish_stop:
-            self.pub.publish(Twist())
+            self.pub.publish(0.0, 0.0, msg.stamp)
 
     def on_result(self, msg: EpisodeResult) -> None:
         self.ended_at = stamp_ns(msg.header.stamp)
@@ -200,6 +210,13 @@ class ControllerNode(Node):
             self.check_inputs(stamp, odom_stamp=stamp)
 
     # -- the goal checker ------------------------------------------------------------------
+    def map_pose(self, msg: Odometry) -> tuple[float, float, float] | None:
+        """The robot's pose in the goal's frame at this odometry (the last one's remembered:
+        the goal checker and the policy ask for the same)."""
+        if self.last_pose[0] is not msg:
+            self.last_pose = (msg, self.tf.robot_pose(self.goal_frame, msg, self.tolerance))
+        return self.last_pose[1]
+
     def check_goal(self, stamp: int, msg: Odometry) -> None:
         """REACHED, once per goal, at the first odometry within the tolerance and stopped
         (up to an ended episode's last one)."""
@@ -208,8 +225,8 @@ class ControllerNode(Node):
             return
         if (due is not None and stamp > due) or (due is None and stamp <= self.ended_at):
             return
-        p, t = msg.pose.pose.position, msg.twist.twist
-        if self.checker.reached(p.x, p.y, self.goal, t.linear.x, t.angular.z):
+        pose, t = self.map_pose(msg), msg.twist.twist
+        if pose is not None and self.checker.reached(*pose[:2], self.goal, t.linear.x, t.angular.z):
             self.reached = True
             self.publish_event(NavigationEvent.REACHED, stamp)
 
@@ -247,8 +264,10 @@ class ControllerNode(Node):
         paired = self.odom.nearest(stamp, self.tolerance_ns)
         if paired is None or paired[0] <= self.stopped_at:
             return False  # no odometry yet, or the fail-safe stop answered this step's
-        o = paired[1].pose.pose
-        x, y, yaw = o.position.x, o.position.y, quaternion_yaw(o.orientation)
+        pose = self.map_pose(paired[1])
+        if pose is None:
+            return False
+        x, y, yaw = pose
         wait = False
         if self.use_subgoals:
             found = self.subgoals.nearest(stamp, self.tolerance_ns)
@@ -268,10 +287,8 @@ class ControllerNode(Node):
             v, w = 0.0, 0.0  # arrived: stand still for the goal checker
         self.episode_waits += wait and (v, w) == (0.0, 0.0)
         self.action = from_command(v, w)
-        cmd = Twist()
-        cmd.linear.x, cmd.angular.z = v, w
         self.acted = stamp
-        self.pub.publish(cmd)
+        self.pub.publish(v, w, scan.header.stamp)
         now = time.perf_counter()
         latency, compute = now - self.scan_wall, now - t_ready
         self.latencies.append(latency)
@@ -297,7 +314,7 @@ class ControllerNode(Node):
         if age > self.timeout_ns:
             if odom_stamp is not None:
                 self.stopped_at = odom_stamp
-            self.pub.publish(Twist())
+            self.pub.publish(0.0, 0.0, Time(sec=now // 1_000_000_000, nanosec=now % 1_000_000_000))
             self.get_logger().warning(
                 f"inputs {age * 1e-9:.2f} s old (> {self.timeout_ns * 1e-9:.2f} s): "
                 "stopping the robot",

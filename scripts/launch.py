@@ -114,6 +114,29 @@ def stack_topic(args: argparse.Namespace, name: str) -> str:
     return name.strip("/")
 
 
+SIM_SET = {
+    "action": "append",
+    "default": [],
+    "metavar": "KEY=VALUE",
+    "help": "set a parameter of the simulator (config/simulator.yaml), e.g. odom_origin_x=1.5 "
+    "or publish_map_to_odom=false (a localiser owns map -> odom); repeatable",
+}
+
+
+def sim_params(pairs: list[str]) -> dict[str, object]:
+    """--sim-set KEY=VALUE pairs: numbers as written, true / false as booleans."""
+    flags = {"true": True, "false": False}
+    out: dict[str, object] = {}
+    numbers = []
+    for pair in pairs:
+        key, _, value = pair.partition("=")
+        if key and value.lower() in flags:
+            out[key] = flags[value.lower()]
+        else:
+            numbers.append(pair)
+    return {**out, **number_params(numbers, "--sim-set")}
+
+
 def number_params(pairs: list[str], flag: str = "--monitor-set") -> dict[str, str]:
     """`flag` KEY=VALUE pairs, checked to be numbers (every parameter they may set is one)
     and passed as written: 1.0 for a float parameter, 10 for an integer one."""
@@ -316,6 +339,9 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
     sim["publish_goal"] = False  # goals come from the navigator
     if bringup:
         sim.update({"real_time_factor": args.rate, "end_episodes": False})
+    stamped = {"enable_stamped_cmd_vel": bool(getattr(args, "stamped_cmd_vel", False))}
+    sim.update(stamped)
+    sim.update(sim_params(getattr(args, "sim_set", [])))
     group.start("simulator", REPO / "nodes/simulator_node.py",
                 ros_args(sim, REPO / "config/simulator.yaml", remaps=every))  # fmt: skip
     if hybrid:
@@ -358,7 +384,7 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
                   "watchdog": bool(realtime), **sim_time,
                   "cmd_topic": "cmd_vel_nav" if guarded else "cmd_vel",
                   "goal_approach": args.goal_approach, "publish_stop": bool(realtime),
-                  **checker},
+                  **checker, **stamped},
                  remaps=remaps),
     )  # fmt: skip
     if guarded:
@@ -370,6 +396,7 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
                 {
                     "use_sim_time": True,
                     "min_linear": -args.reverse or 0.0,
+                    **stamped,
                     **number_params(args.monitor_set),
                 },
                 REPO / "config/collision_monitor.yaml",
@@ -385,7 +412,7 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
         group.start(
             "foxglove_bridge",
             REPO / "nodes/foxglove_bridge_node.py",
-            ros_args({"port": args.foxglove, "use_sim_time": True}, remaps=every),
+            ros_args({"port": args.foxglove, "use_sim_time": True, **stamped}, remaps=every),
         )
         print(f"live view: Foxglove, Open connection, ws://127.0.0.1:{args.foxglove}, "
               f"layout {REPO / 'config/foxglove_layout.json'}", flush=True)  # fmt: skip
@@ -394,7 +421,10 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
     return group.start(
         "recorder",
         REPO / "nodes/recorder_node.py",
-        ros_args({"output": str(Path(args.record).resolve()), "use_sim_time": True}, remaps=every),
+        ros_args(
+            {"output": str(Path(args.record).resolve()), "use_sim_time": True, **stamped},
+            remaps=every,
+        ),
     )
 
 
@@ -642,6 +672,8 @@ def run_settings(args: argparse.Namespace) -> dict:
         "yield_horizon": args.yield_horizon,
         "monitor_set": number_params(args.monitor_set),
         "subgoal_set": number_params(args.subgoal_set, "--subgoal-set"),
+        "sim_set": sim_params(getattr(args, "sim_set", [])),
+        "stamped_cmd_vel": bool(getattr(args, "stamped_cmd_vel", False)),
         "remap": list(getattr(args, "remap", [])),
         "namespace": namespace(args),
     }
@@ -667,6 +699,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
            "--yield", str(args.yield_horizon),
            *(f"--monitor-set={kv}" for kv in args.monitor_set),
            *(f"--subgoal-set={kv}" for kv in args.subgoal_set),
+           *(f"--sim-set={kv}" for kv in getattr(args, "sim_set", [])),
+           *(["--stamped-cmd-vel"] if getattr(args, "stamped_cmd_vel", False) else []),
            *(f"--remap={kv}" for kv in getattr(args, "remap", [])),
            f"--namespace={namespace(args)}",
            "--seed", str(args.scenario_seed)]  # fmt: skip
@@ -907,6 +941,12 @@ def add_stack_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--monitor-set", **MONITOR_SET)
     p.add_argument("--yield", **YIELD)
     p.add_argument("--subgoal-set", **SUBGOAL_SET)
+    p.add_argument("--sim-set", **SIM_SET)
+    p.add_argument(
+        "--stamped-cmd-vel", action="store_true",
+        help="velocity commands as geometry_msgs/TwistStamped (Jazzy's diff_drive_controller; "
+        "Nav2's enable_stamped_cmd_vel) for the controller, collision monitor and simulator",
+    )  # fmt: skip
     p.add_argument("--remap", **REMAP)
     p.add_argument(
         "--namespace", default="", metavar="NS",

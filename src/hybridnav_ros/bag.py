@@ -54,6 +54,17 @@ TOPICS: list[tuple[str, str, bool]] = [
     ("navigation/monitor_tick", "std_msgs/msg/Header", False),
 ]
 
+STAMPED_TYPES = {"cmd_vel": "geometry_msgs/msg/TwistStamped",
+                 "cmd_vel_nav": "geometry_msgs/msg/TwistStamped"}  # fmt: skip
+
+
+def topics(stamped_cmd_vel: bool = False) -> list[tuple[str, str, bool]]:
+    """TOPICS, with the velocity commands as TwistStamped when the stack sends them so
+    (`enable_stamped_cmd_vel`)."""
+    if not stamped_cmd_vel:
+        return list(TOPICS)
+    return [(t, STAMPED_TYPES.get(t, kind), latched) for t, kind, latched in TOPICS]
+
 
 def message_class(msgtype: str) -> type:
     """'sensor_msgs/msg/LaserScan' -> the rclpy message class."""

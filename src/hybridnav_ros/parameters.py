@@ -56,6 +56,13 @@ def declare_parameters(
 
 
 # the parameters of every node that reads scans with odometry (real drivers' conventions)
+# the nodes that place scans in the map by TF (hybridnav_ros.tf_buffer)
+FRAME_PARAMS: dict[str, tuple[object, str]] = {
+    "robot_base_frame": (
+        "base_footprint",
+        "the robot's frame (REP 105), which the scan's frame_id hangs on in TF",
+    ),
+}
 SENSOR_PARAMS: dict[str, tuple[object, str]] = {
     "transform_tolerance": (
         0.05,

@@ -1,7 +1,9 @@
 """The stack on scans as a real LiDAR driver sends them (`peers/scan_driver.py`: best effort,
 stamped 7 ms after the odometry, 0.0 for "no return"), read through `--remap
-scan:=scan_driver`: the same episodes as on the simulator's own scans (`recorded/`), and
-when the driver dies the robot stops within `source_timeout` and a control period."""
+scan:=scan_driver`, and commands as Jazzy's diff_drive_controller takes them
+(`--stamped-cmd-vel`: TwistStamped): the same episodes as on the simulator's own scans
+(`recorded/`), and when the driver dies the robot stops within `source_timeout` and a
+control period."""
 
 from __future__ import annotations
 
@@ -48,7 +50,7 @@ def finish(run: subprocess.Popen, tmp: Path) -> dict:
 
 def test_scans_of_a_real_driver_give_the_same_episodes(tmp_path: Path) -> None:
     domain = free_domain()
-    run = navigate(tmp_path, domain, 2)
+    run = navigate(tmp_path, domain, 2, "--stamped-cmd-vel", "--record", str(tmp_path / "bag"))
     group = ProcessGroup(domain, tmp_path / "peer")
     try:
         group.start("scan_driver", DRIVER, ros_args())
@@ -59,6 +61,26 @@ def test_scans_of_a_real_driver_give_the_same_episodes(tmp_path: Path) -> None:
     recorded = json.loads((Path(__file__).parent / "recorded/td3_static_4x4_seed77.json")
                           .read_text())["episodes"][:2]  # fmt: skip
     assert [{k: e[k] for k in SAME} for e in summary["episodes"]] == recorded
+    # the commands went out stamped, each with the time of the scan it answers
+    from rosbags.highlevel import AnyReader
+
+    from hybridnav_ros.bag import typestore
+    from hybridnav_ros.conversions import stamp_ns
+
+    with AnyReader([tmp_path / "bag"], default_typestore=typestore()) as reader:
+        kinds = {c.topic: c.msgtype for c in reader.connections}
+        assert kinds["/cmd_vel"] == kinds["/cmd_vel_nav"] == "geometry_msgs/msg/TwistStamped"
+        msgs = [
+            (con.topic, reader.deserialize(raw, con.msgtype))
+            for con, _, raw in reader.messages()
+            if con.topic in ("/cmd_vel_nav", "/scan")
+        ]
+    cmds = [m for t, m in msgs if t == "/cmd_vel_nav"]
+    scans = {stamp_ns(m.header.stamp) for t, m in msgs if t == "/scan"}
+    assert len(cmds) >= sum(e["steps"] for e in recorded)
+    assert all(c.header.frame_id == "base_footprint" for c in cmds)
+    # the driver's scan, 7 ms after the simulator's
+    assert all(stamp_ns(c.header.stamp) - 7_000_000 in scans for c in cmds)
 
 
 def test_the_robot_stops_when_the_scans_stop(tmp_path: Path) -> None:

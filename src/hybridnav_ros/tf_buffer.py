@@ -1,0 +1,121 @@
+"""A small TF buffer (there is no tf2_ros wheel): `tf` and `tf_static` into a TransformTree.
+
+`tf_static` is subscribed as tf2's static listener does (reliable, transient local, depth
+100) and dispatched: it is rare. `tf` is read on demand (`hybridnav_ros.latest_sample`):
+a lookup takes what came on it first, but only when the chain it needs is not static
+already (and then at most once per `static_recheck` s of wall time, in case a localiser
+has taken an edge over), so a node that looks up `map -> odom` every control step pays
+nothing per step while a simulator publishes that transform on `tf_static`, and reads the
+localiser's `tf` when one owns it. The names are tf2's, `/tf` and `/tf_static`, which a
+namespaced stack remaps to its own `tf` and `tf_static` as Nav2's bring-up does
+(`hybridnav_ros.process_group.namespace_remaps`); frame ids lose a leading '/' as tf2
+strips it.
+"""
+
+from __future__ import annotations
+
+import time
+
+from geometry_msgs.msg import TransformStamped
+from nav_msgs.msg import Odometry
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from tf2_msgs.msg import TFMessage
+
+from hybridnav.task.transform_tree import Transform2D, TransformLookupError, TransformTree
+from hybridnav_ros.conversions import quaternion_yaw, stamp_ns
+from hybridnav_ros.latest_sample import OnDemandSubscription
+
+STATIC_QOS = QoSProfile(
+    depth=100,
+    history=HistoryPolicy.KEEP_LAST,
+    reliability=ReliabilityPolicy.RELIABLE,
+    durability=DurabilityPolicy.TRANSIENT_LOCAL,
+)
+DYNAMIC_QOS = QoSProfile(
+    depth=100, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE
+)
+
+__all__ = ["TfBuffer", "TransformLookupError"]
+
+
+def planar(t: TransformStamped) -> Transform2D:
+    tr = t.transform.translation
+    return Transform2D(tr.x, tr.y, quaternion_yaw(t.transform.rotation))
+
+
+class TfBuffer:
+    """The node's view of the frames; `lookup` as tf2's `lookup_transform`, planar."""
+
+    def __init__(self, node: Node, cache_s: float = 10.0, static_recheck: float = 1.0) -> None:
+        self.logger = node.get_logger()
+        self.tree = TransformTree(cache_s)
+        self.static_recheck = static_recheck
+        self.updated = -float("inf")  # monotonic time of the last take from `tf`
+        node.create_subscription(TFMessage, "/tf_static", self.on_static, STATIC_QOS)
+        self.dynamic: OnDemandSubscription[TFMessage] = OnDemandSubscription(
+            node, TFMessage, "/tf", DYNAMIC_QOS
+        )
+
+    def on_static(self, msg: TFMessage) -> None:
+        self.add(msg, static=True)
+
+    def add(self, msg: TFMessage, static: bool) -> None:
+        for t in msg.transforms:
+            parent, child = t.header.frame_id.lstrip("/"), t.child_frame_id.lstrip("/")
+            self.tree.set(parent, child, stamp_ns(t.header.stamp), planar(t), static)
+
+    def update(self) -> None:
+        """Take what came on `tf`."""
+        self.updated = time.monotonic()
+        for msg in self.dynamic.take_all():
+            self.add(msg, static=False)
+
+    def lookup(
+        self, target: str, source: str, stamp: int = 0, tolerance: float = 0.0
+    ) -> Transform2D:
+        """`source`'s pose in `target` at `stamp` [ns] (0: the newest); TransformLookupError
+        names the frames and the reason."""
+        recheck = time.monotonic() - self.updated > self.static_recheck
+        if recheck or not self.tree.is_static(target, source):
+            self.update()
+        return self.tree.lookup(target, source, stamp, tolerance)
+
+    def pose_in(
+        self, target: str, odom: Odometry, tolerance: float = 0.0
+    ) -> tuple[float, float, float]:
+        """The robot's (x, y, yaw) in `target` from an odometry message: its pose in the
+        odometry's frame, brought over by TF at its stamp (`map -> odom`)."""
+        o = odom.pose.pose
+        pose = Transform2D(o.position.x, o.position.y, quaternion_yaw(o.orientation))
+        frame = odom.header.frame_id.lstrip("/") or target
+        if frame == target:
+            return pose.x, pose.y, pose.yaw
+        tf = self.lookup(target, frame, stamp_ns(odom.header.stamp), tolerance)
+        p = tf.compose(pose)
+        return p.x, p.y, p.yaw
+
+    def robot_pose(
+        self, target: str, odom: Odometry, tolerance: float = 0.0
+    ) -> tuple[float, float, float] | None:
+        """`pose_in`, or None after a warning (throttled) that says why."""
+        try:
+            return self.pose_in(target, odom, tolerance)
+        except TransformLookupError as e:
+            self.logger.warning(f"no robot pose in '{target}': {e}", throttle_duration_sec=2.0)
+            return None
+
+    def sensor_pose(self, base: str, frame: str) -> Transform2D | None:
+        """The pose of a sensor frame (a scan's frame_id) on the robot's `base` frame; an empty
+        frame_id is the base itself. None after a warning (throttled) that says why."""
+        frame = frame.lstrip("/")
+        if not frame or frame == base:
+            return Transform2D()
+        try:
+            return self.lookup(base, frame)
+        except TransformLookupError as e:
+            self.logger.warning(f"no pose of '{frame}' on '{base}': {e}", throttle_duration_sec=2.0)
+            return None
+
+    def destroy(self) -> None:
+        self.dynamic.destroy()
