@@ -39,13 +39,14 @@ from hybridnav.safety.safety_layer import SafetyLayer
 from hybridnav.task.stamp_history import StampHistory
 from hybridnav_ros.cmd_vel import STAMPED_PARAMS, CmdVelPublisher, subscribe_cmd_vel
 from hybridnav_ros.conversions import quaternion_yaw, scan_ranges, stamp_ns
+from hybridnav_ros.diagnostics import OK, WARN, Diagnostics
 from hybridnav_ros.node_main import run_node
-from hybridnav_ros.parameters import SENSOR_PARAMS, declare_parameters, nonnegative
+from hybridnav_ros.parameters import ANY, SENSOR_PARAMS, declare_parameters, nonnegative
 from hybridnav_ros.qos import scan_qos, subscribe
 
 DEFAULTS = SafetyConfig()
-PARAMS: dict[str, tuple[object, str]] = {
-    "horizon": (DEFAULTS.horizon, "seconds each twist is rolled out"),
+PARAMS: dict[str, tuple] = {
+    "horizon": (DEFAULTS.horizon, "seconds each twist is rolled out", (0.1, 10.0)),
     "min_ttc": (DEFAULTS.min_ttc, "least time to collision [s] with a still point to pass"),
     "min_ttc_moving": (
         DEFAULTS.min_ttc_moving,
@@ -75,6 +76,7 @@ PARAMS: dict[str, tuple[object, str]] = {
         0.5,
         "[s] a newest scan or odometry older than this (by this node's clock: sim time under "
         "a simulator) stops the robot, as Nav2's collision monitor does",
+        (0.0, ANY),
     ),
     **SENSOR_PARAMS,
     **STAMPED_PARAMS,
@@ -125,6 +127,10 @@ class CollisionMonitorNode(Node):
         subscribe_cmd_vel(self, "cmd_vel_nav", stamped, self.on_command)
         self.create_subscription(PoseStamped, "navigation/goal", self.on_goal, latched)
         self.create_subscription(EpisodeResult, "navigation/result", self.on_result, 10)
+        self.diag = Diagnostics(self)
+        self.diag.watch("scan", "odom", "cmd_vel_nav")
+        self.stale_reason = ""
+        self.diag.add(lambda: (WARN if self.stale_reason else OK, self.stale_reason, {}))
         self.get_logger().info(
             f"horizon {cfg.horizon} s, min time to collision {cfg.min_ttc} s, "
             f"stop distance {cfg.stop_distance} m"
@@ -155,10 +161,12 @@ class CollisionMonitorNode(Node):
         self.compute = []
 
     def on_odom(self, msg: Odometry) -> None:
+        self.diag.seen("odom")
         self.odom.add(stamp_ns(msg.header.stamp), msg)
         self.observe()
 
     def on_scan(self, msg: LaserScan) -> None:
+        self.diag.seen("scan")
         self.scan = msg
         self.newest_scan = max(self.newest_scan, stamp_ns(msg.header.stamp))
         self.observe()
@@ -184,13 +192,14 @@ class CollisionMonitorNode(Node):
 
     def on_command(self, msg: Twist) -> None:
         t0 = time.perf_counter()
+        self.diag.seen("cmd_vel_nav")
         self.observe(fallback=True)
         v, w = msg.linear.x, msg.angular.z
         if not (math.isfinite(v) and math.isfinite(w)):
             self.get_logger().warning(f"/cmd_vel_nav ({v}, {w}) is not finite: sending a stop")
             v, w = 0.0, 0.0
         out = self.layer.check(v, w)
-        stale = self.stale_source()
+        stale = self.stale_reason = self.stale_source()
         if stale:
             out = replace(out, v=0.0, w=0.0, decision=Decision.STOPPED, ttc_out=math.inf)
             self.stale_stops += 1

@@ -36,7 +36,7 @@ from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import declare_parameters
 
 HOST = "127.0.0.1"  # never another interface: the run's data stays on this machine
-PARAMS: dict[str, tuple[object, str]] = {
+PARAMS: dict[str, tuple] = {
     "port": (8765, "WebSocket port on 127.0.0.1 (0: any free port, logged)"),
     "client_topics": (["goal_pose"], "topics a client may publish (PoseStamped only)"),
     **STAMPED_PARAMS,

@@ -57,9 +57,10 @@ from hybridnav.planning.goal_validation import goal_problem, path_remaining
 from hybridnav.task.reward import Outcome
 from hybridnav.world.occupancy import Grid
 from hybridnav_ros.conversions import grid_from_msg, stamp_ns, yaw_quaternion
+from hybridnav_ros.diagnostics import OK, WARN, Diagnostics
 from hybridnav_ros.latest_sample import LatestSample
 from hybridnav_ros.node_main import run_node
-from hybridnav_ros.parameters import declare_parameters
+from hybridnav_ros.parameters import ANY, declare_parameters
 from hybridnav_ros.tf_buffer import TfBuffer
 
 # Nav2 Jazzy's ComputePathToPose error codes, which bt_navigator passes up as its own
@@ -69,10 +70,22 @@ OUTCOMES = {o.value: o.name for o in Outcome}
 RECOVERIES = (NavigationEvent.STOP, NavigationEvent.REVERSE, NavigationEvent.YIELD)
 SAME_GOAL = 1e-6  # [m] an event's goal is the current waypoint when this near
 
-PARAMS: dict[str, tuple[object, str]] = {
-    "goal_clearance": (0.2, "[m] a goal nearer than this to an occupied map cell is refused"),
-    "feedback_period": (0.1, "[s] wall time between feedback messages (>= 5 Hz: <= 0.2)"),
-    "nominal_speed": (0.3, "[m/s] for estimated_time_remaining before the robot has moved"),
+PARAMS: dict[str, tuple] = {
+    "goal_clearance": (
+        0.2,
+        "[m] a goal nearer than this to an occupied map cell is refused",
+        (0.0, ANY),
+    ),
+    "feedback_period": (
+        0.1,
+        "[s] wall time between feedback messages (>= 5 Hz: <= 0.2)",
+        (0.01, 10.0),
+    ),
+    "nominal_speed": (
+        0.3,
+        "[m/s] for estimated_time_remaining before the robot has moved",
+        (0.001, ANY),
+    ),
     "map_frame": ("map", "the frame goals must be given in (an empty frame_id means this one)"),
     "stamp_tolerance": (
         1.0,
@@ -156,7 +169,16 @@ class NavigatorNode(Node):
         }  # fmt: skip
         steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.create_timer(float(p["feedback_period"]), self.on_timer, clock=steady)
+        self.diag = Diagnostics(self)
+        self.diag.add(self.health)
         self.get_logger().info("serving navigate_to_pose, navigate_through_poses and goal_pose")
+
+    def health(self) -> tuple[bytes, str, dict[str, object]]:
+        job = self.job
+        running = job is not None and job.outcome is None
+        values = {"goal": job.waypoints[-1] if running else "none",
+                  "recoveries": job.recoveries if running else 0}  # fmt: skip
+        return (WARN, "no map yet", values) if self.grid is None else (OK, "", values)
 
     def destroy_node(self) -> None:
         self.odom.destroy()

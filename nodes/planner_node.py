@@ -23,10 +23,11 @@ from hybridnav.planning.costmap import Costmap, CostmapConfig
 from hybridnav.planning.planner import NoPath, plan_with_escape
 from hybridnav.planning.planner_registry import default_replan_timeout, make_planner, query_seed
 from hybridnav_ros.conversions import costmap_from_msg, grid_from_msg
+from hybridnav_ros.diagnostics import OK, WARN, Diagnostics
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import declare_parameters
 
-PARAMS: dict[str, tuple[object, str]] = {
+PARAMS: dict[str, tuple] = {
     "algorithm": ("rrt", "rrt | rrtconnect | rrtstar | prm | astar"),
     "planning_timeout": (1.0, "seconds the first query for a goal may take"),
     "replan_timeout": (
@@ -77,6 +78,10 @@ class PlannerNode(Node):
         self.pub_plan = self.create_publisher(Path, "global_plan", latched)
         self.create_service(GetPlan, "plan_path", self.on_plan)
         self.calls = 0
+        self.diag = Diagnostics(self)
+        self.diag.add(lambda: (WARN if self.costmap is None else OK,
+                               "no map yet" if self.costmap is None else "",
+                               {"plans": self.calls, "algorithm": algo}))  # fmt: skip
         self.get_logger().info(
             f"planner '{algo}', timeout {self.timeout:.2f} s, re-plans {self.replan_timeout:.2f} s"
         )

@@ -19,11 +19,12 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
 from hybridnav_ros.bag import BagWriter, message_class, topics
 from hybridnav_ros.cmd_vel import STAMPED_PARAMS
+from hybridnav_ros.diagnostics import OK, Diagnostics
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import declare_parameters
 from hybridnav_ros.waiting import spin_then_drain
 
-PARAMS: dict[str, tuple[object, str]] = {
+PARAMS: dict[str, tuple] = {
     "output": ("runs/bag", "bag directory to create"),
     **STAMPED_PARAMS,
 }
@@ -51,7 +52,17 @@ class RecorderNode(Node):
                 raw=True,
             )
         self.last_arrival = time.monotonic()
+        self.diag = Diagnostics(self)
+        self.diag.add(lambda: self.matched(names))
         self.get_logger().info(f"recording {len(names)} topics to {self.bag.path}")
+
+    def matched(self, names: list[tuple[str, str, bool]]) -> tuple[bytes, str, dict]:
+        """The recorded topics that have a publisher, and those that have none."""
+        counts = {t: self.count_publishers(t) for t, _, _ in names}
+        missing = sorted(t for t, n in counts.items() if n == 0)
+        values = {f"{t} publishers": n for t, n in counts.items()}
+        message = f"no publisher on {', '.join(missing)}" if missing else ""
+        return OK, message, values
 
     def on_message(self, topic: str, data: bytes) -> None:
         self.bag.write(topic, self.get_clock().now().nanoseconds, data)

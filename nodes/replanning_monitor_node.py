@@ -59,12 +59,13 @@ from hybridnav_ros.conversions import (
     stamp_ns,
     yaw_quaternion,
 )
+from hybridnav_ros.diagnostics import OK, Diagnostics
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import FRAME_PARAMS, SENSOR_PARAMS, declare_parameters
 from hybridnav_ros.qos import scan_qos, subscribe
 from hybridnav_ros.tf_buffer import TfBuffer
 
-PARAMS: dict[str, tuple[object, str]] = {
+PARAMS: dict[str, tuple] = {
     "max_deviation": (0.5, "re-plan when the robot is farther than this [m] from the plan"),
     "inflation_radius": (0.35, "costmap inflation [m]; must exceed the 0.2 m collision rule"),
     "mark_max_range": (3.0, "scan hits closer than this [m] mark obstacles"),
@@ -149,6 +150,10 @@ class ReplanningMonitorNode(Node):
         self.client = self.create_client(GetPlan, "plan_path")
         # wall clock: in lockstep sim time stands still while a call is in flight
         self.create_timer(0.2, self.check_call, clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self.diag = Diagnostics(self)
+        self.diag.watch("scan", "odom")
+        self.diag.add(lambda: (OK, "", {"goal": self.goal or "none", "plan calls": len(
+            self.call_times), "waiting for a plan": self.pending is not None}))  # fmt: skip
 
     # -- inputs ----------------------------------------------------------------------------
     def on_map(self, msg: OccupancyGrid) -> None:
@@ -188,6 +193,7 @@ class ReplanningMonitorNode(Node):
         self.progress = 0
 
     def on_odom(self, msg: Odometry) -> None:
+        self.diag.seen("odom")
         self.odom = msg
         self.odoms.add(stamp_ns(msg.header.stamp), msg)
 
@@ -224,6 +230,7 @@ class ReplanningMonitorNode(Node):
         self.pub_tick.publish(h)
 
     def on_scan(self, msg: LaserScan) -> None:
+        self.diag.seen("scan")
         stamp = stamp_ns(msg.header.stamp)
         self.untold.append(stamp)
         self.process_scan(msg)

@@ -44,11 +44,12 @@ from hybridnav.world.scenario import SpawnError, episode_seed, unplaceable_episo
 from hybridnav.world.world_file import WorldError, load_world, parse_world
 from hybridnav_ros.cmd_vel import STAMPED_PARAMS, subscribe_cmd_vel
 from hybridnav_ros.conversions import grid_message, to_time, transform, yaw_quaternion
+from hybridnav_ros.diagnostics import OK, Diagnostics
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.obstacle_markers import obstacle_markers
-from hybridnav_ros.parameters import declare_parameters
+from hybridnav_ros.parameters import ANY, declare_parameters
 
-PARAMS: dict[str, tuple[object, str]] = {
+PARAMS: dict[str, tuple] = {
     "world": ("worlds/static_4x4.yaml", "world file (hybridnav-world/1)"),
     "map": (
         "",
@@ -56,12 +57,12 @@ PARAMS: dict[str, tuple[object, str]] = {
         "walls and it is published on /map as map_server publishes it",
     ),
     "mode": ("lockstep", "lockstep: one control period per /cmd_vel; realtime: timer-driven"),
-    "real_time_factor": (1.0, "realtime mode: sim seconds per wall second"),
+    "real_time_factor": (1.0, "realtime mode: sim seconds per wall second", (0.01, 1000.0)),
     "seed": (0, "scenario seed of the first episode (episode 0 of this seed)"),
-    "control_period": (0.1, "seconds of sim time per step (10 Hz)"),
-    "max_episode_steps": (600, "steps before an episode times out"),
-    "lidar_noise_std": (0.0, "Gaussian range noise sigma [m] (LDS-01: 0.01)"),
-    "lidar_beams": (360, "LiDAR samples over 360 deg"),
+    "control_period": (0.1, "seconds of sim time per step (10 Hz)", (0.001, 1.0)),
+    "max_episode_steps": (600, "steps before an episode times out", (1, ANY)),
+    "lidar_noise_std": (0.0, "Gaussian range noise sigma [m] (LDS-01: 0.01)", (0.0, 1.0)),
+    "lidar_beams": (360, "LiDAR samples over 360 deg", (1, 100_000)),
     "lidar_backend": ("analytic", "analytic (numpy, default) or pybullet (rayTestBatch)"),
     "drive": ("kinematic", "kinematic (exact arcs) or bullet (PyBullet wheels, validation)"),
     "min_linear": (
@@ -69,8 +70,8 @@ PARAMS: dict[str, tuple[object, str]] = {
         "slowest linear speed [m/s] of /cmd_vel: 0 is the design's v >= 0; -0.1 a slow reverse",
     ),
     "wheel_accel_limit": (0.0, "wheel-rim acceleration limit [m/s^2]; 0 disables it"),
-    "map_resolution": (0.05, "/map cell size [m]"),
-    "cmd_timeout": (0.5, "realtime mode: a command older than this [s] becomes zero"),
+    "map_resolution": (0.05, "/map cell size [m]", (0.001, 10.0)),
+    "cmd_timeout": (0.5, "realtime mode: a command older than this [s] becomes zero", (0.0, ANY)),
     "analysis_inflation": (
         0.35,
         "the planner's inflation [m], for the failure analysis of each failed episode",
@@ -197,6 +198,9 @@ class SimulatorNode(Node):
         subscribe_cmd_vel(self, "cmd_vel", bool(p["enable_stamped_cmd_vel"]), self.on_cmd_vel)
         self.create_subscription(SubGoal, "subgoal", self.on_subgoal, 10)
         self.create_service(ResetEpisode, "sim/reset", self.on_reset)
+        self.diag = Diagnostics(self)
+        self.diag.watch("cmd_vel")
+        self.diag.add(self.health)
 
         self.clock_offset = 0.0  # sim time at the start of the current episode
         self.episode_id = 0
@@ -348,7 +352,15 @@ class SimulatorNode(Node):
         self.publish(r)
 
     # -- callbacks -------------------------------------------------------------------------
+    def health(self) -> tuple[bytes, str, dict[str, object]]:
+        last = self.engine.last
+        values = {"mode": self.mode, "episode": self.episode_id,
+                  "step": last.step if last else 0,
+                  "outcome": last.outcome.name if last else "none"}  # fmt: skip
+        return OK, "", values
+
     def on_cmd_vel(self, msg: Twist) -> None:
+        self.diag.seen("cmd_vel")
         v, w, problem = sanitize_command(msg.linear.x, msg.angular.z, self.cfg.min_linear)
         if problem is not None:
             self.warn_throttled("cmd", f"/cmd_vel: {problem}")

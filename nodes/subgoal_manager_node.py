@@ -53,12 +53,13 @@ from hybridnav_ros.conversions import (
     scan_ranges,
     stamp_ns,
 )
+from hybridnav_ros.diagnostics import OK, Diagnostics
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import FRAME_PARAMS, SENSOR_PARAMS, declare_parameters
 from hybridnav_ros.qos import scan_qos, subscribe
 from hybridnav_ros.tf_buffer import TfBuffer
 
-PARAMS: dict[str, tuple[object, str]] = {
+PARAMS: dict[str, tuple] = {
     "lookahead": (1.5, "farthest distance [m] of a sub-goal along the plan"),
     "reached_distance": (0.3, "a waypoint this close [m] counts as passed"),
     "goal_tolerance": (0.05, "a plan ending this close [m] to the goal is a plan for it"),
@@ -149,9 +150,13 @@ class SubGoalManagerNode(Node):
         self.pub = self.create_publisher(SubGoal, "subgoal", 10)
         self.pub_event = self.create_publisher(NavigationEvent, "navigation/events", 10)
         self.waiting = False  # the last sub-goal said wait
+        self.diag = Diagnostics(self)
+        self.diag.watch("odom", *(["scan"] if self.tracker is not None else []))
+        self.diag.add(lambda: (OK, "", {"goal": self.goal or "none", "waiting": self.waiting}))
 
     def on_scan(self, msg: LaserScan) -> None:
         """Track movers from the scan, seen from the LiDAR at the odometry nearest its stamp."""
+        self.diag.seen("scan")
         stamp = stamp_ns(msg.header.stamp)
         paired = self.poses.nearest(stamp, self.tolerance_ns)
         if self.tracker is None or paired is None:
@@ -231,6 +236,7 @@ class SubGoalManagerNode(Node):
             self.on_odom(self.held)
 
     def on_odom(self, msg: Odometry) -> None:
+        self.diag.seen("odom")
         pose = self.tf.robot_pose(self.frame, msg, self.transform_tolerance)
         if pose is None:
             return

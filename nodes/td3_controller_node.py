@@ -62,15 +62,20 @@ from hybridnav.task.observation import ObservationBuilder, relative_target
 from hybridnav.task.stamp_history import StampHistory
 from hybridnav_ros.cmd_vel import STAMPED_PARAMS, CmdVelPublisher
 from hybridnav_ros.conversions import scan_ranges, stamp_ns
+from hybridnav_ros.diagnostics import OK, Diagnostics
 from hybridnav_ros.node_main import run_node
-from hybridnav_ros.parameters import SENSOR_PARAMS, declare_parameters, nonnegative
+from hybridnav_ros.parameters import ANY, SENSOR_PARAMS, declare_parameters, nonnegative
 from hybridnav_ros.qos import scan_qos, subscribe
 from hybridnav_ros.tf_buffer import TfBuffer
 
-PARAMS: dict[str, tuple[object, str]] = {
+PARAMS: dict[str, tuple] = {
     "policy": ("models/td3_rrt_default.pt", "trained policy file (scripts/launch.py train)"),
     "use_subgoals": (True, "act towards /subgoal (false: towards /navigation/goal, TD3 alone)"),
-    "input_timeout": (0.5, "sim seconds after which a stale scan or sub-goal stops the robot"),
+    "input_timeout": (
+        0.5,
+        "sim seconds after which a stale scan or sub-goal stops the robot",
+        (0.0, ANY),
+    ),
     "watchdog": (True, "also check stale inputs on a 0.1 s sim-time timer (needs /clock)"),
     **SENSOR_PARAMS,
     **STAMPED_PARAMS,
@@ -84,12 +89,18 @@ PARAMS: dict[str, tuple[object, str]] = {
         0.25,
         "[m] the goal checker: a goal this near is reached once the robot is stopped, and "
         "within it the command is a zero twist (Nav2's default; the experiments: 0.2)",
+        (1e-6, ANY),
     ),
     "trans_stopped_velocity": (
         0.25,
         "[m/s] at or below: stopped, for the goal checker (the experiments: 1e9, any speed)",
+        (1e-9, ANY),
     ),
-    "rot_stopped_velocity": (0.25, "[rad/s] at or below: stopped, for the goal checker"),
+    "rot_stopped_velocity": (
+        0.25,
+        "[rad/s] at or below: stopped, for the goal checker",
+        (1e-9, ANY),
+    ),
     "goal_approach": (
         GoalApproach.radius,
         "metres from the final goal within which a go-to-goal law replaces the policy "
@@ -154,6 +165,11 @@ class ControllerNode(Node):
         self.create_subscription(EpisodeResult, "navigation/result", self.on_result, 10)
         if bool(p["watchdog"]):
             self.create_timer(0.1, self.watchdog)  # sim time: ticks with /clock
+        self.diag = Diagnostics(self)
+        self.diag.watch("scan", "odom", *(["subgoal"] if self.use_subgoals else []))
+        self.diag.add(
+            lambda: (OK, "", {"goal": self.goal or "none", "commands": len(self.latencies)})
+        )
         self.get_logger().info(
             f"policy {p['policy']} ({self.policy.meta.get('algorithm')}, "
             f"{self.policy.spec.size} inputs), sub-goals {'on' if self.use_subgoals else 'off'}"
@@ -200,6 +216,7 @@ class ControllerNode(Node):
         self.episode_latencies, self.episode_compute, self.episode_waits = [], [], 0
 
     def on_odom(self, msg: Odometry) -> None:
+        self.diag.seen("odom")
         stamp = stamp_ns(msg.header.stamp)
         self.odom.add(stamp, msg)
         self.newest_odom = max(self.newest_odom, stamp)
@@ -244,10 +261,12 @@ class ControllerNode(Node):
         self.pub_event.publish(msg)
 
     def on_subgoal(self, msg: SubGoal) -> None:
+        self.diag.seen("subgoal")
         self.subgoals.add(stamp_ns(msg.header.stamp), msg)
         self.try_act()
 
     def on_scan(self, msg: LaserScan) -> None:
+        self.diag.seen("scan")
         self.scan, self.scan_wall = msg, time.perf_counter()
         self.try_act()
 

@@ -29,7 +29,7 @@ from hybridnav_ros.interrupts import install_interrupt_handlers
 from hybridnav_ros.parameters import declare_parameters
 from hybridnav_ros.ros_env import RosNavigationEnv
 
-PARAMS: dict[str, tuple[object, str]] = {
+PARAMS: dict[str, tuple] = {
     "algorithm": ("td3", "td3 | ddpg | sac"),
     "preset": ("default", "paper | default | quick, or a path to a preset YAML"),
     "use_subgoals": (True, "hybrid: act towards /subgoal (false: TD3 alone, the final goal)"),

@@ -317,6 +317,17 @@ def chain_readers(args: argparse.Namespace, recording: bool) -> dict[str, int]:
     return readers
 
 
+def frame_ids(ns: str) -> dict[str, str]:
+    """Under a namespace the robot's frames take it as a prefix (`robot1/odom`,
+    `robot1/base_footprint`, `robot1/base_scan`), as multi-robot TF trees do; `map` is
+    shared. At the root: the simulator's own defaults."""
+    prefix = ns.strip("/")
+    if not prefix:
+        return {}
+    return {"odom_frame": f"{prefix}/odom", "robot_base_frame": f"{prefix}/base_footprint",
+            "scan_frame": f"{prefix}/base_scan"}  # fmt: skip
+
+
 def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
     """Start the navigation graph of `navigate` (or, with `bringup`, of `bringup`: a
     free-running simulator in real time, the navigator, the goal checker's stop); returns
@@ -341,7 +352,10 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
         sim.update({"real_time_factor": args.rate, "end_episodes": False})
     stamped = {"enable_stamped_cmd_vel": bool(getattr(args, "stamped_cmd_vel", False))}
     sim.update(stamped)
+    frames = frame_ids(namespace(args))
+    sim.update(frames)
     sim.update(sim_params(getattr(args, "sim_set", [])))
+    base = {"robot_base_frame": frames["robot_base_frame"]} if frames else {}
     group.start("simulator", REPO / "nodes/simulator_node.py",
                 ros_args(sim, REPO / "config/simulator.yaml", remaps=every))  # fmt: skip
     if hybrid:
@@ -364,6 +378,7 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
                     "yield_horizon": args.yield_horizon,
                     "yield_room": YIELD_ROOM,
                     **sim_time,
+                    **base,
                     **number_params(args.subgoal_set, "--subgoal-set"),
                 },
                 remaps=remaps,
@@ -372,7 +387,7 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
         group.start(
             "replanning_monitor",
             REPO / "nodes/replanning_monitor_node.py",
-            ros_args(sim_time, remaps=remaps),
+            ros_args({**sim_time, **base}, remaps=remaps),
         )
     guarded = args.safety == "monitor"
     # the experiments' goal checker judges as the simulator does: 0.2 m, at any speed
@@ -481,7 +496,9 @@ def cmd_navigate(args: argparse.Namespace) -> int:
         records: list[dict] = []
         rc = 0
         try:
-            mon = EpisodeMonitor(node, planning=hybrid, safety=guarded)
+            mon = EpisodeMonitor(
+                node, planning=hybrid, safety=guarded, stamped=bool(args.stamped_cmd_vel)
+            )
             mon.client.wait_connected(60, alive)
             names = {c.name for c in group.children}
             recorded = {node.resolve_topic_name(t) for t, _, _ in TOPICS}

@@ -15,7 +15,7 @@ from builtin_interfaces.msg import Time
 from geometry_msgs.msg import Twist, TwistStamped
 from rclpy.node import Node
 
-STAMPED_PARAMS: dict[str, tuple[object, str]] = {
+STAMPED_PARAMS: dict[str, tuple] = {
     "enable_stamped_cmd_vel": (
         False,
         "velocity commands as geometry_msgs/TwistStamped (Jazzy's diff_drive_controller; "

@@ -101,12 +101,14 @@ class EpisodeMonitor:
     `planning`: a re-planning monitor runs and sends /navigation/planning_stats; `safety`: a
     collision monitor runs and sends /safety/stats."""
 
-    def __init__(self, node: Node, planning: bool, safety: bool = False) -> None:
+    def __init__(
+        self, node: Node, planning: bool, safety: bool = False, stamped: bool = False
+    ) -> None:
         self.node = node
         self.planning = planning
         self.safety = safety
         self.safety_stats: dict[int, SafetyStats] = {}
-        self.client = LockstepClient(node, with_scan=False)
+        self.client = LockstepClient(node, with_scan=False, stamped=stamped)
         # every episode's goal goes to the navigator as a user's would
         self.navigator = ActionClient(node, NavigateToPose, "navigate_to_pose")
         self.goal_result = None  # the navigator's answer for the running episode's goal

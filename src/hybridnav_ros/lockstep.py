@@ -9,7 +9,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 
-from geometry_msgs.msg import Pose2D, Twist
+from geometry_msgs.msg import Pose2D, Twist, TwistStamped
 from hybridnav_msgs.msg import EpisodeResult
 from hybridnav_msgs.srv import ResetEpisode
 from nav_msgs.msg import Odometry
@@ -27,14 +27,22 @@ class EpisodeEndedError(RuntimeError):
 class LockstepClient:
     """`with_scan=False` (a watcher such as the launcher, which only needs to know that the
     episode moves on): /odom alone marks a new observation, and no scan is delivered to it.
-    `command_topic` "cmd_vel_nav" sends the commands through the collision monitor."""
+    `command_topic` "cmd_vel_nav" sends the commands through the collision monitor;
+    `stamped` sends them as TwistStamped (a stack with `enable_stamped_cmd_vel`)."""
 
-    def __init__(self, node: Node, with_scan: bool = True, command_topic: str = "cmd_vel") -> None:
+    def __init__(
+        self,
+        node: Node,
+        with_scan: bool = True,
+        command_topic: str = "cmd_vel",
+        stamped: bool = False,
+    ) -> None:
         self.node = node
         self.with_scan = with_scan
         self.executor = make_executor(node.context)
         self.executor.add_node(node)
-        self.pub_cmd = node.create_publisher(Twist, command_topic, 10)
+        self.stamped = stamped
+        self.pub_cmd = node.create_publisher(TwistStamped if stamped else Twist, command_topic, 10)
         self.reset_client = node.create_client(ResetEpisode, "sim/reset")
         self.scan: LaserScan | None = None
         self.odom: Odometry | None = None
@@ -133,6 +141,12 @@ class LockstepClient:
             raise EpisodeEndedError(f"the episode ended at stamp {before} ns; reset first")
         msg = Twist()
         msg.linear.x, msg.angular.z = float(v), float(w)
+        if self.stamped:
+            out = TwistStamped(twist=msg)
+            out.header.frame_id = "base_footprint"
+            if self.odom is not None:
+                out.header.stamp = self.odom.header.stamp
+            msg = out
         self.pub_cmd.publish(msg)
         return before
 

@@ -1,17 +1,28 @@
-"""Node parameters declared from one table (name -> (default, description)), as Nav2 does:
-every parameter has a default and a description `ros2 param describe` shows.
+"""Node parameters declared from one table (name -> (default, description[, (lo, hi)])), as
+Nav2 does: every parameter has a default and a description `ros2 param describe` shows,
+and a number may carry its range there too (rclpy refuses a value outside it, at start-up
+or on a set).
 
-A parameter is read when the node starts. `ros2 param set` on one is refused with that
-reason, unless the node applies it live (`live`: name -> a function that takes the new
-value, or raises ValueError saying why not), so a set that reports success has taken
-effect."""
+A parameter is read when the node starts, and its descriptor says so (read only, with the
+reason in its constraints): `ros2 param set` on it is refused. One the node applies live
+(`live`: name -> a function that takes the new value, or raises ValueError saying why not)
+is not read only, so a set that reports success has taken effect."""
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Callable
 
-from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
+from rcl_interfaces.msg import (
+    FloatingPointRange,
+    IntegerRange,
+    ParameterDescriptor,
+    SetParametersResult,
+)
+from rclpy.exceptions import InvalidParameterValueException
 from rclpy.node import Node
+
+ANY = sys.float_info.max  # no bound, in a range: (0.0, ANY) is ">= 0"
 
 
 def nonnegative(value: object) -> float:
@@ -22,29 +33,53 @@ def nonnegative(value: object) -> float:
     return v
 
 
+def descriptor(node: Node, name: str, entry: tuple, live: bool) -> ParameterDescriptor:
+    default, doc = entry[0], entry[1]
+    how = "applied at once" if live else "read at start-up"
+    d = ParameterDescriptor(description=f"{doc} ({how})", read_only=not live)
+    if not live:
+        d.additional_constraints = (
+            f"read when {node.get_name()} starts: restart the node (or the launcher) with the "
+            "new value"
+        )
+    if len(entry) > 2:
+        lo, hi = entry[2]
+        if isinstance(default, bool) or not isinstance(default, int | float):
+            raise TypeError(f"parameter {name}: a range needs a number, not {default!r}")
+        if isinstance(default, int):
+            hi = min(int(hi), 2**63 - 1)
+            d.integer_range = [IntegerRange(from_value=int(lo), to_value=hi, step=0)]
+        else:
+            d.floating_point_range = [
+                FloatingPointRange(from_value=float(lo), to_value=float(hi), step=0.0)
+            ]
+    return d
+
+
 def declare_parameters(
     node: Node,
-    table: dict[str, tuple[object, str]],
+    table: dict[str, tuple],
     live: dict[str, Callable[[object], None]] | None = None,
 ) -> dict[str, object]:
-    """Declare every parameter of `table` on `node`; returns their values. A later change is
-    applied through `live`, or refused with the reason."""
+    """Declare every parameter of `table` on `node`; returns their values. A value outside
+    its range raises ValueError naming the parameter, the value and the range. A later
+    change is applied through `live`."""
     appliers = live or {}
-    for name, (default, doc) in table.items():
-        how = "applied at once" if name in appliers else "read at start-up"
-        node.declare_parameter(name, default, ParameterDescriptor(description=f"{doc} ({how})"))
+    for name, entry in table.items():
+        d = descriptor(node, name, entry, name in appliers)
+        try:
+            node.declare_parameter(name, entry[0], d)
+        except InvalidParameterValueException as exc:
+            lo, hi = entry[2]
+            raise ValueError(
+                f"parameter {name}: not in [{lo}, {'inf' if hi == ANY else hi}] ({exc})"
+            ) from None
 
     def on_set(params) -> SetParametersResult:
         for param in params:
-            if param.name not in table:
-                continue  # rclpy's own (use_sim_time) and others': not ours to refuse
             apply = appliers.get(param.name)
             if apply is None:
-                return SetParametersResult(
-                    successful=False,
-                    reason=f"{param.name} is read when {node.get_name()} starts: restart the "
-                    "node (or the launcher) with the new value",
-                )
+                continue  # rclpy's own (use_sim_time) and others'; ours are read only
             try:
                 apply(param.value)
             except (TypeError, ValueError) as exc:
@@ -57,18 +92,19 @@ def declare_parameters(
 
 # the parameters of every node that reads scans with odometry (real drivers' conventions)
 # the nodes that place scans in the map by TF (hybridnav_ros.tf_buffer)
-FRAME_PARAMS: dict[str, tuple[object, str]] = {
+FRAME_PARAMS: dict[str, tuple] = {
     "robot_base_frame": (
         "base_footprint",
         "the robot's frame (REP 105), which the scan's frame_id hangs on in TF",
     ),
 }
-SENSOR_PARAMS: dict[str, tuple[object, str]] = {
+SENSOR_PARAMS: dict[str, tuple] = {
     "transform_tolerance": (
         0.05,
         "[s] a scan pairs with the odometry (and sub-goal) nearest its stamp within this, "
         "never by equal stamps; at most half a control period (in lockstep a step's scan "
         "must not pair with the step before's odometry)",
+        (0.0, 1.0),
     ),
     "scan_qos": (
         "sensor_data",

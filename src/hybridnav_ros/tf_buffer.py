@@ -1,15 +1,18 @@
 """A small TF buffer (there is no tf2_ros wheel): `tf` and `tf_static` into a TransformTree.
 
 `tf_static` is subscribed as tf2's static listener does (reliable, transient local, depth
-100) and dispatched: it is rare. `tf` is read on demand (`hybridnav_ros.latest_sample`):
-a lookup takes what came on it first, but only when the chain it needs is not static
-already (and then at most once per `static_recheck` s of wall time, in case a localiser
-has taken an edge over), so a node that looks up `map -> odom` every control step pays
-nothing per step while a simulator publishes that transform on `tf_static`, and reads the
-localiser's `tf` when one owns it. The names are tf2's, `/tf` and `/tf_static`, which a
-namespaced stack remaps to its own `tf` and `tf_static` as Nav2's bring-up does
-(`hybridnav_ros.process_group.namespace_remaps`); frame ids lose a leading '/' as tf2
-strips it.
+100) and dispatched: it is rare. `tf` is subscribed only once a lookup needs a chain that
+`tf_static` does not hold, and then read on demand (`hybridnav_ros.latest_sample`: a
+lookup takes what came on it first). So a node that looks up `map -> odom` every control
+step pays nothing per step while a simulator publishes that transform on `tf_static`
+(even a reader that is never dispatched costs its process a wake-up per message), and
+reads the localiser's `tf` when one owns it; `tf` is let go again once no lookup has
+needed it for `idle_s` (a lookup before `tf_static` arrived, say). A static transform
+stays as it came: a localiser's `map -> odom` on `tf` is for a stack whose simulator
+does not publish one (`publish_map_to_odom: false`). The names are tf2's, `/tf` and
+`/tf_static`, which a namespaced stack remaps to its own `tf` and `tf_static` as Nav2's
+bring-up does (`hybridnav_ros.process_group.namespace_remaps`); frame ids lose a
+leading '/' as tf2 strips it.
 """
 
 from __future__ import annotations
@@ -47,15 +50,13 @@ def planar(t: TransformStamped) -> Transform2D:
 class TfBuffer:
     """The node's view of the frames; `lookup` as tf2's `lookup_transform`, planar."""
 
-    def __init__(self, node: Node, cache_s: float = 10.0, static_recheck: float = 1.0) -> None:
-        self.logger = node.get_logger()
+    def __init__(self, node: Node, cache_s: float = 10.0, idle_s: float = 5.0) -> None:
+        self.node, self.logger = node, node.get_logger()
+        self.idle_s = idle_s
+        self.needed = 0.0  # monotonic time a lookup last needed `tf`
         self.tree = TransformTree(cache_s)
-        self.static_recheck = static_recheck
-        self.updated = -float("inf")  # monotonic time of the last take from `tf`
         node.create_subscription(TFMessage, "/tf_static", self.on_static, STATIC_QOS)
-        self.dynamic: OnDemandSubscription[TFMessage] = OnDemandSubscription(
-            node, TFMessage, "/tf", DYNAMIC_QOS
-        )
+        self.dynamic: OnDemandSubscription[TFMessage] | None = None  # `tf`, once needed
 
     def on_static(self, msg: TFMessage) -> None:
         self.add(msg, static=True)
@@ -66,8 +67,10 @@ class TfBuffer:
             self.tree.set(parent, child, stamp_ns(t.header.stamp), planar(t), static)
 
     def update(self) -> None:
-        """Take what came on `tf`."""
-        self.updated = time.monotonic()
+        """Take what came on `tf` (subscribing it the first time)."""
+        if self.dynamic is None:
+            self.dynamic = OnDemandSubscription(self.node, TFMessage, "/tf", DYNAMIC_QOS)
+            self.logger.info(f"subscribed {self.dynamic.topic} (a lookup needs it)")
         for msg in self.dynamic.take_all():
             self.add(msg, static=False)
 
@@ -76,9 +79,13 @@ class TfBuffer:
     ) -> Transform2D:
         """`source`'s pose in `target` at `stamp` [ns] (0: the newest); TransformLookupError
         names the frames and the reason."""
-        recheck = time.monotonic() - self.updated > self.static_recheck
-        if recheck or not self.tree.is_static(target, source):
+        if not self.tree.is_static(target, source):
+            self.needed = time.monotonic()
             self.update()
+        elif self.dynamic is not None and time.monotonic() - self.needed > self.idle_s:
+            self.dynamic.destroy()
+            self.dynamic = None
+            self.logger.info("let /tf go: every lookup is static")
         return self.tree.lookup(target, source, stamp, tolerance)
 
     def pose_in(
@@ -118,4 +125,5 @@ class TfBuffer:
             return None
 
     def destroy(self) -> None:
-        self.dynamic.destroy()
+        if self.dynamic is not None:
+            self.dynamic.destroy()

@@ -27,6 +27,11 @@ CASES = [
     ),
     ("planner_node.py", {"algorithm": "dijkstra"}, "planner algorithm: unknown 'dijkstra'"),
     ("foxglove_bridge_node.py", {"port": 70000}, "parameter port: expected 0..65535, got 70000"),
+    (
+        "td3_controller_node.py",
+        {"input_timeout": -1.0},
+        "parameter input_timeout: not in [0.0, inf]",
+    ),
 ]
 
 

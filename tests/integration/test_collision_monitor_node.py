@@ -24,7 +24,7 @@ def test_commands_are_checked_one_for_one_and_a_nan_becomes_a_stop(
     from geometry_msgs.msg import Twist
     from hybridnav_msgs.msg import SafetyState
     from nav_msgs.msg import Odometry
-    from rcl_interfaces.srv import SetParameters
+    from rcl_interfaces.srv import DescribeParameters, SetParameters
     from rclpy.parameter import Parameter
     from rosgraph_msgs.msg import Clock
     from sensor_msgs.msg import LaserScan
@@ -131,7 +131,13 @@ def test_commands_are_checked_one_for_one_and_a_nan_becomes_a_stop(
     assert applied.successful, applied.reason
     passed, state = command(0.3, 0.0)  # the same 0.6 s old scan is young enough now
     assert state.reason == "" and passed.linear.x > 0.0
-    refused = set_parameter("horizon", 3.0)
-    assert not refused.successful
-    assert "horizon is read when collision_monitor starts" in refused.reason
+    refused = set_parameter("horizon", 3.0)  # read only, and its descriptor says why
+    assert not refused.successful and "read-only parameter: horizon" in refused.reason
+    describe = ros_node.create_client(DescribeParameters, "/collision_monitor/describe_parameters")
+    req = DescribeParameters.Request(names=["horizon", "source_timeout"])
+    horizon, timeout = call_service(ros_node, describe, req, 10.0).descriptors
+    assert horizon.read_only and "read when collision_monitor starts" in (
+        horizon.additional_constraints
+    )
+    assert not timeout.read_only and timeout.floating_point_range[0].from_value == 0.0
     assert not set_parameter("source_timeout", -1.0).successful  # out of range

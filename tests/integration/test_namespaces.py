@@ -1,6 +1,7 @@
 """Two whole stacks on one ROS domain, each under its own `--namespace`: neither hears the
 other (their lockstep episodes are exactly those of a stack alone, `recorded/`), and every
-name of each is under its namespace, /tf and /clock included."""
+name of each is under its namespace, /tf and /clock included, and so is every frame id
+of the robot (`robot_a/odom`, `robot_a/base_footprint`, `robot_a/base_scan`)."""
 
 from __future__ import annotations
 
@@ -39,15 +40,34 @@ def test_two_namespaced_stacks_share_a_domain(tmp_path: Path) -> None:
         runs[ns] = subprocess.Popen(
             cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True
         )
+    from nav_msgs.msg import Odometry
+    from rclpy.executors import SingleThreadedExecutor
+    from sensor_msgs.msg import LaserScan
+
     ctx = Context()
     rclpy.init(context=ctx, domain_id=domain)
     node = rclpy.create_node("namespace_watcher", context=ctx)
     names: set[str] = set()
+    frames: dict[str, set[str]] = {ns: set() for ns in runs}
+    for ns, seen in frames.items():
+
+        def on_odom(m: Odometry, seen: set[str] = seen) -> None:
+            seen.update((m.header.frame_id, m.child_frame_id))
+
+        def on_scan(m: LaserScan, seen: set[str] = seen) -> None:
+            seen.add(m.header.frame_id)
+
+        node.create_subscription(Odometry, f"/{ns}/odom", on_odom, 10)
+        node.create_subscription(LaserScan, f"/{ns}/scan", on_scan, 10)
+    ex = SingleThreadedExecutor(context=ctx)
+    ex.add_node(node)
     try:
         while any(r.poll() is None for r in runs.values()):
             names |= {n for n, _ in node.get_topic_names_and_types()}
             names |= {n for n, _ in node.get_service_names_and_types()}
-            time.sleep(0.2)
+            end = time.monotonic() + 0.2
+            while time.monotonic() < end:
+                ex.spin_once(timeout_sec=0.05)
         outputs = {ns: r.communicate(timeout=60)[0] for ns, r in runs.items()}
     finally:
         for r in runs.values():
@@ -62,4 +82,5 @@ def test_two_namespaced_stacks_share_a_domain(tmp_path: Path) -> None:
         assert [{k: e[k] for k in SAME} for e in summary["episodes"]] == recorded, ns
         for name in NAMES:
             assert f"/{ns}/{name}" in names, (ns, name)
+        assert frames[ns] == {f"{ns}/odom", f"{ns}/base_footprint", f"{ns}/base_scan"}
     assert not {"/scan", "/odom", "/cmd_vel", "/tf", "/map", "/sim/reset"} & names

@@ -149,6 +149,27 @@ def test_a_nav2_client_and_an_rviz_goal_drive_the_robot(bringup) -> None:
     assert c.to_pose.wait_for_server(timeout_sec=10) and c.through.wait_for_server(timeout_sec=10)
     c.spin_until(lambda: c.odom is not None, 10, "odometry")
 
+    # every node reports on /diagnostics: its inputs' ages and rates, its state
+    from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+
+    health: dict = {}
+    ros_node.create_subscription(
+        DiagnosticArray, "/diagnostics", lambda m: health.update({s.name: s for s in m.status}), 50
+    )
+    nodes = {"simulator", "planner", "replanning_monitor", "subgoal_manager", "td3_controller",
+             "collision_monitor", "navigator"}  # fmt: skip
+    c.spin_until(lambda: nodes <= set(health), 10, "every node's /diagnostics")
+
+    def controller(key: str) -> str:
+        return {kv.key: kv.value for kv in health["td3_controller"].values}.get(key, "")
+
+    c.spin_until(lambda: controller("/scan age [s]") not in ("", "never"), 10, "a scan's age")
+    assert float(controller("/scan age [s]")) < 1.0
+    c.spin_until(lambda: float(controller("/scan rate [Hz]")) > 5.0, 10, "the scan rate")
+    # no goal yet: no sub-goal has come, and the controller says so
+    assert health["td3_controller"].level == DiagnosticStatus.WARN
+    assert "/subgoal never received" in health["td3_controller"].message
+
     # refused with Nav2's codes and a reason: in an obstacle, outside the map, another frame
     for (x, y, frame), code, words in [
         ((0.0, 0.0, "map"), 206, "obstacle"),

@@ -9,12 +9,10 @@ that died.
 
 from __future__ import annotations
 
-import contextlib
 import math
 import sys
 from array import array
 
-import rclpy
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, qos_profile_sensor_data
 from sensor_msgs.msg import LaserScan
@@ -44,13 +42,7 @@ class ScanDriver(Node):
         self.relayed += 1
 
 
-def main() -> int:
-    rclpy.init(args=sys.argv)
-    node = ScanDriver()
-    with contextlib.suppress(KeyboardInterrupt):
-        rclpy.spin(node)
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    from spin_peer import spin_peer
+
+    sys.exit(spin_peer(ScanDriver))
