@@ -83,4 +83,5 @@ def test_two_namespaced_stacks_share_a_domain(tmp_path: Path) -> None:
         for name in NAMES:
             assert f"/{ns}/{name}" in names, (ns, name)
         assert frames[ns] == {f"{ns}/odom", f"{ns}/base_footprint", f"{ns}/base_scan"}
-    assert not {"/scan", "/odom", "/cmd_vel", "/tf", "/map", "/sim/reset"} & names
+    at_root = {"/scan", "/odom", "/cmd_vel", "/tf", "/map", "/sim/reset"} & names
+    assert not at_root, f"names outside the namespaces: {sorted(at_root)}"
