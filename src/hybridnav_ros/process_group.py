@@ -42,6 +42,7 @@ class DomainLease:
     def release(self) -> None:
         for fd in (self._namespace_fd, self._fd):
             if fd >= 0:
+                os.utime(fd)  # when it was last let go: see `_least_recently_used`
                 fcntl.flock(fd, fcntl.LOCK_UN)
                 os.close(fd)
         self._fd = self._namespace_fd = -1
@@ -55,6 +56,20 @@ def _lock(path: Path, mode: int) -> int | None:
         os.close(fd)
         return None
     return fd
+
+
+def _least_recently_used(ids: list[int]) -> list[int]:
+    """`ids`, those let go longest ago first (never used: first of all). A participant
+    killed without saying goodbye stays in Fast DDS's graph for its lease duration (20 s),
+    so a domain let go a moment ago may still show the last run's topics to the next."""
+
+    def released(domain_id: int) -> float:
+        try:
+            return (LOCK_DIR / f"{domain_id}.lock").stat().st_mtime
+        except FileNotFoundError:
+            return 0.0
+
+    return sorted(ids, key=released)  # stable: ties keep the PID-based order
 
 
 def lease_domain_id(
@@ -89,7 +104,8 @@ def lease_domain_id(
             )
         ids = [preferred]
     start = ids.index(preferred) if preferred in ids else os.getpid() % len(ids)
-    for domain_id in ids[start:] + ids[:start]:
+    order = ids[start:] + ids[:start]
+    for domain_id in order if exact or preferred in ids else _least_recently_used(order):
         fd = os.open(LOCK_DIR / f"{domain_id}.lock", os.O_CREAT | os.O_RDWR, 0o644)
         try:
             fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)

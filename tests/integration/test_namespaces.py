@@ -29,7 +29,8 @@ def test_two_namespaced_stacks_share_a_domain(tmp_path: Path) -> None:
 
     lease = lease_domain_id()
     domain = lease.domain_id
-    lease.release()  # the two runs share it, each holding its namespace
+    lease.release()  # the two runs share it, each holding its namespace, and so does this test
+    watching = lease_domain_id(domain, exact=True, namespace="namespace_watcher")
     runs = {}
     for ns in ("robot_a", "robot_b"):
         cmd = [sys.executable, str(REPO / "scripts/launch.py"), "navigate",
@@ -74,6 +75,7 @@ def test_two_namespaced_stacks_share_a_domain(tmp_path: Path) -> None:
             r.kill()
         node.destroy_node()
         ctx.try_shutdown()
+        watching.release()
     recorded = json.loads((Path(__file__).parent / "recorded/td3_static_4x4_seed77.json")
                           .read_text())["episodes"][:2]  # fmt: skip
     for ns, run in runs.items():

@@ -191,9 +191,14 @@ def test_a_nav2_client_and_an_rviz_goal_drive_the_robot(bringup) -> None:
     assert res.status == GoalStatus.STATUS_SUCCEEDED, res.result.error_msg
     assert res.result.error_code == NavigateToPose.Result.NONE
     assert distance(c.odom, *goal) < 0.25 + 0.05
-    # the controller's goal checker said so, once, at the goal (the navigator only reports it)
-    reached = [e for e in c.events if e.event == NavigationEvent.REACHED]
-    assert [(e.position.x, e.position.y) for e in reached] == [goal]
+
+    # the controller's goal checker said so, once, at the goal (the navigator only reports it;
+    # the event reaches this client on its own topic, maybe after the result)
+    def reached() -> list:
+        return [e for e in c.events if e.event == NavigationEvent.REACHED]
+
+    c.spin_until(reached, 10, "the controller's REACHED")
+    assert [(e.position.x, e.position.y) for e in reached()] == [goal]
     stamps = [t for t, _ in feedback]
     assert len(stamps) >= 5
     gaps = [b - a for a, b in itertools.pairwise(stamps)]
