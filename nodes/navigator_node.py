@@ -56,7 +56,7 @@ from std_msgs.msg import Header
 from hybridnav.planning.goal_validation import goal_problem, path_remaining
 from hybridnav.task.reward import Outcome
 from hybridnav.world.occupancy import Grid
-from hybridnav_ros.conversions import grid_from_msg, stamp_ns, yaw_quaternion
+from hybridnav_ros.conversions import grid_from_msg, ns_time, stamp_ns, yaw_quaternion
 from hybridnav_ros.diagnostics import OK, WARN, Diagnostics
 from hybridnav_ros.latest_sample import LatestSample
 from hybridnav_ros.node_main import run_node
@@ -303,7 +303,7 @@ class NavigatorNode(Node):
 
     def publish_goal(self, xy: tuple[float, float], stamp: int) -> None:
         msg = PoseStamped()
-        msg.header.stamp.sec, msg.header.stamp.nanosec = divmod(stamp, 1_000_000_000)
+        msg.header.stamp = ns_time(stamp)
         msg.header.frame_id = self.frame
         msg.pose.position.x, msg.pose.position.y = xy
         msg.pose.orientation.w = 1.0
@@ -321,7 +321,7 @@ class NavigatorNode(Node):
             h = Header(frame_id=outcome)
             self.newest_odom()
             self.last_end_ns = max(self.odom_ns, self.last_end_ns + 1)
-            h.stamp.sec, h.stamp.nanosec = divmod(self.last_end_ns, 1_000_000_000)
+            h.stamp = ns_time(self.last_end_ns)
             self.pub_ended.publish(h)
         self.get_logger().info(f"goal {outcome}{': ' + why if why else ''}")
 

@@ -134,7 +134,7 @@ class PlannerNode(Node):
                     ps.pose.position.x, ps.pose.position.y = float(x), float(y)
                     ps.pose.orientation.w = 1.0
                     res.plan.poses.append(ps)
-                self.get_logger().info(
+                self.get_logger().debug(
                     f"plan {self.calls}: {len(out.points)} waypoints, {out.length:.2f} m, "
                     f"{out.planning_time * 1e3:.1f} ms"
                 )

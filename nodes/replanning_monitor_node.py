@@ -55,6 +55,7 @@ from hybridnav.task.transform_tree import Transform2D
 from hybridnav_ros.conversions import (
     grid_from_msg,
     grid_message,
+    ns_time,
     scan_ranges,
     stamp_ns,
     yaw_quaternion,
@@ -226,7 +227,7 @@ class ReplanningMonitorNode(Node):
 
     def tick(self, stamp: int, replanned: bool) -> None:
         h = Header(frame_id="replanned" if replanned else "")
-        h.stamp.sec, h.stamp.nanosec = divmod(stamp, 1_000_000_000)
+        h.stamp = ns_time(stamp)
         self.pub_tick.publish(h)
 
     def on_scan(self, msg: LaserScan) -> None:
@@ -357,12 +358,12 @@ class ReplanningMonitorNode(Node):
             self.pub_replans.publish(UInt32(data=self.replans))
         res = future.result()
         if res is not None and res.plan.poses:
-            self.get_logger().info(f"planned ({reason}): {len(res.plan.poses)} waypoints")
+            self.get_logger().debug(f"planned ({reason}): {len(res.plan.poses)} waypoints")
             return True  # the planner publishes /global_plan itself
         self.failed += 1
         self.failed_time += took
         if self.path and not first:
-            self.get_logger().info(f"no plan ({reason}): the last plan stays in force")
+            self.get_logger().debug(f"no plan ({reason}): the last plan stays in force")
             return False
         self.get_logger().warning(f"no plan ({reason}): heading straight for the goal for now")
         fallback = Path()

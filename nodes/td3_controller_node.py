@@ -43,7 +43,6 @@ import time
 from dataclasses import replace
 
 import numpy as np
-from builtin_interfaces.msg import Time
 from geometry_msgs.msg import PoseStamped
 from hybridnav_msgs.msg import ControlStats, EpisodeResult, NavigationEvent, SubGoal
 from nav_msgs.msg import Odometry
@@ -61,7 +60,7 @@ from hybridnav.task.goal_checker import GoalChecker
 from hybridnav.task.observation import ObservationBuilder, relative_target
 from hybridnav.task.stamp_history import StampHistory
 from hybridnav_ros.cmd_vel import STAMPED_PARAMS, CmdVelPublisher
-from hybridnav_ros.conversions import scan_ranges, stamp_ns
+from hybridnav_ros.conversions import ns_time, scan_ranges, stamp_ns
 from hybridnav_ros.diagnostics import OK, Diagnostics
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import ANY, SENSOR_PARAMS, declare_parameters, nonnegative
@@ -255,7 +254,7 @@ class ControllerNode(Node):
 
     def publish_event(self, event: int, stamp: int) -> None:
         msg = NavigationEvent(event=event)
-        msg.header.stamp.sec, msg.header.stamp.nanosec = divmod(stamp, 1_000_000_000)
+        msg.header.stamp = ns_time(stamp)
         msg.header.frame_id = self.goal_frame
         msg.position.x, msg.position.y = self.goal
         self.pub_event.publish(msg)
@@ -333,7 +332,7 @@ class ControllerNode(Node):
         if age > self.timeout_ns:
             if odom_stamp is not None:
                 self.stopped_at = odom_stamp
-            self.pub.publish(0.0, 0.0, Time(sec=now // 1_000_000_000, nanosec=now % 1_000_000_000))
+            self.pub.publish(0.0, 0.0, ns_time(now))
             self.get_logger().warning(
                 f"inputs {age * 1e-9:.2f} s old (> {self.timeout_ns * 1e-9:.2f} s): "
                 "stopping the robot",

@@ -16,8 +16,13 @@ from hybridnav.world.occupancy import OCCUPIED, Grid
 
 
 def to_time(seconds: float) -> Time:
-    ns = round(seconds * 1e9)
-    return Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
+    return ns_time(round(seconds * 1e9))
+
+
+def ns_time(ns: int) -> Time:
+    """A stamp from nanoseconds (the inverse of `stamp_ns`)."""
+    sec, nanosec = divmod(ns, 1_000_000_000)
+    return Time(sec=sec, nanosec=nanosec)
 
 
 def to_seconds(stamp: Time) -> float:

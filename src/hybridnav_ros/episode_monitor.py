@@ -25,7 +25,7 @@ from rclpy.action import ActionClient
 from rclpy.node import Node
 
 from hybridnav.task.reward import Outcome
-from hybridnav_ros.conversions import stamp_ns
+from hybridnav_ros.conversions import ns_time, stamp_ns
 from hybridnav_ros.lockstep import LockstepClient
 
 OUTCOME_NAMES = {o.value: o.name for o in Outcome}
@@ -145,7 +145,7 @@ class EpisodeMonitor:
         in goal_result."""
         goal = NavigateToPose.Goal()
         goal.pose.header.frame_id = "map"
-        goal.pose.header.stamp.sec, goal.pose.header.stamp.nanosec = divmod(stamp, 1_000_000_000)
+        goal.pose.header.stamp = ns_time(stamp)
         goal.pose.pose.position.x, goal.pose.pose.position.y = x, y
         goal.pose.pose.orientation.w = 1.0
         self.goal_result = None

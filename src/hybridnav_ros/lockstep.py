@@ -9,13 +9,14 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 
-from geometry_msgs.msg import Pose2D, Twist, TwistStamped
+from geometry_msgs.msg import Pose2D
 from hybridnav_msgs.msg import EpisodeResult
 from hybridnav_msgs.srv import ResetEpisode
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
 from sensor_msgs.msg import LaserScan
 
+from hybridnav_ros.cmd_vel import CmdVelPublisher
 from hybridnav_ros.conversions import stamp_ns
 from hybridnav_ros.waiting import call_service, make_executor
 
@@ -42,7 +43,7 @@ class LockstepClient:
         self.executor = make_executor(node.context)
         self.executor.add_node(node)
         self.stamped = stamped
-        self.pub_cmd = node.create_publisher(TwistStamped if stamped else Twist, command_topic, 10)
+        self.cmd_vel = CmdVelPublisher(node, command_topic, stamped)
         self.reset_client = node.create_client(ResetEpisode, "sim/reset")
         self.scan: LaserScan | None = None
         self.odom: Odometry | None = None
@@ -97,7 +98,7 @@ class LockstepClient:
         def ready() -> bool:
             node = self.node
             return (
-                self.pub_cmd.get_subscription_count() > 0
+                self.cmd_vel.pub.get_subscription_count() > 0
                 and node.count_publishers("scan") > 0
                 and node.count_publishers("odom") > 0
                 and node.count_publishers("navigation/result") > 0
@@ -109,7 +110,8 @@ class LockstepClient:
                 alive()
             if time.monotonic() > deadline:
                 raise TimeoutError(
-                    f"simulator not connected ({self.pub_cmd.topic_name}, /scan, /odom, /sim/reset)"
+                    f"simulator not connected ({self.cmd_vel.pub.topic_name}, /scan, /odom, "
+                    "/sim/reset)"
                 )
             self.executor.spin_once(timeout_sec=0.05)
 
@@ -139,15 +141,9 @@ class LockstepClient:
         self.executor.spin_once(timeout_sec=0)  # a result that is already here ends it now
         if before >= 0 and self.ended_at(before):
             raise EpisodeEndedError(f"the episode ended at stamp {before} ns; reset first")
-        msg = Twist()
-        msg.linear.x, msg.angular.z = float(v), float(w)
-        if self.stamped:
-            out = TwistStamped(twist=msg)
-            out.header.frame_id = "base_footprint"
-            if self.odom is not None:
-                out.header.stamp = self.odom.header.stamp
-            msg = out
-        self.pub_cmd.publish(msg)
+        self.cmd_vel.publish(
+            float(v), float(w), None if self.odom is None else self.odom.header.stamp
+        )
         return before
 
     def step(self, v: float, w: float, timeout: float = 10.0) -> int:

@@ -186,6 +186,51 @@ def test_beams_of_a_moving_obstacle_clear_but_do_not_mark() -> None:
     assert not cm.is_free(0.0, 1.0)  # the still one stays
 
 
+def sampled_clearing(cm: Costmap, ox: float, oy: float, angles, length) -> np.ndarray:
+    """The marks after clearing by sampling every beam every half cell up to half a cell
+    short of its end, every sample computed: what `Costmap` computes only where it matters."""
+    res, marks = cm.resolution, cm.marks.copy()
+    h, w = marks.shape
+    steps = np.arange(0.0, cm.cfg.clear_max_range, res / 2)
+    for b, (a, n) in enumerate(zip(angles, np.searchsorted(steps, length - res), strict=True)):
+        d = steps[:n]
+        px = ox + np.cos(angles)[b] * d
+        py = oy + np.sin(angles)[b] * d
+        cols = np.floor((px - cm.origin[0]) / res).astype(int)
+        rows = np.floor((py - cm.origin[1]) / res).astype(int)
+        keep = (rows >= 0) & (rows < h) & (cols >= 0) & (cols < w)
+        marks[rows[keep], cols[keep]] = False
+        assert a == angles[b]
+    return marks
+
+
+def test_clearing_only_near_the_marks_equals_sampling_every_beam() -> None:
+    """Random marks, scans of any layout (beam counts, angle_min, a negative increment,
+    no-return, too-close and out-of-range readings): the same cells cleared, exactly."""
+    rng, cleared = np.random.default_rng(7), 0
+    for trial in range(60):
+        cm = Costmap(Grid(np.zeros((90, 70), np.int8), 0.05, (-2.0, -1.5)))
+        cm.marks = rng.random(cm.marks.shape) < rng.choice([0.01, 0.05, 0.3])
+        beams = int(rng.choice([7, 90, 360, 720]))
+        inc = (-1 if trial % 3 == 0 else 1) * rng.uniform(0.5, 1.0) * 2 * math.pi / beams
+        ranges = rng.uniform(0.0, 4.0, beams)
+        ranges[rng.random(beams) < 0.1] = np.inf
+        ranges[rng.random(beams) < 0.05] = np.nan
+        ranges[rng.random(beams) < 0.05] = -np.inf
+        x, y, yaw = rng.uniform(-1.5, 1.5), rng.uniform(-1.0, 2.0), rng.uniform(-4, 4)
+        angle_min = rng.uniform(-math.pi, math.pi)
+        angles = yaw + angle_min + inc * np.arange(beams)
+        hit = np.isfinite(ranges) & (ranges > 0)
+        length = np.where(hit, ranges, cm.cfg.clear_max_range)
+        length = np.where((ranges == -np.inf) | np.isnan(ranges), 0.0, np.minimum(length, 3.5))
+        expected = sampled_clearing(cm, x, y, angles, length)
+        marks = cm.marks.copy()
+        cm._clear_along_beams(marks, x, y, angles, length)
+        assert np.array_equal(marks, expected), trial
+        cleared += int((marks != cm.marks).any())
+    assert cleared >= 40  # the comparison is not of nothing cleared
+
+
 def test_static_cells_are_never_cleared() -> None:
     world = load_world("worlds/static_4x4.yaml")
     cm = Costmap(rasterize(world, Scene.of(world).fixed, 0.05))

@@ -74,11 +74,10 @@ class Costmap:
 
     def set_marks(self, new: NDArray[np.bool_]) -> None:
         """Replace the obstacle layer, updating the inflation only where a mark changed."""
-        changed = new != self.marks
-        if not changed.any():
+        changed = np.flatnonzero(new != self.marks)
+        if len(changed) == 0:
             return
-        self._cover_add(changed & new, 1)
-        self._cover_add(changed & self.marks, -1)
+        self._cover_add(changed, np.where(new.reshape(-1)[changed], 1, -1).astype(np.int32))
         self.marks = new
         self._invalidate()
 
@@ -98,16 +97,15 @@ class Costmap:
         inside = dr**2 + dc**2 <= r * r
         return np.stack([dr[inside], dc[inside]], axis=1)
 
-    def _cover_add(self, cells: NDArray[np.bool_], delta: int) -> None:
-        rows, cols = np.nonzero(cells)
-        if len(rows) == 0:
-            return
+    def _cover_add(self, cells: NDArray[np.int64], delta: NDArray[np.int32]) -> None:
+        """Add `delta[i]` to the count of every cell in the disc of flat cell `cells[i]`."""
         h, w = self._cover.shape
+        rows, cols = np.divmod(cells, w)
         rr = (rows[:, None] + self._disc[None, :, 0]).ravel()
         cc = (cols[:, None] + self._disc[None, :, 1]).ravel()
         ok = (rr >= 0) & (rr < h) & (cc >= 0) & (cc < w)
-        counts = np.bincount(rr[ok] * w + cc[ok], minlength=h * w).reshape(h, w)
-        self._cover += delta * counts.astype(np.int32)
+        per = np.repeat(delta, len(self._disc))
+        np.add.at(self._cover.reshape(-1), rr[ok] * w + cc[ok], per[ok])
 
     def _invalidate(self) -> None:
         self._lethal = self._inflated = self._obstructed = None
@@ -208,21 +206,8 @@ class Costmap:
         res = self.resolution
         h, w = self.marks.shape
         marks = self.marks.copy()
-        # clear: sample every beam up to half a cell short of its end (only the samples that
-        # count are computed, and none when nothing is marked)
         if marks.any():
-            steps = np.arange(0.0, self.cfg.clear_max_range, res / 2)
-            # per beam, the samples short of its end: steps[0 .. count-1]
-            count = np.searchsorted(steps, length - res, side="left")
-            beam = np.repeat(np.arange(len(r)), count)
-            k = np.arange(len(beam)) - np.repeat(np.cumsum(count) - count, count)
-            d = steps[k]
-            px = ox + np.cos(angles)[beam] * d
-            py = oy + np.sin(angles)[beam] * d
-            cols = np.floor((px - self.origin[0]) / res).astype(int)
-            rows = np.floor((py - self.origin[1]) / res).astype(int)
-            keep = (rows >= 0) & (rows < h) & (cols >= 0) & (cols < w)
-            marks[rows[keep], cols[keep]] = False
+            self._clear_along_beams(marks, ox, oy, angles, length)
         # mark
         m = hit & (r <= self.cfg.mark_max_range)
         if unmarked is not None:
@@ -235,9 +220,85 @@ class Costmap:
         marks[rows[ok], cols[ok]] = True
         self.set_marks(marks)
 
+    def _clear_along_beams(
+        self,
+        marks: NDArray[np.bool_],
+        ox: float,
+        oy: float,
+        angles: NDArray[np.float64],
+        length: NDArray[np.float64],
+    ) -> None:
+        """Unmark every cell that a beam passes through: each beam is sampled every half
+        cell from the sensor (`ox`, `oy`) up to half a cell short of its `length`.
+
+        Only marked cells can change, so the samples are computed only where they may fall
+        in one: for each marked cell, the beams whose direction passes within its half
+        diagonal and the samples at its distance (with margins for rounding). Each is put in
+        its cell with the same arithmetic as when every sample of every beam was computed,
+        so the result is that of the full sampling (tested), at a fraction of its cost: a
+        scan's marks are a few hundred cells, the full sampling some 50 000 points."""
+        res = self.resolution
+        step = res / 2
+        steps = np.arange(0.0, self.cfg.clear_max_range, step)
+        count = np.searchsorted(steps, length - res, side="left")  # samples per beam
+        if not count.any():
+            return
+        rows, cols = np.nonzero(marks)
+        vx = self.origin[0] + (cols + 0.5) * res - ox
+        vy = self.origin[1] + (rows + 0.5) * res - oy
+        rho = np.hypot(vx, vy)
+        half_diagonal = res * math.sqrt(0.5) * (1 + 1e-9)  # with a rounding margin
+        near = rho - half_diagonal <= steps[count.max() - 1] + step
+        rows, cols, vx, vy, rho = rows[near], cols[near], vx[near], vy[near], rho[near]
+        if len(rows) == 0:
+            return
+        beams = len(angles)
+        inc = float(angles[1] - angles[0]) if beams > 1 else 2 * math.pi
+        sign, width = (1.0 if inc >= 0 else -1.0), abs(inc) or 2 * math.pi
+        # the beams (fractional index) that look at each cell's centre, every turn
+        rel = np.mod(sign * (np.arctan2(vy, vx) - angles[0]), 2 * math.pi) / width
+        spread = np.where(
+            rho > half_diagonal,
+            np.arcsin(np.minimum(1.0, half_diagonal / np.maximum(rho, 1e-12))),
+            math.pi,
+        )
+        spread = spread / width + 1e-6  # and a rounding margin
+        turn = 2 * math.pi / width
+        cell_parts, beam_parts = [], []
+        for m in range(-1, math.ceil(beams / turn) + 1):
+            centre = rel + m * turn
+            lo = np.maximum(np.ceil(centre - spread), 0).astype(np.int64)
+            hi = np.minimum(np.floor(centre + spread), beams - 1).astype(np.int64)
+            cell, beam = _expand(lo, hi)
+            cell_parts.append(cell)
+            beam_parts.append(beam)
+        cell, beam = np.concatenate(cell_parts), np.concatenate(beam_parts)
+        # the samples of each (cell, beam) pair at the cell's distance
+        klo = np.maximum(np.ceil((rho[cell] - half_diagonal) / step - 1e-6), 0).astype(np.int64)
+        khi = np.minimum(np.floor((rho[cell] + half_diagonal) / step + 1e-6), count[beam] - 1)
+        pair, k = _expand(klo, khi.astype(np.int64))
+        cell, beam = cell[pair], beam[pair]
+        d = steps[k]
+        px = ox + np.cos(angles)[beam] * d
+        py = oy + np.sin(angles)[beam] * d
+        inside = (np.floor((px - self.origin[0]) / res).astype(int) == cols[cell]) & (
+            np.floor((py - self.origin[1]) / res).astype(int) == rows[cell]
+        )
+        hit = cell[inside]
+        marks[rows[hit], cols[hit]] = False
+
     def as_grid(self) -> Grid:
         """For /global_costmap: 100 obstacle, 99 inflated, 0 free."""
         data = np.zeros(self.static.data.shape, np.int8)
         data[self.blocked()] = INFLATED
         data[self.lethal()] = OCCUPIED
         return Grid(data, self.resolution, self.origin)
+
+
+def _expand(lo: NDArray[np.int64], hi: NDArray[np.int64]) -> tuple[NDArray, NDArray]:
+    """For ranges [lo[i], hi[i]] (empty where hi < lo): each element's range index i and
+    its value, all ranges one after the other."""
+    n = np.maximum(hi - lo + 1, 0)
+    index = np.repeat(np.arange(len(n)), n)
+    offset = np.arange(len(index)) - np.repeat(np.cumsum(n) - n, n)
+    return index, lo[index] + offset

@@ -85,15 +85,22 @@ class TransformTree:
     def __init__(self, cache_s: float = 10.0) -> None:
         self.cache_ns = int(cache_s * NS)
         self.edges: dict[str, Edge] = {}
+        # what depends only on which frame is whose child, kept until that changes: the
+        # frames, and per (target, source) the edges up to their common frame, or why not
+        self._frames: set[str] | None = None
+        self._paths: dict[tuple[str, str], tuple[list[str], list[str]] | str] = {}
 
     def frames(self) -> set[str]:
-        return set(self.edges) | {e.parent for e in self.edges.values()}
+        if self._frames is None:
+            self._frames = set(self.edges) | {e.parent for e in self.edges.values()}
+        return self._frames
 
     def set(self, parent: str, child: str, stamp: int, tf: Transform2D, static: bool) -> None:
         """Add one transform; a child that gets a new parent forgets the old one (as tf2)."""
         edge = self.edges.get(child)
         if edge is None or edge.parent != parent or (edge.static is not None) != static:
             edge = self.edges[child] = Edge(parent)
+            self._frames, self._paths = None, {}
         if static:
             edge.static = tf
             return
@@ -138,17 +145,39 @@ class TransformTree:
                 raise TransformLookupError(f"the frames above '{frame}' form a loop: {out}")
         return out
 
-    def is_static(self, target: str, source: str) -> bool:
-        """Both frames are known and every edge between them is static."""
+    def path(self, target: str, source: str) -> tuple[list[str], list[str]]:
+        """The child frames of the edges from `target` and from `source` up to their common
+        frame (remembered until a frame gets a new parent)."""
+        key = (target, source)
+        found = self._paths.get(key)
+        if found is None:
+            found = self._paths[key] = self._find_path(target, source)
+        if isinstance(found, str):
+            raise TransformLookupError(found)
+        return found
+
+    def _find_path(self, target: str, source: str) -> tuple[list[str], list[str]] | str:
         known = self.frames()
-        if target not in known or source not in known:
-            return False
+        for name in (target, source):
+            if name not in known:
+                return (
+                    f"frame '{name}' does not exist (known: {', '.join(sorted(known)) or 'none'})"
+                )
         up_t, up_s = self.chain(target), self.chain(source)
         common = next((f for f in up_s if f in up_t), None)
         if common is None:
+            return (
+                f"'{target}' and '{source}' are not connected (roots '{up_t[-1]}' and '{up_s[-1]}')"
+            )
+        return up_t[: up_t.index(common)], up_s[: up_s.index(common)]
+
+    def is_static(self, target: str, source: str) -> bool:
+        """Both frames are known, connected, and every edge between them is static."""
+        try:
+            up_t, up_s = self.path(target, source)
+        except TransformLookupError:
             return False
-        path = up_t[: up_t.index(common)] + up_s[: up_s.index(common)]
-        return all(self.edges[f].static is not None for f in path)
+        return all(self.edges[f].static is not None for f in up_t + up_s)
 
     def lookup(
         self, target: str, source: str, stamp: int = 0, tolerance: float = 0.0
@@ -156,24 +185,13 @@ class TransformTree:
         """The pose of `source` in `target` at `stamp` [ns] (0: the newest), each dynamic
         edge within `tolerance` [s] of it when outside its samples."""
         tol = int(tolerance * NS)
-        known = self.frames()
-        for name in (target, source):
-            if name not in known:
-                raise TransformLookupError(
-                    f"frame '{name}' does not exist (known: {', '.join(sorted(known)) or 'none'})"
-                )
-        up_t, up_s = self.chain(target), self.chain(source)
-        common = next((f for f in up_s if f in up_t), None)
-        if common is None:
-            raise TransformLookupError(
-                f"'{target}' and '{source}' are not connected (roots '{up_t[-1]}' and '{up_s[-1]}')"
-            )
-        root_source = self._up(up_s, common, stamp, tol)  # source in the common frame
-        root_target = self._up(up_t, common, stamp, tol)
+        up_t, up_s = self.path(target, source)
+        root_source = self._up(up_s, stamp, tol)  # source in the common frame
+        root_target = self._up(up_t, stamp, tol)
         return root_target.inverse().compose(root_source)
 
-    def _up(self, chain: list[str], common: str, stamp: int, tol: int) -> Transform2D:
+    def _up(self, children: list[str], stamp: int, tol: int) -> Transform2D:
         tf = Transform2D()
-        for child in chain[: chain.index(common)]:
+        for child in children:
             tf = self.edge_at(child, stamp, tol).compose(tf)
         return tf
