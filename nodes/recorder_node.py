@@ -14,6 +14,7 @@ import signal
 import sys
 import time
 
+from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
@@ -43,8 +44,9 @@ class RecorderNode(Node):
             durability=DurabilityPolicy.TRANSIENT_LOCAL,
             reliability=ReliabilityPolicy.RELIABLE,
         )
+        self.subs = {}
         for topic, msgtype, is_latched in names:
-            self.create_subscription(
+            self.subs[topic] = self.create_subscription(
                 message_class(msgtype),
                 topic,
                 lambda data, t=topic: self.on_message(t, data),
@@ -53,12 +55,26 @@ class RecorderNode(Node):
             )
         self.last_arrival = time.monotonic()
         self.diag = Diagnostics(self)
-        self.diag.add(lambda: self.matched(names))
+        self.diag.add(self.matched)
+        # a matched publisher more or less is reported at once (the launcher waits for them)
+        self.last_matched = self.matched_counts()
+        steady = Clock(clock_type=ClockType.STEADY_TIME)
+        self.create_timer(0.05, self.report_matching, clock=steady)
         self.get_logger().info(f"recording {len(names)} topics to {self.bag.path}")
 
-    def matched(self, names: list[tuple[str, str, bool]]) -> tuple[bytes, str, dict]:
-        """The recorded topics that have a publisher, and those that have none."""
-        counts = {t: self.count_publishers(t) for t, _, _ in names}
+    def matched_counts(self) -> dict[str, int]:
+        """Per recorded topic, the publishers its subscription has matched."""
+        return {t: sub.get_publisher_count() for t, sub in self.subs.items()}
+
+    def report_matching(self) -> None:
+        counts = self.matched_counts()
+        if counts != self.last_matched:
+            self.last_matched = counts
+            self.diag.publish()
+
+    def matched(self) -> tuple[bytes, str, dict]:
+        """The recorded topics that have a matched publisher, and those that have none."""
+        counts = self.matched_counts()
         missing = sorted(t for t, n in counts.items() if n == 0)
         values = {f"{t} publishers": n for t, n in counts.items()}
         message = f"no publisher on {', '.join(missing)}" if missing else ""

@@ -317,6 +317,20 @@ def chain_readers(args: argparse.Namespace, recording: bool) -> dict[str, int]:
     return readers
 
 
+def wait_recording(node, matching, recorded: set[str], executor, timeout: float = 10.0) -> None:
+    """Until the recorder has matched every publisher of `recorded` this node sees (else
+    their first messages would be missing from the bag); after `timeout` s, go on and
+    say which it has not (a publisher whose QoS its subscription cannot take)."""
+    end = time.monotonic() + timeout
+    while (left := matching.unmatched(recorded)) and time.monotonic() < end:
+        executor.spin_once(timeout_sec=0.02)
+    if left:
+        sys.stderr.write(
+            f"launch.py: after {timeout:g} s the recorder has not matched every publisher of "
+            f"{', '.join(left)}; the bag may lack their first messages\n"
+        )
+
+
 def frame_ids(ns: str) -> dict[str, str]:
     """Under a namespace the robot's frames take it as a prefix (`robot1/odom`,
     `robot1/base_footprint`, `robot1/base_scan`), as multi-robot TF trees do; `map` is
@@ -487,6 +501,7 @@ def cmd_navigate(args: argparse.Namespace) -> int:
 
         from hybridnav_ros.bag import TOPICS
         from hybridnav_ros.episode_monitor import EpisodeMonitor
+        from hybridnav_ros.recorder_matching import RecorderMatching
         from hybridnav_ros.waiting import spin_until
 
         os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
@@ -502,6 +517,7 @@ def cmd_navigate(args: argparse.Namespace) -> int:
             mon.client.wait_connected(60, alive)
             names = {c.name for c in group.children}
             recorded = {node.resolve_topic_name(t) for t, _, _ in TOPICS}
+            matching = RecorderMatching(node)
             # controller, re-planning monitor and sub-goal manager, collision monitor, recorder
             readers = chain_readers(args, recorder is not None)
 
@@ -530,6 +546,8 @@ def cmd_navigate(args: argparse.Namespace) -> int:
                 mon.client.executor,
                 what=f"nodes {sorted(names)} and their topics",
             )
+            if recorder is not None:
+                wait_recording(node, matching, recorded, mon.client.executor)
             limit = 60.0 * 10 if args.realtime else 300.0
             for k in range(args.first_episode, args.first_episode + args.episodes):
                 rec = mon.run_episode(k, episode_seed(args.seed, k), limit, alive).as_dict()
@@ -606,6 +624,8 @@ def cmd_bringup(args: argparse.Namespace) -> int:
         from hybridnav_msgs.srv import ResetEpisode
         from rclpy.context import Context
 
+        from hybridnav_ros.bag import TOPICS
+        from hybridnav_ros.recorder_matching import RecorderMatching
         from hybridnav_ros.waiting import call_service, make_executor, spin_until
 
         os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
@@ -632,8 +652,12 @@ def cmd_bringup(args: argparse.Namespace) -> int:
                 and node.count_publishers("subgoal") >= (args.planner != "none")
             )
 
+        matching = RecorderMatching(node)
         try:
             spin_until(node, serving, 60, ex, what="the navigator's navigate_to_pose")
+            if recorder is not None:
+                recorded = {node.resolve_topic_name(t) for t, _, _ in TOPICS}
+                wait_recording(node, matching, recorded, ex)
             if args.start is not None:
                 req = ResetEpisode.Request(seed=args.seed, use_start=True)
                 req.start = Pose2D(x=args.start[0], y=args.start[1], theta=args.start[2])
