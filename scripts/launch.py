@@ -66,7 +66,8 @@ MONITOR_SET = {
     "action": "append",
     "default": [],
     "metavar": "KEY=VALUE",
-    "help": "set a parameter of the collision monitor (config/collision_monitor.yaml), e.g. "
+    "help": "set a parameter of the collision monitor (config/hybridnav.yaml, "
+    "/**/collision_monitor), e.g. "
     "turn_back_ttc=1.0; repeatable",
 }
 SUBGOAL_SET = {
@@ -118,7 +119,8 @@ SIM_SET = {
     "action": "append",
     "default": [],
     "metavar": "KEY=VALUE",
-    "help": "set a parameter of the simulator (config/simulator.yaml), e.g. odom_origin_x=1.5 "
+    "help": "set a parameter of the simulator (config/hybridnav.yaml, /**/simulator), e.g. "
+    "odom_origin_x=1.5 "
     "or publish_map_to_odom=false (a localiser owns map -> odom); repeatable",
 }
 
@@ -331,6 +333,20 @@ def wait_recording(node, matching, recorded: set[str], executor, timeout: float 
         )
 
 
+PARAMS_FILE = REPO / "config/hybridnav.yaml"  # every node's defaults (make_params_file.py)
+
+
+def node_args(
+    args: argparse.Namespace, params: dict[str, object] | None = None, remaps: list[str] = ()
+) -> list[str]:
+    """A node's `--ros-args`: config/hybridnav.yaml, then the user's `--params-file`s, then
+    `params` (what this run's options set), its remaps and `--log-level`."""
+    from hybridnav_ros.process_group import ros_args
+
+    files = [PARAMS_FILE, *(Path(f).resolve() for f in getattr(args, "params_file", []))]
+    return ros_args(params, files, remaps=remaps, log_level=getattr(args, "log_level", None))
+
+
 def frame_ids(ns: str) -> dict[str, str]:
     """Under a namespace the robot's frames take it as a prefix (`robot1/odom`,
     `robot1/base_footprint`, `robot1/base_scan`), as multi-robot TF trees do; `map` is
@@ -346,7 +362,7 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
     """Start the navigation graph of `navigate` (or, with `bringup`, of `bringup`: a
     free-running simulator in real time, the navigator, the goal checker's stop); returns
     the recorder's child, or None."""
-    from hybridnav_ros.process_group import namespace_remaps, ros_args
+    from hybridnav_ros.process_group import namespace_remaps
 
     hybrid = args.planner != "none"
     every = namespace_remaps(namespace(args))  # every node's, for --namespace
@@ -371,21 +387,18 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
     sim.update(sim_params(getattr(args, "sim_set", [])))
     base = {"robot_base_frame": frames["robot_base_frame"]} if frames else {}
     group.start("simulator", REPO / "nodes/simulator_node.py",
-                ros_args(sim, REPO / "config/simulator.yaml", remaps=every))  # fmt: skip
+                node_args(args, sim, remaps=every))  # fmt: skip
     if hybrid:
         group.start(
             "planner",
             REPO / "nodes/planner_node.py",
-            ros_args(
-                {"algorithm": args.planner, **sim_time},
-                REPO / "config/planner.yaml",
-                remaps=remaps,
-            ),
+            node_args(args, {"algorithm": args.planner, **sim_time}, remaps=remaps),
         )
         group.start(
             "subgoal_manager",
             REPO / "nodes/subgoal_manager_node.py",
-            ros_args(
+            node_args(
+                args,
                 {
                     "lookahead": lookahead,
                     "wait_for_monitor": True,
@@ -401,7 +414,7 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
         group.start(
             "replanning_monitor",
             REPO / "nodes/replanning_monitor_node.py",
-            ros_args({**sim_time, **base}, remaps=remaps),
+            node_args(args, {**sim_time, **base}, remaps=remaps),
         )
     guarded = args.safety == "monitor"
     # the experiments' goal checker judges as the simulator does: 0.2 m, at any speed
@@ -409,7 +422,7 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
     group.start(
         "td3_controller",
         REPO / "nodes/td3_controller_node.py",
-        ros_args({"policy": str(Path(args.policy).resolve()), "use_subgoals": hybrid,
+        node_args(args, {"policy": str(Path(args.policy).resolve()), "use_subgoals": hybrid,
                   "watchdog": bool(realtime), **sim_time,
                   "cmd_topic": "cmd_vel_nav" if guarded else "cmd_vel",
                   "goal_approach": args.goal_approach, "publish_stop": bool(realtime),
@@ -420,7 +433,8 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
         group.start(
             "collision_monitor",
             REPO / "nodes/collision_monitor_node.py",
-            ros_args(
+            node_args(
+                args,
                 # sim time in lockstep too: its fail-safe stop ages the sources by /clock
                 {
                     "use_sim_time": True,
@@ -428,20 +442,19 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
                     **stamped,
                     **number_params(args.monitor_set),
                 },
-                REPO / "config/collision_monitor.yaml",
                 remaps=remaps,
             ),
         )
     group.start(
         "navigator",
         REPO / "nodes/navigator_node.py",
-        ros_args(sim_time, remaps=remaps),
+        node_args(args, sim_time, remaps=remaps),
     )
     if args.foxglove is not None:
         group.start(
             "foxglove_bridge",
             REPO / "nodes/foxglove_bridge_node.py",
-            ros_args({"port": args.foxglove, "use_sim_time": True, **stamped}, remaps=every),
+            node_args(args, {"port": args.foxglove, "use_sim_time": True, **stamped}, remaps=every),
         )
         print(f"live view: Foxglove, Open connection, ws://127.0.0.1:{args.foxglove}, "
               f"layout {REPO / 'config/foxglove_layout.json'}", flush=True)  # fmt: skip
@@ -450,7 +463,8 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
     return group.start(
         "recorder",
         REPO / "nodes/recorder_node.py",
-        ros_args(
+        node_args(
+            args,
             {"output": str(Path(args.record).resolve()), "use_sim_time": True, **stamped},
             remaps=every,
         ),
@@ -743,6 +757,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
            *(f"--sim-set={kv}" for kv in getattr(args, "sim_set", [])),
            *(["--stamped-cmd-vel"] if getattr(args, "stamped_cmd_vel", False) else []),
            *(f"--remap={kv}" for kv in getattr(args, "remap", [])),
+           *(f"--params-file={Path(f).resolve()}" for f in getattr(args, "params_file", [])),
+           *([f"--log-level={args.log_level}"] if getattr(args, "log_level", None) else []),
            f"--namespace={namespace(args)}",
            "--seed", str(args.scenario_seed)]  # fmt: skip
     logs = out / "shards"
@@ -830,7 +846,6 @@ def train_stage_ros(
     """The stage through ROS: the simulator, the planning chain (and the collision monitor)
     and the trainer node on a private domain."""
     from hybridnav.learning.presets import load_preset
-    from hybridnav_ros.process_group import ros_args
 
     preset = load_preset(args.preset)
     hybrid = args.planner != "none"
@@ -839,25 +854,27 @@ def train_stage_ros(
         group.start(
             "simulator",
             REPO / "nodes/simulator_node.py",
-            ros_args(sim_params, REPO / "config/simulator.yaml"),
+            node_args(args, sim_params),
         )
         if hybrid:
             group.start(
                 "planner",
                 REPO / "nodes/planner_node.py",
-                ros_args({"algorithm": args.planner}, REPO / "config/planner.yaml"),
+                node_args(args, {"algorithm": args.planner}),
             )
             group.start(
                 "subgoal_manager",
                 REPO / "nodes/subgoal_manager_node.py",
-                ros_args({"lookahead": preset.lookahead, "wait_for_monitor": True}),
+                node_args(args, {"lookahead": preset.lookahead, "wait_for_monitor": True}),
             )
-            group.start("replanning_monitor", REPO / "nodes/replanning_monitor_node.py", ros_args())
+            group.start(
+                "replanning_monitor", REPO / "nodes/replanning_monitor_node.py", node_args(args)
+            )
         if args.safety == "monitor":  # in the loop, without reverse (the simulator's v >= 0)
             group.start(
                 "collision_monitor",
                 REPO / "nodes/collision_monitor_node.py",
-                ros_args({"use_sim_time": True}, REPO / "config/collision_monitor.yaml"),
+                node_args(args, {"use_sim_time": True}),
             )
         params = {
             "algorithm": args.algorithm,
@@ -873,7 +890,7 @@ def train_stage_ros(
             params["init_from"] = str(Path(init_from).resolve())
         params["final_eval"] = 0  # evaluated below, over parallel chains
         trainer = group.start(
-            "trainer", REPO / "nodes/trainer_node.py", ros_args(params), to_terminal=True
+            "trainer", REPO / "nodes/trainer_node.py", node_args(args, params), to_terminal=True
         )
         return watch(group, trainer)
 
@@ -972,6 +989,20 @@ def cmd_train(args: argparse.Namespace) -> int:
     return train_stage(args, args.world, args.steps, out, init_from, mix)
 
 
+def add_params_arguments(p: argparse.ArgumentParser) -> None:
+    """Every node's parameter file and log level (navigate, evaluate, bringup, train)."""
+    p.add_argument(
+        "--params-file", action="append", default=[], metavar="FILE",
+        help="a ROS parameter file for the nodes, over config/hybridnav.yaml (copy that one "
+        "and change what you need; `/**/NODE:` sections); repeatable, a later one wins; "
+        "this command's own options win over it",
+    )  # fmt: skip
+    p.add_argument(
+        "--log-level", choices=["debug", "info", "warn", "error", "fatal"],
+        help="every node's log level (--ros-args --log-level); default info",
+    )  # fmt: skip
+
+
 def add_stack_arguments(p: argparse.ArgumentParser) -> None:
     """The navigation stack's options, the same for navigate, evaluate and bringup."""
     p.add_argument("--policy", default=str(REPO / "models/td3_rrt_default.pt"))
@@ -989,6 +1020,7 @@ def add_stack_arguments(p: argparse.ArgumentParser) -> None:
         "Nav2's enable_stamped_cmd_vel) for the controller, collision monitor and simulator",
     )  # fmt: skip
     p.add_argument("--remap", **REMAP)
+    add_params_arguments(p)
     p.add_argument(
         "--namespace", default="", metavar="NS",
         help="run the whole stack under the ROS namespace NS (its topics, services and "
@@ -1077,6 +1109,7 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument("--world", default=str(REPO / "worlds/dynamic_8x8.yaml"))
     train.add_argument("--steps", type=int, default=300_000)
     train.add_argument("--seed", type=int, default=0)
+    add_params_arguments(train)
     train.add_argument(
         "--preset", default="default", help="paper | default | quick, or a preset YAML file"
     )

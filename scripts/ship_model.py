@@ -28,9 +28,10 @@ from hybridnav.records.atomic_write import write_json_atomic  # noqa: E402
 DETOUR_RATIO = 1.3
 
 
-def detour_ratios(world_path: str, seeds: list[int]) -> list[float | None]:
-    """A* path length over the straight line for the episode of each seed (None: no A* path);
-    the world and its costmap are built once."""
+def detour_ratios(world_path: str, seeds: list[int], inflation: float = 0.35) -> list[float | None]:
+    """A* path length over the straight line for the episode of each seed (None: no A* path
+    at `inflation`, the planners' 0.35 m by default); the world and its costmap are built
+    once."""
     from hybridnav.planning.astar_planner import AStarPlanner
     from hybridnav.planning.costmap import Costmap, CostmapConfig
     from hybridnav.planning.planner import Path as PlanPath
@@ -42,7 +43,7 @@ def detour_ratios(world_path: str, seeds: list[int]) -> list[float | None]:
 
     world = load_world(world_path)
     scene = Scene.of(world)
-    cm = Costmap(rasterize(world, scene.fixed, 0.05), CostmapConfig(inflation_radius=0.35))
+    cm = Costmap(rasterize(world, scene.fixed, 0.05), CostmapConfig(inflation_radius=inflation))
     planner = AStarPlanner()
     out: list[float | None] = []
     for seed in seeds:

@@ -173,19 +173,23 @@ class NodeProcess:
 
 def ros_args(
     params: dict[str, object] | None = None,
-    params_file: str | Path | None = None,
+    params_file: str | Path | Sequence[str | Path] | None = None,
     node_name: str | None = None,
     remaps: Sequence[str] = (),
+    log_level: str | None = None,
 ) -> list[str]:
-    """`--ros-args` for a node: `-p NAME:=VALUE` for each parameter, an optional params file,
-    `-r FROM:=TO` for each remap."""
+    """`--ros-args` for a node: `-r FROM:=TO` for each remap, the params files (a later one
+    wins), `-p NAME:=VALUE` for each parameter (over the files), a log level."""
     args = ["--ros-args"]
     if node_name:
         args += ["-r", f"__node:={node_name}"]
     for remap in remaps:
         args += ["-r", remap]
-    if params_file is not None:
-        args += ["--params-file", str(params_file)]
+    files = [params_file] if isinstance(params_file, str | Path) else list(params_file or [])
+    for f in files:
+        args += ["--params-file", str(f)]
+    if log_level:
+        args += ["--log-level", log_level]
     for key, value in (params or {}).items():
         text = ("true" if value else "false") if isinstance(value, bool) else str(value)
         args += ["-p", f"{key}:={text}"]

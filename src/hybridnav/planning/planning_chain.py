@@ -29,7 +29,8 @@ from hybridnav.world.robot import LIDAR_OFFSET_X, lidar_origin
 
 @dataclass(frozen=True)
 class ChainConfig:
-    """The defaults of config/planner.yaml and the monitor's and sub-goal manager's parameters."""
+    """The defaults of the planner node (config/hybridnav.yaml) and the monitor's and sub-goal
+    manager's parameters."""
 
     algorithm: str = "rrt"
     lookahead: float = 1.5  # [m] a preset's `lookahead` (default: 3.0)

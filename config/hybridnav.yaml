@@ -1,0 +1,305 @@
+# hybridnav's parameters: every node's, with the defaults the nodes declare (one file for
+# the stack, Nav2's nav2_params.yaml habit). Written by scripts/make_params_file.py from the
+# nodes' tables: do not edit this one; copy it, change what you need, and pass the copy with
+# `launch.py ... --params-file FILE` or `python nodes/NODE_node.py --ros-args --params-file FILE`.
+# `/**/NODE` matches the node under any namespace (launch.py --namespace).
+
+/**/collision_monitor:
+  ros__parameters:
+    # seconds each twist is rolled out (from 0.1 to 10)
+    horizon: 2.5
+    # least time to collision [s] with a still point to pass
+    min_ttc: 1.0
+    # least time to collision [s] with a tracked moving obstacle to pass
+    min_ttc_moving: 2.0
+    # clearance [m] from the LiDAR to a still point that counts as a collision in the roll-out
+    stop_distance: 0.22
+    # extra clearance [m] from a moving obstacle
+    moving_margin: 0.05
+    # growth [m/s] of that margin along the roll-out (the velocity is an estimate)
+    moving_margin_rate: 0.05
+    # stops in a row after which the robot counts as stuck
+    stuck_steps: 10
+    # clearance [m] to still points a stuck robot may come within until it moves again
+    recovery_distance: 0.205
+    # slowest linear speed [m/s] it may send (< 0: reverse)
+    min_linear: 0.0
+    # > 0: a tracked mover may turn back, and its points moved at minus its velocity must stay
+    # clear this long [s] too; 0: off
+    turn_back_ttc: 0.0
+    # [s] a newest scan or odometry older than this (by this node's clock: sim time under a
+    # simulator) stops the robot, as Nav2's collision monitor does (from 0)
+    source_timeout: 0.5
+    # [s] a scan pairs with the odometry (and sub-goal) nearest its stamp within this, never by
+    # equal stamps; at most half a control period (in lockstep a step's scan must not pair with
+    # the step before's odometry) (from 0 to 1)
+    transform_tolerance: 0.05
+    # QoS of the scan subscription: sensor_data (best effort, depth 5, as LiDAR drivers publish
+    # and Nav2 subscribes) or reliable (depth 10)
+    scan_qos: "sensor_data"
+    # velocity commands as geometry_msgs/TwistStamped (Jazzy's diff_drive_controller; Nav2's
+    # enable_stamped_cmd_vel) instead of Twist
+    enable_stamped_cmd_vel: false
+    # only a mover moving away from the robot at least this fast [m/s] may turn back (the one it
+    # follows); -1: every mover
+    turn_back_min_recede: -1.0
+
+/**/foxglove_bridge:
+  ros__parameters:
+    # WebSocket port on 127.0.0.1 (0: any free port, logged)
+    port: 8765
+    # topics a client may publish (PoseStamped only)
+    client_topics: ["goal_pose"]
+    # velocity commands as geometry_msgs/TwistStamped (Jazzy's diff_drive_controller; Nav2's
+    # enable_stamped_cmd_vel) instead of Twist
+    enable_stamped_cmd_vel: false
+
+/**/navigator:
+  ros__parameters:
+    # [m] a goal nearer than this to an occupied map cell is refused (from 0)
+    goal_clearance: 0.2
+    # [s] wall time between feedback messages (>= 5 Hz: <= 0.2) (from 0.01 to 10)
+    feedback_period: 0.1
+    # [m/s] for estimated_time_remaining before the robot has moved (from 0.001)
+    nominal_speed: 0.3
+    # the frame goals must be given in (an empty frame_id means this one)
+    map_frame: "map"
+    # [s] a goal stamped with this stack's clock, up to this far ahead of the newest odometry,
+    # starts at its stamp (a lockstep client names the episode's first observation); any other
+    # stamp (system time, zero) means now
+    stamp_tolerance: 1.0
+    # [s] wall time a simulator's episode end waits for the controller's goal-checker verdict
+    # before it ends the goal without one
+    verdict_wait: 1.0
+
+/**/planner:
+  ros__parameters:
+    # rrt | rrtconnect | rrtstar | prm | astar
+    algorithm: "rrt"
+    # seconds the first query for a goal may take
+    planning_timeout: 1.0
+    # seconds a re-plan (a query for the same goal as the one before) may take: a re-plan that
+    # finds nothing must not hold a lockstep chain for long (the caller keeps its plan). Negative:
+    # 0.04 s for rrt, rrtconnect and rrtstar; planning_timeout for prm and astar, whose solvable
+    # queries on dynamic_8x8 take 35-80 ms
+    replan_timeout: -1.0
+    # inflation applied to /map (a /global_costmap is inflated)
+    inflation_radius: 0.35
+    # metres between the plan's waypoints
+    waypoint_spacing: 0.25
+    # OMPL's random numbers are seeded from this and the query's start and goal at each first
+    # query for a goal, so an episode plans the same whatever ran before it (negative: never
+    # seeded)
+    seed: 0
+    # rrt: keep and extend the tree between re-plans to the same goal
+    reuse_tree: true
+    # a start or goal this close [m] to free space, inside the inflation but not in an obstacle,
+    # is planned from / to the nearest free cell (0 disables)
+    escape_distance: 0.3
+
+/**/recorder:
+  ros__parameters:
+    # bag directory to create
+    output: "runs/bag"
+    # velocity commands as geometry_msgs/TwistStamped (Jazzy's diff_drive_controller; Nav2's
+    # enable_stamped_cmd_vel) instead of Twist
+    enable_stamped_cmd_vel: false
+
+/**/replanning_monitor:
+  ros__parameters:
+    # re-plan when the robot is farther than this [m] from the plan
+    max_deviation: 0.5
+    # costmap inflation [m]; must exceed the 0.2 m collision rule
+    inflation_radius: 0.35
+    # scan hits closer than this [m] mark obstacles
+    mark_max_range: 3.0
+    # least sim time [s] between two re-plans (a new goal waits not)
+    replan_interval: 1.0
+    # sim time [s] between /global_costmap updates
+    costmap_period: 0.5
+    # wall seconds a /plan_path call may take; then it counts as a failed plan and the chain goes
+    # on (a hung planner or a lost answer would stop a lockstep chain for good); keep it well
+    # above the planner's planning_timeout
+    plan_call_timeout: 10.0
+    # follow small scan clusters from scan to scan and leave those that move unmarked (off: alone
+    # it routes through the cylinders' ring; see NOTES.md)
+    track_moving: false
+    # [s] a scan pairs with the odometry (and sub-goal) nearest its stamp within this, never by
+    # equal stamps; at most half a control period (in lockstep a step's scan must not pair with
+    # the step before's odometry) (from 0 to 1)
+    transform_tolerance: 0.05
+    # QoS of the scan subscription: sensor_data (best effort, depth 5, as LiDAR drivers publish
+    # and Nav2 subscribes) or reliable (depth 10)
+    scan_qos: "sensor_data"
+    # the robot's frame (REP 105), which the scan's frame_id hangs on in TF
+    robot_base_frame: "base_footprint"
+
+/**/simulator:
+  ros__parameters:
+    # world file (hybridnav-world/1)
+    world: "worlds/static_4x4.yaml"
+    # a map_server map (YAML + PGM/PNG) instead of `world`: its occupied cells become walls and it
+    # is published on /map as map_server publishes it
+    map: ""
+    # lockstep: one control period per /cmd_vel; realtime: timer-driven
+    mode: "lockstep"
+    # realtime mode: sim seconds per wall second (from 0.01 to 1000)
+    real_time_factor: 1.0
+    # scenario seed of the first episode (episode 0 of this seed)
+    seed: 0
+    # seconds of sim time per step (10 Hz) (from 0.001 to 1)
+    control_period: 0.1
+    # steps before an episode times out (from 1)
+    max_episode_steps: 600
+    # Gaussian range noise sigma [m] (LDS-01: 0.01) (from 0 to 1)
+    lidar_noise_std: 0.0
+    # LiDAR samples over 360 deg (from 1 to 100000)
+    lidar_beams: 360
+    # analytic (numpy, default) or pybullet (rayTestBatch)
+    lidar_backend: "analytic"
+    # kinematic (exact arcs) or bullet (PyBullet wheels, validation)
+    drive: "kinematic"
+    # slowest linear speed [m/s] of /cmd_vel: 0 is the design's v >= 0; -0.1 a slow reverse
+    min_linear: 0.0
+    # wheel-rim acceleration limit [m/s^2]; 0 disables it
+    wheel_accel_limit: 0.0
+    # /map cell size [m] (from 0.001 to 10)
+    map_resolution: 0.05
+    # realtime mode: a command older than this [s] becomes zero (from 0)
+    cmd_timeout: 0.5
+    # the planner's inflation [m], for the failure analysis of each failed episode
+    analysis_inflation: 0.35
+    # episodes of the scenario seed drawn at load time: a world whose obstacles cannot be placed
+    # fails before the first episode, naming the episode and the reason (0: off)
+    check_episodes: 20
+    # end an episode on success, collision or timeout (false: free-running, as `launch.py bringup`
+    # runs it: nothing ends, a step into an obstacle is not taken)
+    end_episodes: true
+    # publish each episode's goal on /navigation/goal (latched) for the planner chain
+    publish_goal: true
+    # publish moving obstacles and appeared boxes on /sim/obstacles (ground truth)
+    publish_obstacles: true
+    # publish an identity map -> odom on /tf_static (the simulator's odometry is exact); false
+    # when a localiser (AMCL, slam_toolbox) owns that transform
+    publish_map_to_odom: true
+    # [m] where the odom frame lies in the map (a robot's odometry starts where it was switched
+    # on): /odom and /tf give the pose from there, map -> odom says where it is
+    odom_origin_x: 0.0
+    # [m] see odom_origin_x
+    odom_origin_y: 0.0
+    # [rad] see odom_origin_x
+    odom_origin_yaw: 0.0
+    # velocity commands as geometry_msgs/TwistStamped (Jazzy's diff_drive_controller; Nav2's
+    # enable_stamped_cmd_vel) instead of Twist
+    enable_stamped_cmd_vel: false
+    # frame of /map and of the episodes' goals (REP 105)
+    map_frame: "map"
+    # frame of /odom and the parent of the robot on /tf
+    odom_frame: "odom"
+    # the robot's frame: /odom's child_frame_id
+    robot_base_frame: "base_footprint"
+    # the LiDAR's frame: /scan's frame_id
+    scan_frame: "base_scan"
+
+/**/subgoal_manager:
+  ros__parameters:
+    # farthest distance [m] of a sub-goal along the plan
+    lookahead: 1.5
+    # a waypoint this close [m] counts as passed
+    reached_distance: 0.3
+    # a plan ending this close [m] to the goal is a plan for it
+    goal_tolerance: 0.05
+    # inflation [m] of /map for line of sight (until /global_costmap)
+    inflation_radius: 0.35
+    # [s] keep the robot -> sub-goal segment off movers' paths this far ahead (0: off)
+    mover_horizon: 0.0
+    # [m] the least distance from a mover's edge along its path
+    mover_clearance: 0.3
+    # [s] wait while going on along the plan would meet a mover this soon (0: never wait)
+    yield_horizon: 0.0
+    # [m/s] the robot's assumed progress along the plan
+    yield_speed: 0.4
+    # [m] from a mover's edge along the way ahead
+    yield_clearance: 0.3
+    # [m] from a mover's edge to where the robot may wait
+    yield_wait_clearance: 0.25
+    # [s] the longest wait, then as long without one
+    yield_max_wait: 10.0
+    # [m] wait only for a meeting this near a wall of /map, a passage too narrow to share (0:
+    # anywhere)
+    yield_room: 0.0
+    # answer an /odom only after the re-planning monitor's tick for it (and the plan it made)
+    wait_for_monitor: false
+    # [s] a scan pairs with the odometry (and sub-goal) nearest its stamp within this, never by
+    # equal stamps; at most half a control period (in lockstep a step's scan must not pair with
+    # the step before's odometry) (from 0 to 1)
+    transform_tolerance: 0.05
+    # QoS of the scan subscription: sensor_data (best effort, depth 5, as LiDAR drivers publish
+    # and Nav2 subscribes) or reliable (depth 10)
+    scan_qos: "sensor_data"
+    # the robot's frame (REP 105), which the scan's frame_id hangs on in TF
+    robot_base_frame: "base_footprint"
+
+/**/td3_controller:
+  ros__parameters:
+    # trained policy file (scripts/launch.py train)
+    policy: "models/td3_rrt_default.pt"
+    # act towards /subgoal (false: towards /navigation/goal, TD3 alone)
+    use_subgoals: true
+    # sim seconds after which a stale scan or sub-goal stops the robot (from 0)
+    input_timeout: 0.5
+    # also check stale inputs on a 0.1 s sim-time timer (needs /clock)
+    watchdog: true
+    # [s] a scan pairs with the odometry (and sub-goal) nearest its stamp within this, never by
+    # equal stamps; at most half a control period (in lockstep a step's scan must not pair with
+    # the step before's odometry) (from 0 to 1)
+    transform_tolerance: 0.05
+    # QoS of the scan subscription: sensor_data (best effort, depth 5, as LiDAR drivers publish
+    # and Nav2 subscribes) or reliable (depth 10)
+    scan_qos: "sensor_data"
+    # velocity commands as geometry_msgs/TwistStamped (Jazzy's diff_drive_controller; Nav2's
+    # enable_stamped_cmd_vel) instead of Twist
+    enable_stamped_cmd_vel: false
+    # where commands go: /cmd_vel, or /cmd_vel_nav behind the monitor
+    cmd_topic: "cmd_vel"
+    # on the navigator's goal end publish a zero twist (false in lockstep, where no command means
+    # no motion and a late one would step the next episode)
+    publish_stop: true
+    # [m] the goal checker: a goal this near is reached once the robot is stopped, and within it
+    # the command is a zero twist (Nav2's default; the experiments: 0.2) (from 1e-06)
+    xy_goal_tolerance: 0.25
+    # [m/s] at or below: stopped, for the goal checker (the experiments: 1e9, any speed) (from
+    # 1e-09)
+    trans_stopped_velocity: 0.25
+    # [rad/s] at or below: stopped, for the goal checker (from 1e-09)
+    rot_stopped_velocity: 0.25
+    # metres from the final goal within which a go-to-goal law replaces the policy
+    # (hybridnav.task.goal_approach); 0 turns it off
+    goal_approach: 0.5
+
+/**/trainer:
+  ros__parameters:
+    # td3 | ddpg | sac
+    algorithm: "td3"
+    # paper | default | quick, or a path to a preset YAML
+    preset: "default"
+    # hybrid: act towards /subgoal (false: TD3 alone, the final goal)
+    use_subgoals: true
+    # total environment steps to reach (resumes below it)
+    steps: 300000
+    # training seed: agent initialisation, noise, and the episode scenarios
+    seed: 0
+    # output directory (resumed when it holds a checkpoint)
+    out: "runs/train"
+    # transfer: initialise networks and targets from this checkpoint
+    init_from: ""
+    # the simulator's world file, recorded in the run's metadata
+    world: ""
+    # show a progress bar
+    progress: true
+    # the collision monitor is in the loop: commands go out on /cmd_vel_nav, and /safety/state
+    # prices each change it makes (reward.intervention_penalty)
+    safety: false
+    # episodes of the final evaluation in this process (-1: the preset's; the launcher passes 0
+    # and evaluates over parallel chains itself)
+    final_eval: -1
