@@ -10,9 +10,10 @@ side by side, rounds interleaved so both see the same machine):
   all without the collision monitor (the baseline's five nodes), and for this checkout once
   more with it (`--safety monitor` and yielding to movers, what a plain `navigate` runs;
   the runs without the monitor pass `--yield 0`);
-- hybrid training (TD3+RRT, default preset, one update per step): steps per second;
 - the simulator node alone, stepped by an outside client with rclpy's defaults
-  (SingleThreadedExecutor, subscribed to /scan, /odom and /clock).
+  (SingleThreadedExecutor, subscribed to /scan, /odom and /clock), in every round;
+- hybrid training (TD3+RRT, default preset, one update per step): steps per second, one
+  run per tree after the rounds (some 200 s each; not interleaved, so noisier).
 
 Writes results/bench_chain.json (date, commit, cpus, and whether other jobs ran beside it:
 the load average before the run).
@@ -307,10 +308,14 @@ def run(args: argparse.Namespace) -> int:
                 res[name][key].append(r)
                 print(f"round {k} {name} {key}: {r['steps_per_s']:.0f} steps/s, "
                       f"{r['cpu_ms_per_step_total']:.1f} CPU ms/step", flush=True)  # fmt: skip
+            # in every round too: measured once per tree it swung from 0.68x to 1.05x
+            rate = sim_outside_client(tree, args.sim_steps)
+            res[name].setdefault("sim_outside_client_runs", []).append(rate)
+            print(f"round {k} {name}: simulator from an outside client {rate:.0f} steps/s",
+                  flush=True)  # fmt: skip
     for name, tree in trees.items():
-        rate = sim_outside_client(tree, args.sim_steps)
-        res[name]["sim_outside_client_steps_per_s"] = rate
-        print(f"{name}: simulator from an outside default client {rate:.0f} steps/s", flush=True)
+        runs = res[name]["sim_outside_client_runs"]
+        res[name]["sim_outside_client_steps_per_s"] = statistics.median(runs)
         if not args.skip_train:
             res[name]["train_hybrid"] = bench_ros("rrt", args.train_steps, 1000, tree)
             print(f"{name}: hybrid training {res[name]['train_hybrid']}", flush=True)
