@@ -149,8 +149,9 @@
     seed: 0
     # seconds of sim time per step (10 Hz) (from 0.001 to 1)
     control_period: 0.1
-    # steps before an episode times out (from 1)
-    max_episode_steps: 600
+    # steps before an episode times out; 0: the world's max_episode_time (60 s unless the world
+    # file says otherwise) over control_period (from 0)
+    max_episode_steps: 0
     # Gaussian range noise sigma [m] (LDS-01: 0.01) (from 0 to 1)
     lidar_noise_std: 0.0
     # LiDAR samples over 360 deg (from 1 to 100000)

@@ -60,7 +60,12 @@ PARAMS: dict[str, tuple] = {
     "real_time_factor": (1.0, "realtime mode: sim seconds per wall second", (0.01, 1000.0)),
     "seed": (0, "scenario seed of the first episode (episode 0 of this seed)"),
     "control_period": (0.1, "seconds of sim time per step (10 Hz)", (0.001, 1.0)),
-    "max_episode_steps": (600, "steps before an episode times out", (1, ANY)),
+    "max_episode_steps": (
+        0,
+        "steps before an episode times out; 0: the world's max_episode_time (60 s unless the "
+        "world file says otherwise) over control_period",
+        (0, ANY),
+    ),
     "lidar_noise_std": (0.0, "Gaussian range noise sigma [m] (LDS-01: 0.01)", (0.0, 1.0)),
     "lidar_beams": (360, "LiDAR samples over 360 deg", (1, 100_000)),
     "lidar_backend": ("analytic", "analytic (numpy, default) or pybullet (rayTestBatch)"),
@@ -146,7 +151,7 @@ class SimulatorNode(Node):
         accel = float(p["wheel_accel_limit"])
         self.cfg = SimConfig(
             control_period=float(p["control_period"]),
-            max_steps=int(p["max_episode_steps"]),
+            max_steps=int(p["max_episode_steps"]) or None,
             lidar=LidarSpec(beams=int(p["lidar_beams"]), noise_std=float(p["lidar_noise_std"])),
             lidar_backend=p["lidar_backend"],
             drive=p["drive"],

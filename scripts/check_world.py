@@ -69,7 +69,7 @@ def draw(path: Path, out: Path) -> Path:
 
     from hybridnav.world.occupancy import rasterize
     from hybridnav.world.scene import Scene, moving_position
-    from hybridnav.world.world_file import OrbitMotion, load_world
+    from hybridnav.world.world_file import KeyframeMotion, OrbitMotion, load_world
 
     world = load_world(path)
     grid = rasterize(world, Scene.of(world).fixed, 0.05)
@@ -94,6 +94,9 @@ def draw(path: Path, out: Path) -> Path:
         if isinstance(ob.motion, OrbitMotion):
             m = ob.motion
             ax.add_patch(Circle(m.center, m.radius, fill=False, ls="--", color="tab:red"))
+        elif isinstance(ob.motion, KeyframeMotion):
+            pts = np.array([(x, y) for _, x, y in ob.motion.points])
+            ax.plot(pts[:, 0], pts[:, 1], "--", color="tab:red")
         else:
             pts = np.array(ob.motion.points + ([ob.motion.points[0]] if ob.motion.loop else []))
             ax.plot(pts[:, 0], pts[:, 1], "--", color="tab:red")

@@ -166,3 +166,41 @@ def test_randomly_mutated_worlds_load_or_name_the_file_and_key(tmp_path: Path, n
             failed += 1
             assert str(p) in str(e) and e.key, f"{p}: {e} (key {e.key!r})"
     assert failed > 100  # most mutations break something: the test really probes the loader
+
+
+def test_timed_keyframes_start_headings_and_episode_time(tmp_path: Path) -> None:
+    """The format's additions (design section 12): a walker on timed keyframes that waits
+    and comes back or starts over, a start heading range, a per-world time limit."""
+    import math
+
+    from hybridnav.sim.episode import EpisodeEngine
+    from hybridnav.world.scenario import sample_scenario
+    from hybridnav.world.scene import Scene, moving_position
+
+    d = base()
+    walk = [[1.0, -1.5, 1.6], [3.0, 0.5, 1.6], [5.0, 0.5, 1.6], [6.0, 1.5, 1.6]]
+    for loop in ("reverse", "restart"):
+        d["moving_obstacles"] = [{"id": "w", "shape": {"type": "cylinder", "radius": 0.15},
+                                  "motion": {"type": "keyframes", "points": walk,
+                                             "loop": loop}}]  # fmt: skip
+        ob = load_world(write(tmp_path, d)).moving_obstacles[0]
+        at = {t: tuple(round(v, 6) for v in moving_position(ob, t)) for t in (0, 2, 4, 5.5, 7)}
+        assert at[0] == (-1.5, 1.6)  # before the first keyframe: at the first point
+        assert at[2] == (-0.5, 1.6) and at[4] == (0.5, 1.6)  # half way; waiting
+        assert at[5.5] == (1.0, 1.6)  # faster on the last leg
+        # a second after the end: back on the last leg, or a second into the first one
+        assert at[7] == ((0.5, 1.6) if loop == "reverse" else (-0.5, 1.6)), loop
+    d["moving_obstacles"][0]["motion"]["points"][2][0] = 2.0
+    expect_error(tmp_path, d, "moving_obstacles[0].motion.points", "times must increase")
+    d["moving_obstacles"] = []
+    d["spawn"]["robot"]["yaw"] = [0.5, 0.7]
+    d["max_episode_time"] = 12.5
+    world = load_world(write(tmp_path, d))
+    yaws = [sample_scenario(world, Scene.of(world), s).start[2] for s in range(20)]
+    assert all(0.5 <= y <= 0.7 for y in yaws) and len(set(yaws)) == 20
+    assert EpisodeEngine(world).max_steps == 125
+    assert EpisodeEngine(load_world(STATIC)).max_steps == 600  # 60 s, as ever
+    defaults = load_world(STATIC)
+    assert defaults.spawn.robot.yaw == (-math.pi, math.pi) and defaults.max_episode_time == 60
+    d["spawn"]["robot"]["yaw"] = [1.0, 0.0]
+    expect_error(tmp_path, d, "spawn.robot.yaw", "yaw[0] <= yaw[1]")

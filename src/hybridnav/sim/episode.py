@@ -28,7 +28,7 @@ from hybridnav.world.world_file import World
 @dataclass(frozen=True)
 class SimConfig:
     control_period: float = 0.1
-    max_steps: int = 600
+    max_steps: int | None = None  # None: the world's max_episode_time (60 s by default)
     goal_tolerance: float = 0.2
     # collision: any surface within this distance of the LiDAR (design section 6) ...
     collision_distance: float = 0.2
@@ -92,6 +92,10 @@ class EpisodeEngine:
 
     def __init__(self, world: World, cfg: SimConfig | None = None) -> None:
         self.world, self.cfg = world, cfg or SimConfig()
+        limit = self.cfg.max_steps
+        self.max_steps = (
+            round(world.max_episode_time / self.cfg.control_period) if limit is None else limit
+        )
         if not -MAX_LINEAR <= self.cfg.min_linear <= 0.0:
             raise ValueError(f"min_linear: expected a value in [{-MAX_LINEAR}, 0], got "
                              f"{self.cfg.min_linear}")  # fmt: skip
@@ -165,7 +169,7 @@ class EpisodeEngine:
                 pass
             elif dgoal < self.cfg.goal_tolerance:
                 outcome = Outcome.SUCCESS
-            elif step >= self.cfg.max_steps:
+            elif step >= self.max_steps:
                 outcome = Outcome.TIMEOUT
         return true, min_true, float(sd[-1]) - self.cfg.footprint_radius, outcome, dgoal
 

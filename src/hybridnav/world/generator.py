@@ -10,7 +10,8 @@ kind of place real robots drive in, from a seed and a difficulty in [0, 1]:
 - `corridors`: a corridor with dead-end alcoves off it, the start at one of its ends, the
   goal at the other or in an alcove;
 - `aisles`: warehouse shelves in rows, aisles between them, carts patrolling the aisles;
-- `plaza`: an open square with benches and planters, and people walking across it.
+- `plaza`: an open square with benches and planters, and people walking across it (one
+  in two stops half way, waits and goes on).
 
 Difficulty narrows the passages (1.2 m at 0 down to 0.5 m at 1), adds obstacles and
 movers and speeds the movers up. A world is returned as the `hybridnav-world/1`
@@ -155,6 +156,22 @@ def _orbit(oid: str, centre: tuple[float, float], radius: float, omega: float, p
         "motion": {"type": "orbit", "center": [_r(centre[0]), _r(centre[1])],
                    "radius": _r(radius), "angular_velocity": _r(omega), "phase": _r(phase)},
     }  # fmt: skip
+
+
+def _walker(
+    oid: str, a: tuple[float, float], b: tuple[float, float], speed: float, wait: float
+) -> dict:
+    """A person who walks from a to the middle, waits `wait` s, goes on to b, and comes back
+    the same way (timed keyframes)."""
+    mid = ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2)
+    leg = math.dist(a, mid) / speed
+    times = [0.0, leg, leg + wait, 2 * leg + wait]
+    points = [[_r(t), _r(x), _r(y)] for t, (x, y) in zip(times, (a, mid, mid, b), strict=True)]
+    return {
+        "id": oid,
+        "shape": {"type": "cylinder", "radius": 0.15},
+        "motion": {"type": "keyframes", "points": points, "loop": "reverse"},
+    }
 
 
 def _mover_speed(rng: np.random.Generator, d: float) -> float:
@@ -312,7 +329,11 @@ def _plaza(rng: np.random.Generator, d: float) -> Doc:
         a = rng.uniform(0, 2 * math.pi)
         cross = [(0.8 * h * math.cos(a), 0.8 * h * math.sin(a)),
                  (-0.8 * h * math.cos(a), -0.8 * h * math.sin(a))]  # fmt: skip
-        walkers.append(_patrol(f"walker{i}", cross, _mover_speed(rng, d), loop=False))
+        speed = _mover_speed(rng, d)
+        if i % 2:  # one in two stops half way, waits, and goes on
+            walkers.append(_walker(f"walker{i}", *cross, speed, rng.uniform(1.0, 4.0)))
+        else:
+            walkers.append(_patrol(f"walker{i}", cross, speed, loop=False))
     doc["moving_obstacles"] = walkers
     doc["random_obstacles"] = [_boxes_that_appear(square, d)]
     return doc

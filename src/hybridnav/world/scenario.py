@@ -102,7 +102,7 @@ def sample_scenario(
     sp = world.spawn
     # draw everything in a fixed order so an override never shifts the other draws
     sx, sy = _draw(rng, world, at0, sp.robot.regions, sp.robot.clearance, "start")
-    syaw = float(rng.uniform(-math.pi, math.pi))
+    syaw = float(rng.uniform(*sp.robot.yaw))  # (-pi, pi) by default: the draw as ever
     if start is not None:
         check_pose(world, at0, start[0], start[1], sp.robot.clearance, "start")
         sx, sy, syaw = float(start[0]), float(start[1]), float(start[2])

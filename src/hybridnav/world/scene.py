@@ -8,6 +8,7 @@ an appearance time.
 
 from __future__ import annotations
 
+import bisect
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -16,6 +17,7 @@ from hybridnav.world.shapes import F, ShapeSet, segment_box
 from hybridnav.world.world_file import (
     BoxShape,
     CylinderShape,
+    KeyframeMotion,
     MovingObstacle,
     OrbitMotion,
     WaypointMotion,
@@ -51,9 +53,30 @@ def waypoint_position(m: WaypointMotion, t: float) -> tuple[float, float]:
     return float(p[0]), float(p[1])
 
 
+def keyframe_position(m: KeyframeMotion, t: float) -> tuple[float, float]:
+    """Linear between timed keyframes; past the last, restarted or played backwards."""
+    times = [k[0] for k in m.points]
+    first, span = times[0], times[-1] - times[0]
+    tau = t - first
+    if tau > span:
+        if m.loop == "restart":
+            tau %= span
+        else:
+            tau %= 2 * span
+            if tau > span:
+                tau = 2 * span - tau
+    tau = first + max(tau, 0.0)
+    i = min(bisect.bisect_right(times, tau) - 1, len(times) - 2)
+    (t0, x0, y0), (t1, x1, y1) = m.points[i], m.points[i + 1]
+    f = min(max((tau - t0) / (t1 - t0), 0.0), 1.0)
+    return x0 + f * (x1 - x0), y0 + f * (y1 - y0)
+
+
 def moving_position(ob: MovingObstacle, t: float) -> tuple[float, float]:
     if isinstance(ob.motion, OrbitMotion):
         return orbit_position(ob.motion, t)
+    if isinstance(ob.motion, KeyframeMotion):
+        return keyframe_position(ob.motion, t)
     return waypoint_position(ob.motion, t)
 
 

@@ -9,6 +9,7 @@ the file and the key, so a typo never silently becomes a different world.
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Annotated, Literal
 
@@ -100,7 +101,29 @@ class WaypointMotion(_Strict):
     loop: bool = True
 
 
-Motion = Annotated[OrbitMotion | WaypointMotion, Field(discriminator="type")]
+class KeyframeMotion(_Strict):
+    """Timed keyframes [t, x, y], straight and at constant speed between two: a walker that
+    stops (two keyframes at one place), waits and goes on, or changes speed along its way.
+    Before the first time it stands at the first point; after the last, `restart` starts
+    over from the first keyframe (the obstacle jumps back there) and `reverse` plays the
+    keyframes backwards, then forwards again."""
+
+    type: Literal["keyframes"]
+    points: list[tuple[NonNegative, float, float]] = Field(min_length=2)
+    loop: Literal["restart", "reverse"] = "reverse"
+
+    @field_validator("points")
+    @classmethod
+    def _increasing(cls, v: list[tuple[float, float, float]]) -> list[tuple[float, float, float]]:
+        for i in range(1, len(v)):
+            if v[i][0] <= v[i - 1][0]:
+                raise ValueError(
+                    f"keyframe times must increase: [{i}] at {v[i][0]} s after {v[i - 1][0]} s"
+                )
+        return v
+
+
+Motion = Annotated[OrbitMotion | WaypointMotion | KeyframeMotion, Field(discriminator="type")]
 
 
 class MovingObstacle(_Strict):
@@ -155,9 +178,20 @@ class RandomObstacle(_Strict):
 class RobotSpawn(_Strict):
     regions: list[RectRegion] = Field(min_length=1)
     clearance: NonNegative = 0.3
+    # the start heading [rad] is drawn from [yaw[0], yaw[1]] (any, by default)
+    yaw: tuple[float, float] = (-math.pi, math.pi)
+
+    @field_validator("yaw")
+    @classmethod
+    def _yaw(cls, v: tuple[float, float]) -> tuple[float, float]:
+        if v[0] > v[1]:
+            raise ValueError("yaw needs yaw[0] <= yaw[1]")
+        return v
 
 
-class GoalSpawn(RobotSpawn):
+class GoalSpawn(_Strict):
+    regions: list[RectRegion] = Field(min_length=1)
+    clearance: NonNegative = 0.3
     min_start_distance: NonNegative = 0.0
 
 
@@ -175,6 +209,7 @@ class World(_Strict):
     moving_obstacles: list[MovingObstacle] = []
     random_obstacles: list[RandomObstacle] = []
     spawn: Spawn
+    max_episode_time: Positive = 60.0  # [s] of sim time, then the episode is a timeout
 
     @property
     def half_extent(self) -> tuple[float, float]:
@@ -192,7 +227,7 @@ def _key(loc: tuple[int | str, ...]) -> str:
     for item in loc:
         if isinstance(item, int):
             parts.append(f"[{item}]")
-        elif item in ("cylinder", "box", "orbit", "waypoints", "rect"):
+        elif item in ("cylinder", "box", "orbit", "waypoints", "keyframes", "rect"):
             continue  # discriminator tags pydantic inserts; not keys of the file
         else:
             name = "from" if item == "from_" else str(item)
