@@ -154,6 +154,17 @@
     max_episode_steps: 0
     # Gaussian range noise sigma [m] (LDS-01: 0.01) (from 0 to 1)
     lidar_noise_std: 0.0
+    # share of beams that return nothing (NaN), drawn per scan (from 0 to 1)
+    lidar_dropout: 0.0
+    # each /scan holds what the LiDAR measured this many control periods before (stamped when it
+    # is published, as a driver that stamps on arrival) (from 0 to 50)
+    scan_latency_periods: 0
+    # [rad/m] std of the odometry's heading bias, drawn per episode: /odom and /tf drift from the
+    # truth as the robot drives (from 0 to 1)
+    odom_drift: 0.0
+    # each step the wheels slip by U(0, this) of the command, which the odometry does not see
+    # (from 0 to 0.9)
+    wheel_slip: 0.0
     # LiDAR samples over 360 deg (from 1 to 100000)
     lidar_beams: 360
     # analytic (numpy, default) or pybullet (rayTestBatch)

@@ -21,6 +21,7 @@ import time
 from array import array
 from pathlib import Path
 
+import numpy as np
 from geometry_msgs.msg import Pose2D, PoseStamped, Twist
 from hybridnav_msgs.msg import EpisodeResult, FailureAnalysis, SubGoal
 from hybridnav_msgs.srv import ResetEpisode
@@ -67,6 +68,25 @@ PARAMS: dict[str, tuple] = {
         (0, ANY),
     ),
     "lidar_noise_std": (0.0, "Gaussian range noise sigma [m] (LDS-01: 0.01)", (0.0, 1.0)),
+    # sensor faults, seeded per episode, off by default (design section 12)
+    "lidar_dropout": (0.0, "share of beams that return nothing (NaN), drawn per scan", (0.0, 1.0)),
+    "scan_latency_periods": (
+        0,
+        "each /scan holds what the LiDAR measured this many control periods before (stamped "
+        "when it is published, as a driver that stamps on arrival)",
+        (0, 50),
+    ),
+    "odom_drift": (
+        0.0,
+        "[rad/m] std of the odometry's heading bias, drawn per episode: /odom and /tf drift "
+        "from the truth as the robot drives",
+        (0.0, 1.0),
+    ),
+    "wheel_slip": (
+        0.0,
+        "each step the wheels slip by U(0, this) of the command, which the odometry does not see",
+        (0.0, 0.9),
+    ),
     "lidar_beams": (360, "LiDAR samples over 360 deg", (1, 100_000)),
     "lidar_backend": ("analytic", "analytic (numpy, default) or pybullet (rayTestBatch)"),
     "drive": ("kinematic", "kinematic (exact arcs) or bullet (PyBullet wheels, validation)"),
@@ -152,7 +172,14 @@ class SimulatorNode(Node):
         self.cfg = SimConfig(
             control_period=float(p["control_period"]),
             max_steps=int(p["max_episode_steps"]) or None,
-            lidar=LidarSpec(beams=int(p["lidar_beams"]), noise_std=float(p["lidar_noise_std"])),
+            lidar=LidarSpec(
+                beams=int(p["lidar_beams"]),
+                noise_std=float(p["lidar_noise_std"]),
+                dropout=float(p["lidar_dropout"]),
+            ),
+            scan_latency_periods=int(p["scan_latency_periods"]),
+            odom_drift=float(p["odom_drift"]),
+            wheel_slip=float(p["wheel_slip"]),
             lidar_backend=p["lidar_backend"],
             drive=p["drive"],
             min_linear=float(p["min_linear"]),
@@ -268,12 +295,14 @@ class SimulatorNode(Node):
     def publish(self, r: StepResult) -> None:
         """/clock first, the episode result if it ended, then /odom, /tf, /scan, one stamp."""
         stamp = to_time(self.clock_offset + r.t)
-        self.min_range = min(self.min_range, float(r.ranges.min()))
+        if not np.isnan(r.ranges).all():  # dropped returns are NaN
+            self.min_range = min(self.min_range, float(np.nanmin(r.ranges)))
         self.pub_clock.publish(Clock(clock=stamp))
         if r.done:
             self.publish_result(r, stamp)
-        x, y, yaw = r.pose.x, r.pose.y, r.pose.yaw  # in the map: the odom frame's origin
-        if self.map_in_odom is not None:  # lies elsewhere
+        o = r.odometry  # what the wheels say: the truth unless odometry faults are on
+        x, y, yaw = o.x, o.y, o.yaw
+        if self.map_in_odom is not None:  # the odom frame's origin lies elsewhere
             at = self.map_in_odom.compose(Transform2D(x, y, yaw))
             x, y, yaw = at.x, at.y, at.yaw
         odom = Odometry()

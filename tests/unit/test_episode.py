@@ -269,3 +269,41 @@ def test_with_the_goal_approach_it_arrives() -> None:
 def test_a_robot_half_a_metre_from_a_goal_behind_it_arrives() -> None:
     outcome, steps = drive_to_goal((0.0, 0.0, 0.0), (-0.5, 0.0), np.zeros(2, np.float32), True)
     assert outcome == Outcome.SUCCESS and steps < 30
+
+
+def test_sensor_faults_have_the_statistics_they_say_and_are_off_by_default() -> None:
+    """LiDAR noise spread, the share of dropped returns, the latency in periods, odometry
+    that drifts from the truth with slip and a heading bias; seeded per episode; and with
+    every fault off the episode is the one it always was."""
+    world = load_world("worlds/static_4x4.yaml")
+    start, goal = (-1.2, -0.3, 0.0), (1.0, -0.6)
+
+    def run(cfg: SimConfig, steps: int = 30, seed: int = 5) -> list:
+        e = EpisodeEngine(world, cfg)
+        out = [e.reset(seed, start=start, goal=goal)]
+        for _ in range(steps):
+            out.append(e.step(0.3, 0.2) if not out[-1].done else out[-1])
+        return out
+
+    clean = run(SimConfig())
+    assert all(r.odom is None and r.odometry == r.pose for r in clean)
+    noisy = run(SimConfig(lidar=LidarSpec(noise_std=0.01, dropout=0.05)))
+    with np.errstate(invalid="ignore"):  # inf - inf: a free beam, both times
+        err = np.concatenate([n.ranges - c.ranges for n, c in zip(noisy, clean, strict=True)])
+    both = np.isfinite(err)
+    assert 0.009 < float(np.std(err[both])) < 0.011  # the noise's sigma
+    dropped = np.concatenate([np.isnan(n.ranges) for n in noisy]).mean()
+    assert 0.04 < dropped < 0.06  # 5% of the returns
+    assert run(SimConfig(lidar=LidarSpec(noise_std=0.01, dropout=0.05)))[9].ranges.tobytes() == (
+        noisy[9].ranges.tobytes()
+    )  # the same episode, the same faults
+    late = run(SimConfig(scan_latency_periods=2))
+    assert np.array_equal(late[0].ranges, clean[0].ranges)  # the first scan until two are in
+    for k in range(2, 30):
+        assert np.array_equal(late[k].ranges, clean[k - 2].ranges), k
+    assert [r.pose for r in late] == [r.pose for r in clean]
+    drift = run(SimConfig(odom_drift=0.2, wheel_slip=0.2))
+    gaps = [math.dist((r.odometry.x, r.odometry.y), (r.pose.x, r.pose.y)) for r in drift]
+    assert gaps[0] == 0.0 and gaps[-1] > 0.05 and gaps[-1] > gaps[10]  # it grows
+    travelled = [r.path_length for r in drift][-1]
+    assert travelled < [r.path_length for r in clean][-1]  # the slipping wheels drive less

@@ -15,7 +15,14 @@ from typing import Literal
 
 import numpy as np
 
-from hybridnav.sim.drive import BulletWheelDrive, Drive, KinematicDrive, Pose2, integrate_arc
+from hybridnav.sim.drive import (
+    BulletWheelDrive,
+    Drive,
+    KinematicDrive,
+    Pose2,
+    integrate_arc,
+    wrap_angle,
+)
 from hybridnav.sim.lidar import AnalyticLidar, BulletLidar, LidarSpec, measured_ranges
 from hybridnav.task.reward import Outcome, RewardConfig, step_reward
 from hybridnav.world.robot import FOOTPRINT_RADIUS, LIDAR_OFFSET_X, MAX_ANGULAR, MAX_LINEAR, URDF
@@ -42,6 +49,11 @@ class SimConfig:
     min_linear: float = 0.0
     wheel_accel_limit: float | None = None
     reward: RewardConfig = field(default_factory=RewardConfig)
+    # sensor faults (design section 12), all seeded per episode and off by default; the LiDAR's
+    # noise and dropped returns are in `lidar`
+    scan_latency_periods: int = 0  # the scan reported is the one of this many steps before
+    odom_drift: float = 0.0  # [rad/m] std of the odometry's heading bias, drawn per episode
+    wheel_slip: float = 0.0  # each step the wheels slip by U(0, this) of the command
     # False: free-running (`launch.py bringup`): no success, timeout or collision ends the
     # episode; a step that would collide is not taken (the robot stands blocked), as a
     # bumper-stopped robot would, and `blocked_steps` counts them
@@ -70,7 +82,7 @@ def sanitize_command(
 class StepResult:
     t: float
     step: int
-    pose: Pose2
+    pose: Pose2  # the truth, that the episode is judged on
     v: float
     w: float
     ranges: F  # what the LiDAR reports (REP-117 conventions)
@@ -81,6 +93,12 @@ class StepResult:
     goal_distance: float
     path_length: float
     cumulative_reward: float
+    odom: Pose2 | None = None  # what the wheel odometry says, where it drifts from `pose`
+
+    @property
+    def odometry(self) -> Pose2:
+        """The pose a robot knows from its wheels: `pose` unless odometry faults are on."""
+        return self.pose if self.odom is None else self.odom
 
     @property
     def done(self) -> bool:
@@ -124,6 +142,10 @@ class EpisodeEngine:
         self.appeared: set[int] = set()
         self.appeared_at: dict[int, float] = {}  # random obstacle -> sim time it appeared
         self.rng = np.random.default_rng(0)
+        self.faults = np.random.default_rng(0)  # dropped returns, slip, drift: apart from noise
+        self.scans: list[F] = []  # the last scans measured, for the latency
+        self.odom: Pose2 | None = None  # the odometry's pose, with drift or slip on
+        self.heading_bias = 0.0  # [rad/m] this episode's odometry heading drift
 
     # -- state at the current time -------------------------------------------------------
     def shapes_now(self, t: float) -> ShapeSet:
@@ -190,13 +212,17 @@ class EpisodeEngine:
         if d_prev is not None:
             d_now = math.hypot(target[0] - pose.x, target[1] - pose.y)
             reward = step_reward(self.cfg.reward, outcome, d_prev, d_now, min_true)
+        measured = measured_ranges(self.cfg.lidar, true, self.rng, self.faults)
+        if self.cfg.scan_latency_periods > 0:
+            self.scans = [*self.scans, measured][-(self.cfg.scan_latency_periods + 1) :]
+            measured = self.scans[0]  # at the start, the first scan until enough are in
         return StepResult(
             t,
             step,
             pose,
             self.drive.v,
             self.drive.w,
-            measured_ranges(self.cfg.lidar, true, self.rng),
+            measured,
             min_true,
             clearance,
             reward,
@@ -204,6 +230,7 @@ class EpisodeEngine:
             dgoal,
             path,
             cum_before + reward,
+            self.odom,
         )
 
     # -- the two entry points ------------------------------------------------------------
@@ -222,6 +249,11 @@ class EpisodeEngine:
             self._bullet.update(0.0, set())
         self.appeared, self.appeared_at = set(), {}
         self.rng = np.random.default_rng([seed, 1])  # LiDAR noise, independent of the draws
+        self.faults = np.random.default_rng([seed, 2])
+        self.scans = []
+        drifts = self.cfg.odom_drift > 0 or self.cfg.wheel_slip > 0
+        self.odom = Pose2(*scenario.start) if drifts else None
+        self.heading_bias = float(self.faults.normal(0.0, self.cfg.odom_drift)) if drifts else 0.0
         self.drive.reset(Pose2(*scenario.start))
         self.last = self._result(0.0, 0, [], None, scenario.goal, 0.0, 0.0)
         return self.last
@@ -238,7 +270,14 @@ class EpisodeEngine:
         prev, dt = self.last, self.cfg.control_period
         target = subgoal if subgoal is not None else self.scenario.goal
         d_prev = math.hypot(target[0] - prev.pose.x, target[1] - prev.pose.y)
-        self.drive.step(v, w, dt)
+        if self.odom is not None:  # the encoders count the command; the wheels may slip
+            slip = 1.0 - float(self.faults.uniform(0.0, self.cfg.wheel_slip))
+            moved = integrate_arc(self.odom, v, w, dt)
+            bias = self.heading_bias * abs(v) * dt
+            self.odom = Pose2(moved.x, moved.y, wrap_angle(moved.yaw + bias))
+            self.drive.step(v * slip, w * slip, dt)
+        else:
+            self.drive.step(v, w, dt)
         pose = self.drive.pose
         n = self.cfg.collision_substeps
         substeps = [
@@ -252,6 +291,8 @@ class EpisodeEngine:
         if not self.cfg.end_episodes and self.last.outcome == Outcome.COLLISION:
             self.blocked_steps += 1  # free-running: the robot stays where it was, stopped
             self.drive.reset(prev.pose)
+            self.odom = prev.odom
+            self.scans = self.scans[:-1]  # the step's scan, taken again from where it stands
             r = self._result(t, prev.step + 1, [], None, target, prev.path_length, 0.0)
             self.last = replace(
                 r, outcome=Outcome.RUNNING, cumulative_reward=prev.cumulative_reward

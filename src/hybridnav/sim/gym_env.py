@@ -75,7 +75,8 @@ class NavigationEnv(gym.Env):
     def _observe(self, r: StepResult) -> np.ndarray:
         """Pick the sub-goal for this step (the chain's, or the goal) and build the observation."""
         goal = self.engine.scenario.goal
-        pose = (r.pose.x, r.pose.y, r.pose.yaw)
+        o = r.odometry  # the robot knows its pose from its wheels (the truth, faults off)
+        pose = (o.x, o.y, o.yaw)
         inc = self.engine.cfg.lidar.angle_increment
         if self.chain is not None:
             self.target = self.chain.step(r.t, pose, r.ranges, inc).target

@@ -23,6 +23,7 @@ class LidarSpec:
     range_min: float = 0.12
     range_max: float = 3.5
     noise_std: float = 0.0
+    dropout: float = 0.0  # share of beams that return nothing (REP 117 NaN), drawn per scan
 
     @property
     def angle_increment(self) -> float:
@@ -69,12 +70,20 @@ class BulletLidar:
         return frac * r
 
 
-def measured_ranges(spec: LidarSpec, true: F, rng: np.random.Generator | None) -> F:
-    """What the sensor reports (REP-117): noisy distance, +inf beyond range, -inf too close."""
+def measured_ranges(
+    spec: LidarSpec,
+    true: F,
+    rng: np.random.Generator | None,
+    dropout_rng: np.random.Generator | None = None,
+) -> F:
+    """What the sensor reports (REP-117): noisy distance, +inf beyond range, -inf too close,
+    NaN for a dropped return (drawn from `dropout_rng`, so the noise draws do not shift)."""
     out = true.copy()
     if spec.noise_std > 0 and rng is not None:
         finite = np.isfinite(out)
         out[finite] += rng.normal(0.0, spec.noise_std, int(finite.sum()))
     out[out > spec.range_max] = np.inf
     out[out < spec.range_min] = -np.inf
+    if spec.dropout > 0 and dropout_rng is not None:
+        out[dropout_rng.random(len(out)) < spec.dropout] = np.nan
     return out
