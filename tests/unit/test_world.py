@@ -204,3 +204,14 @@ def test_timed_keyframes_start_headings_and_episode_time(tmp_path: Path) -> None
     assert defaults.spawn.robot.yaw == (-math.pi, math.pi) and defaults.max_episode_time == 60
     d["spawn"]["robot"]["yaw"] = [1.0, 0.0]
     expect_error(tmp_path, d, "spawn.robot.yaw", "yaw[0] <= yaw[1]")
+
+
+def test_the_held_out_suites_worlds_load_and_place_their_scenarios() -> None:
+    from hybridnav.world.scenario import unplaceable_episodes
+    from hybridnav.world.scene import Scene
+
+    suite = yaml.safe_load((REPO / "suites/heldout.yaml").read_text())
+    assert suite["format"] == "hybridnav-suite/1" and len(suite["worlds"]) >= 13
+    for entry in suite["worlds"]:
+        world = load_world(REPO / entry["world"])
+        assert not unplaceable_episodes(world, Scene.of(world), suite["scenario_seed"], 3)
