@@ -734,8 +734,126 @@ def run_settings(args: argparse.Namespace) -> dict:
     }
 
 
+def load_suite(path: str) -> tuple[dict, list[dict]]:
+    """A suite file (`format: hybridnav-suite/1`): its settings and its worlds, each with its
+    episodes and scenario seed; an error names the file and the entry."""
+    import yaml
+
+    try:
+        data = yaml.safe_load(Path(path).read_text())
+    except (OSError, yaml.YAMLError) as exc:
+        raise ValueError(f"{path}: cannot read the suite: {exc}") from None
+    if not isinstance(data, dict) or data.get("format") != "hybridnav-suite/1":
+        raise ValueError(f"{path}: format: expected 'hybridnav-suite/1'")
+    entries = []
+    for i, entry in enumerate(data.get("worlds") or []):
+        if not isinstance(entry, dict) or "world" not in entry:
+            raise ValueError(f"{path}: worlds[{i}]: expected {{world: FILE, ...}}")
+        unknown = set(entry) - {"world", "episodes", "scenario_seed"}
+        if unknown:
+            raise ValueError(f"{path}: worlds[{i}]: unknown key(s) {sorted(unknown)}")
+        world = Path(entry["world"])
+        world = world if world.is_absolute() else REPO / world
+        if not world.exists():
+            raise ValueError(f"{path}: worlds[{i}].world: no file {world}")
+        episodes = int(entry.get("episodes", data.get("episodes", 50)))
+        seed = int(entry.get("scenario_seed", data.get("scenario_seed", 5000)))
+        entries.append(
+            {"world": str(world), "name": world.stem, "episodes": episodes, "scenario_seed": seed}
+        )
+    if not entries:
+        raise ValueError(f"{path}: worlds: the suite lists no world")
+    return data, entries
+
+
+def cmd_evaluate_suite(args: argparse.Namespace) -> int:
+    """`evaluate --suite FILE`: every world of the suite as `evaluate` runs one (a world
+    whose summary is there with the same settings is not run again), then per world and
+    pooled rates with Wilson intervals, the failure table and the time score."""
+    import copy
+    import json
+
+    from hybridnav.evaluation.failure_analysis import failure_table
+    from hybridnav.evaluation.outcome_rates import outcome_rates
+    from hybridnav.evaluation.time_score import astar_lengths, optimal_time, time_score
+    from hybridnav.records.atomic_write import write_json_atomic
+    from hybridnav.world.world_file import load_world
+
+    try:
+        suite, entries = load_suite(args.suite)
+    except ValueError as e:
+        sys.stderr.write(f"launch.py evaluate: {e}\n")
+        return 2
+    out = Path(args.out)
+    rows, pooled = [], []
+    for entry in entries:
+        sub = copy.copy(args)
+        sub.suite, sub.world = None, entry["world"]
+        sub.scenarios, sub.scenario_seed = entry["episodes"], entry["scenario_seed"]
+        sub.out = str(out / entry["name"])
+        done = Path(sub.out) / "summary.json"
+        settings = {**run_settings(sub), "scenario_seed": sub.scenario_seed,
+                    "scenarios": sub.scenarios}  # fmt: skip
+        if not (done.exists() and same_settings(json.loads(done.read_text()), settings)):
+            print(f"suite: {entry['name']} ({entry['episodes']} episodes)", flush=True)
+            rc = cmd_evaluate(sub)
+            if rc != 0:
+                return rc
+        records = json.loads(done.read_text())["episodes"]
+        pairs = [(tuple(r["start"][:2]), tuple(r["goal"])) for r in records]
+        lengths = astar_lengths(load_world(entry["world"]), pairs)
+        for r, n in zip(records, lengths, strict=True):
+            t_opt = None if n is None else optimal_time(n)
+            r["time_score"] = time_score(r["outcome"] == "SUCCESS", r["sim_time"], t_opt)
+        rows.append(suite_row(entry["name"], records, outcome_rates, failure_table))
+        pooled += records
+    rows.append(suite_row("pooled", pooled, outcome_rates, failure_table))
+    write_json_atomic(out / "suite_summary.json", {
+        **run_settings(args), "suite": str(Path(args.suite).resolve()),
+        "suite_name": suite.get("name"), "worlds": rows,
+    })  # fmt: skip
+    table = suite_table(rows)
+    (out / "suite.md").write_text(table)
+    print("\n" + table + f"\nsuite summary: {out / 'suite_summary.json'}, {out / 'suite.md'}")
+    return 0
+
+
+def same_settings(summary: dict, settings: dict) -> bool:
+    """The same run (what ran it, and the code's version, may differ)."""
+    return all(summary.get(k) == v for k, v in settings.items() if k not in ("command", "versions"))
+
+
+def suite_row(name: str, records: list[dict], outcome_rates, failure_table) -> dict:
+    rates = outcome_rates([r["outcome"] for r in records])
+    scores = [r["time_score"] for r in records]
+    return {"world": name, "episodes": len(records), "rates": rates,
+            "time_score": sum(scores) / max(len(scores), 1),
+            "failures": failure_table([r.get("failure") for r in records])}  # fmt: skip
+
+
+def suite_table(rows: list[dict]) -> str:
+    """Markdown: per world and pooled, the rates with their 95% Wilson intervals, the time
+    score, and what the collisions hit."""
+
+    def rate(r: dict) -> str:
+        return f"{100 * r['rate']:.0f}% [{100 * r['low']:.0f}, {100 * r['high']:.0f}]"
+
+    lines = ["| world | episodes | success | collision | timeout | time score | collisions with |",
+             "| --- | --- | --- | --- | --- | --- | --- |"]  # fmt: skip
+    for row in rows:
+        hits = ", ".join(f"{kind} {sum(v.values())}"
+                         for kind, v in sorted(row["failures"]["collisions"].items()))  # fmt: skip
+        r = row["rates"]
+        lines.append(f"| {row['world']} | {row['episodes']} | {rate(r['success'])} | "
+                     f"{rate(r['collision'])} | {rate(r['timeout'])} | "
+                     f"{row['time_score']:.3f} | {hits or '-'} |")  # fmt: skip
+    return "\n".join(lines) + "\n"
+
+
 def cmd_evaluate(args: argparse.Namespace) -> int:
     """The fixed-scenario evaluation: episodes 0..N-1 of --scenario-seed over --jobs chains."""
+    if getattr(args, "suite", None):
+        return cmd_evaluate_suite(args)
     from hybridnav.learning.agents.checkpoint import CheckpointError
     from hybridnav.learning.policy import load_policy
     from hybridnav.records.atomic_write import write_json_atomic
@@ -1101,6 +1219,13 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--scenario-seed", type=int, default=1000)
     ev.add_argument("--jobs", type=int, default=1, help="chains run side by side")
     ev.add_argument("--out", required=True, help="directory for summary.json and the logs")
+    ev.add_argument(
+        "--suite", metavar="FILE",
+        help="a suite of worlds (suites/heldout.yaml): each for its episodes and scenario "
+        "seed, into OUT/WORLD/; then per-world and pooled rates, failures and the time score "
+        "in OUT/suite_summary.json and OUT/suite.md (a world already evaluated with the same "
+        "settings is not run again)",
+    )  # fmt: skip
     ev.set_defaults(func=cmd_evaluate)
 
     train = sub.add_parser("train", help="train a policy through ROS")

@@ -30,29 +30,23 @@ DETOUR_RATIO = 1.3
 
 def detour_ratios(world_path: str, seeds: list[int], inflation: float = 0.35) -> list[float | None]:
     """A* path length over the straight line for the episode of each seed (None: no A* path
-    at `inflation`, the planners' 0.35 m by default); the world and its costmap are built
-    once."""
-    from hybridnav.planning.astar_planner import AStarPlanner
-    from hybridnav.planning.costmap import Costmap, CostmapConfig
-    from hybridnav.planning.planner import Path as PlanPath
-    from hybridnav.planning.planner import plan_with_escape
-    from hybridnav.world.occupancy import rasterize
+    at `inflation`, the planners' 0.35 m by default)."""
+    from hybridnav.evaluation.time_score import astar_lengths
     from hybridnav.world.scenario import sample_scenario
     from hybridnav.world.scene import Scene
     from hybridnav.world.world_file import load_world
 
     world = load_world(world_path)
     scene = Scene.of(world)
-    cm = Costmap(rasterize(world, scene.fixed, 0.05), CostmapConfig(inflation_radius=inflation))
-    planner = AStarPlanner()
-    out: list[float | None] = []
+    pairs = []
     for seed in seeds:
         sc = sample_scenario(world, scene, seed)
-        start, goal = (sc.start[0], sc.start[1]), sc.goal
-        path = plan_with_escape(planner, cm, start, goal, 5.0, 0.3)
-        ok = isinstance(path, PlanPath)
-        out.append(path.length / max(math.dist(start, goal), 1e-9) if ok else None)
-    return out
+        pairs.append(((sc.start[0], sc.start[1]), sc.goal))
+    lengths = astar_lengths(world, pairs, inflation)
+    return [
+        None if n is None else n / max(math.dist(a, b), 1e-9)
+        for n, (a, b) in zip(lengths, pairs, strict=True)
+    ]
 
 
 def logged_training(train_csv: Path) -> tuple[int, float]:

@@ -49,3 +49,44 @@ def test_a_bad_policy_fails_once_with_its_name(tmp_path: Path) -> None:
            str(tmp_path / "missing.pt"), "--out", str(tmp_path / "ev")]  # fmt: skip
     run = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
     assert run.returncode == 2 and "missing.pt: no such policy file" in run.stderr
+
+
+def test_a_suite_writes_every_table_and_runs_a_world_once(tmp_path: Path) -> None:
+    """`evaluate --suite` on a tiny suite: per-world and pooled rates, the failure table and
+    the time score, in JSON and Markdown; the same command again runs nothing. A bad suite
+    file is refused naming the entry."""
+    import yaml
+
+    suite = tmp_path / "tiny.yaml"
+    suite.write_text(yaml.safe_dump({
+        "format": "hybridnav-suite/1", "name": "tiny", "episodes": 2, "scenario_seed": 77,
+        "worlds": [{"world": "worlds/static_4x4.yaml"},
+                   {"world": str(REPO / "worlds/dynamic_8x8.yaml"), "episodes": 1}],
+    }))  # fmt: skip
+    cmd = [sys.executable, str(REPO / "scripts/launch.py"), "evaluate", "--suite", str(suite),
+           "--policy", str(REPO / "models/td3_default.pt"), "--planner", "none",
+           "--safety", "off", "--goal-approach", "0", "--yield", "0",
+           "--out", str(tmp_path / "ev")]  # fmt: skip
+    run = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-3000:]
+    assert "suite: static_4x4" in run.stdout and "suite: dynamic_8x8" in run.stdout
+    out = json.loads((tmp_path / "ev/suite_summary.json").read_text())
+    rows = {r["world"]: r for r in out["worlds"]}
+    assert [rows[w]["episodes"] for w in ("static_4x4", "dynamic_8x8", "pooled")] == [2, 1, 3]
+    recorded = json.loads((Path(__file__).parent / "recorded/td3_static_4x4_seed77.json")
+                          .read_text())["episodes"][:2]  # fmt: skip
+    wins = sum(e["outcome"] == "SUCCESS" for e in recorded)
+    assert rows["static_4x4"]["rates"]["success"]["count"] == wins
+    for row in rows.values():
+        assert sum(v["count"] for v in row["rates"].values()) == row["episodes"]
+        assert 0.0 <= row["time_score"] <= 0.5
+        assert row["rates"]["success"]["low"] <= row["rates"]["success"]["rate"]
+    assert (rows["static_4x4"]["time_score"] > 0) == (wins > 0)
+    table = (tmp_path / "ev/suite.md").read_text()
+    assert table.startswith("| world | episodes | success |") and "| pooled | 3 |" in table
+    again = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert again.returncode == 0 and "suite: " not in again.stdout, again.stdout[-2000:]
+    assert json.loads((tmp_path / "ev/suite_summary.json").read_text())["worlds"] == out["worlds"]
+    suite.write_text("format: hybridnav-suite/1\nworlds: [{world: worlds/nowhere.yaml}]\n")
+    bad = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
+    assert bad.returncode == 2 and "worlds[0].world: no file" in bad.stderr
