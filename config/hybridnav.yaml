@@ -44,6 +44,46 @@
     # follows); -1: every mover
     turn_back_min_recede: -1.0
 
+/**/dwa_controller:
+  ros__parameters:
+    # td3: the trained policy; dwa: the dynamic window approach (hybridnav.planning.dwa), a
+    # classical baseline on the same inputs (nodes/dwa_controller_node.py)
+    controller: "dwa"
+    # trained policy file (scripts/launch.py train)
+    policy: "models/td3_rrt_default.pt"
+    # act towards /subgoal (false: towards /navigation/goal, TD3 alone)
+    use_subgoals: true
+    # sim seconds after which a stale scan or sub-goal stops the robot (from 0)
+    input_timeout: 0.5
+    # also check stale inputs on a 0.1 s sim-time timer (needs /clock)
+    watchdog: true
+    # [s] a scan pairs with the odometry (and sub-goal) nearest its stamp within this, never by
+    # equal stamps; at most half a control period (in lockstep a step's scan must not pair with
+    # the step before's odometry) (from 0 to 1)
+    transform_tolerance: 0.05
+    # QoS of the scan subscription: sensor_data (best effort, depth 5, as LiDAR drivers publish
+    # and Nav2 subscribes) or reliable (depth 10)
+    scan_qos: "sensor_data"
+    # velocity commands as geometry_msgs/TwistStamped (Jazzy's diff_drive_controller; Nav2's
+    # enable_stamped_cmd_vel) instead of Twist
+    enable_stamped_cmd_vel: false
+    # where commands go: /cmd_vel, or /cmd_vel_nav behind the monitor
+    cmd_topic: "cmd_vel"
+    # on the navigator's goal end publish a zero twist (false in lockstep, where no command means
+    # no motion and a late one would step the next episode)
+    publish_stop: true
+    # [m] the goal checker: a goal this near is reached once the robot is stopped, and within it
+    # the command is a zero twist (Nav2's default; the experiments: 0.2) (from 1e-06)
+    xy_goal_tolerance: 0.25
+    # [m/s] at or below: stopped, for the goal checker (the experiments: 1e9, any speed) (from
+    # 1e-09)
+    trans_stopped_velocity: 0.25
+    # [rad/s] at or below: stopped, for the goal checker (from 1e-09)
+    rot_stopped_velocity: 0.25
+    # metres from the final goal within which a go-to-goal law replaces the policy
+    # (hybridnav.task.goal_approach); 0 turns it off
+    goal_approach: 0.5
+
 /**/foxglove_bridge:
   ros__parameters:
     # WebSocket port on 127.0.0.1 (0: any free port, logged)
@@ -254,6 +294,9 @@
 
 /**/td3_controller:
   ros__parameters:
+    # td3: the trained policy; dwa: the dynamic window approach (hybridnav.planning.dwa), a
+    # classical baseline on the same inputs (nodes/dwa_controller_node.py)
+    controller: "td3"
     # trained policy file (scripts/launch.py train)
     policy: "models/td3_rrt_default.pt"
     # act towards /subgoal (false: towards /navigation/goal, TD3 alone)

@@ -54,6 +54,7 @@ from std_msgs.msg import Header
 from hybridnav.learning.agents.checkpoint import CheckpointError
 from hybridnav.learning.policy import load_policy
 from hybridnav.learning.training import set_threads
+from hybridnav.planning.dwa import DwaController
 from hybridnav.task.actions import from_command, to_command
 from hybridnav.task.goal_approach import GoalApproach
 from hybridnav.task.goal_checker import GoalChecker
@@ -68,6 +69,11 @@ from hybridnav_ros.qos import scan_qos, subscribe
 from hybridnav_ros.tf_buffer import TfBuffer
 
 PARAMS: dict[str, tuple] = {
+    "controller": (
+        "td3",
+        "td3: the trained policy; dwa: the dynamic window approach (hybridnav.planning.dwa), "
+        "a classical baseline on the same inputs (nodes/dwa_controller_node.py)",
+    ),
     "policy": ("models/td3_rrt_default.pt", "trained policy file (scripts/launch.py train)"),
     "use_subgoals": (True, "act towards /subgoal (false: towards /navigation/goal, TD3 alone)"),
     "input_timeout": (
@@ -109,17 +115,23 @@ PARAMS: dict[str, tuple] = {
 
 
 class ControllerNode(Node):
+    NAME = "td3_controller"
+    TABLE = PARAMS  # its parameters (the DWA node's says controller: dwa)
+
     def __init__(self) -> None:
-        super().__init__("td3_controller")
+        super().__init__(self.NAME)
         live = {
             name: lambda v, name=name: self.set_checker(**{name: nonnegative(v)})
             for name in ("xy_goal_tolerance", "trans_stopped_velocity", "rot_stopped_velocity")
         }
         live["input_timeout"] = self.set_input_timeout
-        p = declare_parameters(self, PARAMS, live=live)
+        p = declare_parameters(self, self.TABLE, live=live)
         set_threads(1)
-        self.policy = load_policy(str(p["policy"]))
-        self.builder = ObservationBuilder(self.policy.spec)
+        if p["controller"] not in ("td3", "dwa"):
+            raise ValueError(f"parameter controller: expected td3 or dwa, got {p['controller']!r}")
+        self.dwa = DwaController() if p["controller"] == "dwa" else None
+        self.policy = None if self.dwa is not None else load_policy(str(p["policy"]))
+        self.builder = None if self.policy is None else ObservationBuilder(self.policy.spec)
         self.use_subgoals = bool(p["use_subgoals"])
         self.set_input_timeout(p["input_timeout"])
         self.approach = GoalApproach(radius=float(p["goal_approach"]))
@@ -169,10 +181,13 @@ class ControllerNode(Node):
         self.diag.add(
             lambda: (OK, "", {"goal": self.goal or "none", "commands": len(self.latencies)})
         )
-        self.get_logger().info(
-            f"policy {p['policy']} ({self.policy.meta.get('algorithm')}, "
-            f"{self.policy.spec.size} inputs), sub-goals {'on' if self.use_subgoals else 'off'}"
+        what = (
+            "the dynamic window approach"
+            if self.policy is None
+            else f"policy {p['policy']} ({self.policy.meta.get('algorithm')}, "
+            f"{self.policy.spec.size} inputs)"
         )
+        self.get_logger().info(f"{what}, sub-goals {'on' if self.use_subgoals else 'off'}")
 
     def set_input_timeout(self, seconds: object) -> None:
         self.timeout_ns = int(nonnegative(seconds) * 1e9)
@@ -188,7 +203,10 @@ class ControllerNode(Node):
             self.goal, self.goal_stamp = (msg.pose.position.x, msg.pose.position.y), stamp
             self.reached, self.verdict_due = False, None
             self.goal_frame = msg.header.frame_id or "map"
-            self.builder.reset()
+            if self.builder is not None:
+                self.builder.reset()
+            if self.dwa is not None:
+                self.dwa.reset()
             self.approach.reset()
             self.action = np.zeros(2, np.float32)
             self.try_act()  # the goal may come after the episode's first observation
@@ -298,8 +316,11 @@ class ControllerNode(Node):
         d, a = relative_target(x, y, yaw, *target)
         to_goal = relative_target(x, y, yaw, *goal)
         ranges, increment = scan_ranges(scan)
-        obs = self.builder.build(ranges, increment, d, a, to_goal, self.action)
-        v, w = (0.0, 0.0) if wait else to_command(self.policy.act(obs))
+        if self.dwa is not None:
+            v, w = (0.0, 0.0) if wait else self.dwa.command(ranges, increment, d, a)
+        else:
+            obs = self.builder.build(ranges, increment, d, a, to_goal, self.action)
+            v, w = (0.0, 0.0) if wait else to_command(self.policy.act(obs))
         v, w = self.approach.command(*to_goal, v, w)
         if self.checker.within(x, y, goal):
             v, w = 0.0, 0.0  # arrived: stand still for the goal checker
@@ -349,9 +370,9 @@ def report(node: ControllerNode) -> None:
         )
 
 
-def main(argv: list[str] | None = None) -> int:
+def main(argv: list[str] | None = None, node_class: type[ControllerNode] = ControllerNode) -> int:
     return run_node(
-        "td3_controller", ControllerNode, argv, fatal=(ValueError, CheckpointError), on_exit=report
+        node_class.NAME, node_class, argv, fatal=(ValueError, CheckpointError), on_exit=report
     )
 
 

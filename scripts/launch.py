@@ -419,9 +419,10 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
     guarded = args.safety == "monitor"
     # the experiments' goal checker judges as the simulator does: 0.2 m, at any speed
     checker = {"xy_goal_tolerance": args.xy_goal_tolerance} if bringup else EXPERIMENT_CHECKER
+    controller = f"{getattr(args, 'controller', 'td3')}_controller"  # td3 or dwa
     group.start(
-        "td3_controller",
-        REPO / "nodes/td3_controller_node.py",
+        controller,
+        REPO / f"nodes/{controller}_node.py",
         node_args(args, {"policy": str(Path(args.policy).resolve()), "use_subgoals": hybrid,
                   "watchdog": bool(realtime), **sim_time,
                   "cmd_topic": "cmd_vel_nav" if guarded else "cmd_vel",
@@ -720,6 +721,7 @@ def run_settings(args: argparse.Namespace) -> dict:
         "versions": versions(),
         "world": args.world,
         "policy": args.policy,
+        "controller": getattr(args, "controller", "td3"),
         "planner": args.planner,
         "safety": args.safety,
         "goal_approach": args.goal_approach,
@@ -867,7 +869,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     cmd = [sys.executable, str(Path(__file__).resolve()), "navigate", "--world", args.world,
-           "--policy", args.policy, "--planner", args.planner, "--safety", args.safety,
+           "--policy", args.policy, "--controller", args.controller,
+           "--planner", args.planner, "--safety", args.safety,
            "--goal-approach", str(args.goal_approach), "--reverse", str(args.reverse),
            "--yield", str(args.yield_horizon),
            *(f"--monitor-set={kv}" for kv in args.monitor_set),
@@ -1124,6 +1127,11 @@ def add_params_arguments(p: argparse.ArgumentParser) -> None:
 def add_stack_arguments(p: argparse.ArgumentParser) -> None:
     """The navigation stack's options, the same for navigate, evaluate and bringup."""
     p.add_argument("--policy", default=str(REPO / "models/td3_rrt_default.pt"))
+    p.add_argument(
+        "--controller", choices=["td3", "dwa"], default="td3",
+        help="the local controller: td3 (the trained --policy) or dwa (the dynamic window "
+        "approach, a classical baseline on the same sub-goals, nodes/dwa_controller_node.py)",
+    )  # fmt: skip
     p.add_argument("--planner", choices=["rrt", "astar", "prm", "none"], default="rrt")
     p.add_argument("--safety", **SAFETY)
     p.add_argument("--goal-approach", **GOAL_APPROACH)
