@@ -37,6 +37,8 @@
     # QoS of the scan subscription: sensor_data (best effort, depth 5, as LiDAR drivers publish
     # and Nav2 subscribes) or reliable (depth 10)
     scan_qos: "sensor_data"
+    # the robot's frame (REP 105), which the scan's frame_id hangs on in TF
+    robot_base_frame: "base_footprint"
     # velocity commands as geometry_msgs/TwistStamped (Jazzy's diff_drive_controller; Nav2's
     # enable_stamped_cmd_vel) instead of Twist
     enable_stamped_cmd_vel: false

@@ -16,7 +16,10 @@ newest is older than `source_timeout` by its clock (sim time from /clock under a
 in lockstep too), every command becomes a stop, and the state's `reason` says which
 source is how old. Scans are read as real drivers send them: `scan_qos` (sensor data by
 default), the odometry nearest each scan's stamp within `transform_tolerance`, any beam
-layout and REP 117 values (`hybridnav.task.laser_scan`: a "no return" is no point).
+layout and REP 117 values (`hybridnav.task.laser_scan`: a "no return" is no point). The
+LiDAR's pose on the robot comes from TF (`robot_base_frame` -> the scan's frame_id, on
+`tf_static`); until it is known every command is a stop, and the state says which
+transform is missing. It works in the odometry frame (no map needed).
 """
 
 from __future__ import annotations
@@ -41,8 +44,15 @@ from hybridnav_ros.cmd_vel import STAMPED_PARAMS, CmdVelPublisher, subscribe_cmd
 from hybridnav_ros.conversions import quaternion_yaw, scan_ranges, stamp_ns
 from hybridnav_ros.diagnostics import OK, WARN, Diagnostics
 from hybridnav_ros.node_main import run_node
-from hybridnav_ros.parameters import ANY, SENSOR_PARAMS, declare_parameters, nonnegative
+from hybridnav_ros.parameters import (
+    ANY,
+    FRAME_PARAMS,
+    SENSOR_PARAMS,
+    declare_parameters,
+    nonnegative,
+)
 from hybridnav_ros.qos import scan_qos, subscribe
+from hybridnav_ros.tf_buffer import TfBuffer
 
 DEFAULTS = SafetyConfig()
 PARAMS: dict[str, tuple] = {
@@ -79,6 +89,7 @@ PARAMS: dict[str, tuple] = {
         (0.0, ANY),
     ),
     **SENSOR_PARAMS,
+    **FRAME_PARAMS,
     **STAMPED_PARAMS,
     "turn_back_min_recede": (
         DEFAULTS.turn_back_min_recede,
@@ -106,6 +117,10 @@ class CollisionMonitorNode(Node):
             turn_back_min_recede=float(p["turn_back_min_recede"]),
         )
         self.layer = SafetyLayer(cfg)
+        self.tf = TfBuffer(self)  # where the LiDAR is on the robot: base -> the scan's frame
+        self.base_frame = str(p["robot_base_frame"])
+        self.lidar_frame: str | None = None  # the scan frame the layer has the pose of
+        self.no_lidar = ""  # why the LiDAR's pose is not known ("" when it is)
         self.odom: StampHistory[Odometry] = StampHistory()
         self.tolerance_ns = int(float(p["transform_tolerance"]) * 1e9)
         self.set_source_timeout(p["source_timeout"])
@@ -181,14 +196,29 @@ class CollisionMonitorNode(Node):
             paired = self.odom.newest()
         if paired is None:
             return
+        s = self.scan
+        if not self.knows_lidar(paired[1].child_frame_id or self.base_frame, s.header.frame_id):
+            return
         o = paired[1].pose.pose
         pose = (o.position.x, o.position.y, quaternion_yaw(o.orientation))
-        s = self.scan
         t = stamp_ns(s.header.stamp) * 1e-9
         observation = (t, pose, *scan_ranges(s))
         self.layer.observe(*observation)
         self.last_observed = (stamp_ns(s.header.stamp), *observation)
         self.checked_stamp, self.scan = s.header.stamp, None
+
+    def knows_lidar(self, base: str, frame: str) -> bool:
+        """The LiDAR's pose on the robot from TF (static: looked up once per scan frame);
+        until it is known no scan is read and every command is stopped (fail safe)."""
+        if frame == self.lidar_frame:
+            return True
+        at = self.tf.sensor_pose(base, frame)
+        if at is None:
+            self.no_lidar = f"no transform {base} -> {frame or '(empty frame_id)'} yet"
+            return False
+        self.layer.set_lidar(at.x, at.y, at.yaw)
+        self.lidar_frame, self.no_lidar = frame, ""
+        return True
 
     def on_command(self, msg: Twist) -> None:
         t0 = time.perf_counter()
@@ -234,6 +264,8 @@ class CollisionMonitorNode(Node):
 
     def stale_source(self) -> str:
         """Why the sources cannot be trusted now ("" when they can)."""
+        if self.no_lidar:
+            return self.no_lidar
         now = self.get_clock().now().nanoseconds
         newest_odom = self.odom.newest()
         for name, stamp in (("scan", self.newest_scan),

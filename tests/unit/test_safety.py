@@ -253,3 +253,36 @@ def test_a_robot_wedged_just_outside_the_stop_distance_is_let_go_after_a_while()
     for _ in range(10):  # and that arc stays outside the 0.2 m rule
         p = integrate_arc(p, 0.5, -2.0, 0.1)
         assert clearance(shapes, p) > 0.2
+
+
+def test_the_lidar_pose_comes_from_where_tf_puts_it() -> None:
+    """split_scan and the roll-outs take the LiDAR's pose on the robot (the node reads it
+    from TF); the TurtleBot3's, given explicitly, changes nothing."""
+    import math
+
+    import numpy as np
+
+    from hybridnav.safety.collision_monitor import split_scan
+    from hybridnav.safety.safety_layer import SafetyLayer
+    from hybridnav.world.robot import LIDAR_OFFSET_X
+
+    ranges = np.full(360, np.inf)
+    ranges[0] = 1.0
+    static, _ = split_scan(ranges, math.radians(1), {}, (0.1, 0.05, math.pi / 2))
+    assert np.allclose(static, [[0.1, 1.05]])  # beam 0 looks along the robot's +y
+    wall = np.full(360, np.inf)
+    wall[:40] = wall[-40:] = 0.6
+    verdicts = []
+    for lidar in (None, (LIDAR_OFFSET_X, 0.0, 0.0), (0.3, 0.0, 0.0)):
+        layer = SafetyLayer()
+        if lidar is not None:
+            layer.set_lidar(*lidar)
+        layer.observe(0.0, (0.0, 0.0, 0.0), wall, math.radians(1))
+        verdicts.append(layer.check(0.5, 0.0))
+    assert verdicts[0] == verdicts[1]
+    assert layer.monitor.lidar == (0.3, 0.0)
+    # turning in place, a LiDAR 0.3 m ahead of the centre sweeps a circle of that radius
+    from hybridnav.safety.collision_monitor import lidar_paths
+
+    path = lidar_paths(np.array([0.0]), np.array([1.0]), np.array([0.0, math.pi / 2]), (0.3, 0))
+    assert np.allclose(path[0], [[0.3, 0.0], [0.0, 0.3]])

@@ -92,16 +92,23 @@ def receding(m: MovingPoints) -> float:
     return along if along >= np.cos(np.pi / 4) * speed and along > 0 else 0.0
 
 
-def lidar_paths(v: np.ndarray, w: np.ndarray, times: np.ndarray) -> np.ndarray:
+def lidar_paths(
+    v: np.ndarray,
+    w: np.ndarray,
+    times: np.ndarray,
+    lidar: tuple[float, float] = (LIDAR_OFFSET_X, 0.0),
+) -> np.ndarray:
     """LiDAR positions (C, H, 2) in the robot frame of now, for twists (v[c], w[c]) held
-    constant, at each of `times`."""
+    constant, at each of `times`; the LiDAR at `lidar` (x, y) on the robot."""
     v, w = v[:, None], w[:, None]
     th = w * times[None, :]
     straight = np.abs(w) < 1e-6
     safe_w = np.where(straight, 1.0, w)
     x = np.where(straight, v * times, v / safe_w * np.sin(th))
     y = np.where(straight, 0.0, v / safe_w * (1.0 - np.cos(th)))
-    return np.stack((x + LIDAR_OFFSET_X * np.cos(th), y + LIDAR_OFFSET_X * np.sin(th)), axis=-1)
+    lx, ly = lidar
+    c, s = np.cos(th), np.sin(th)
+    return np.stack((x + lx * c - ly * s, y + lx * s + ly * c), axis=-1)
 
 
 class CollisionMonitor:
@@ -115,6 +122,7 @@ class CollisionMonitor:
         )
         self.grid_w = np.linspace(-cfg.max_angular, cfg.max_angular, cfg.angular_samples)
         self.stopped = 0  # commands in a row it stopped
+        self.lidar = (LIDAR_OFFSET_X, 0.0)  # where the LiDAR is on the robot (TF says)
 
     def reset(self) -> None:
         """A new episode: not stuck."""
@@ -126,7 +134,7 @@ class CollisionMonitor:
         """Per twist: the first time along its roll-out that breaks the clearance rule for
         still points, and for moving ones (inf when none); and the clearance now."""
         cfg = self.cfg
-        paths = lidar_paths(v, w, self.times)  # (C, H, 2)
+        paths = lidar_paths(v, w, self.times, self.lidar)  # (C, H, 2)
         reach = cfg.max_linear * cfg.horizon + cfg.stop_distance + 0.1
         # squared distances as |p|^2 + |q|^2 - 2 p.q: one matrix product instead of a
         # (C, H, points, 2) array of differences, 5-10x faster for the full grid
@@ -220,14 +228,19 @@ class CollisionMonitor:
 
 
 def split_scan(
-    ranges: np.ndarray, angle_increment: float, moving_beams: dict[int, np.ndarray]
+    ranges: np.ndarray,
+    angle_increment: float,
+    moving_beams: dict[int, np.ndarray],
+    lidar: tuple[float, float, float] = (LIDAR_OFFSET_X, 0.0, 0.0),
 ) -> tuple[np.ndarray, dict[int, np.ndarray]]:
-    """Robot-frame points of a scan: the static ones, and those of each moving track."""
+    """Robot-frame points of a scan taken by a LiDAR at `lidar` (x, y, yaw) on the robot:
+    the static ones, and those of each moving track."""
     ranges = np.asarray(ranges, float)
     finite = np.isfinite(ranges)
-    a = np.arange(len(ranges)) * angle_increment
+    lx, ly, lyaw = lidar
+    a = lyaw + np.arange(len(ranges)) * angle_increment
     r = np.where(finite, ranges, 0.0)
-    pts = np.column_stack((LIDAR_OFFSET_X + r * np.cos(a), r * np.sin(a)))
+    pts = np.column_stack((lx + r * np.cos(a), ly + r * np.sin(a)))
     static = finite.copy()
     moving = {}
     for ident, beams in moving_beams.items():

@@ -22,7 +22,7 @@ from hybridnav.safety.collision_monitor import (
     Verdict,
     split_scan,
 )
-from hybridnav.world.robot import lidar_origin
+from hybridnav.world.robot import LIDAR_OFFSET_X
 
 
 class SafetyLayer:
@@ -34,6 +34,12 @@ class SafetyLayer:
         self.static = np.zeros((0, 2))
         self.moving: list[MovingPoints] = []
         self.counts: Counter[Decision] = Counter()
+        self.lidar = (LIDAR_OFFSET_X, 0.0, 0.0)  # the LiDAR on the robot: x, y, yaw
+
+    def set_lidar(self, x: float, y: float, yaw: float) -> None:
+        """Where the LiDAR is on the robot (base_footprint -> the scan's frame, from TF)."""
+        self.lidar = (x, y, yaw)
+        self.monitor.lidar = (x, y)
 
     def reset(self) -> None:
         """A new episode: no tracks, no scan, a fresh account."""
@@ -48,10 +54,12 @@ class SafetyLayer:
         """A scan of sim time `t` [s] taken with the robot at `pose` (x, y, yaw; odometry)."""
         x, y, yaw = pose
         c, s = math.cos(yaw), math.sin(yaw)
-        self.tracker.update(t, (*lidar_origin(x, y, yaw), yaw), ranges, angle_increment)
+        lx, ly, lyaw = self.lidar
+        at = (x + c * lx - s * ly, y + s * lx + c * ly, yaw + lyaw)  # the LiDAR, odom frame
+        self.tracker.update(t, at, ranges, angle_increment)
         movers = self.tracker.moving_beams()
         self.static, points = split_scan(
-            ranges, angle_increment, {tr.ident: beams for tr, beams in movers}
+            ranges, angle_increment, {tr.ident: beams for tr, beams in movers}, self.lidar
         )
         self.moving = []
         for tr, _ in movers:  # odometry-frame velocity into the robot frame
