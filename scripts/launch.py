@@ -869,7 +869,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     cmd = [sys.executable, str(Path(__file__).resolve()), "navigate", "--world", args.world,
-           "--policy", args.policy, "--controller", args.controller,
+           "--policy", args.policy, "--controller", getattr(args, "controller", "td3"),
            "--planner", args.planner, "--safety", args.safety,
            "--goal-approach", str(args.goal_approach), "--reverse", str(args.reverse),
            "--yield", str(args.yield_horizon),
