@@ -24,9 +24,9 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "src"))
 sys.path.insert(0, str(REPO / "scripts"))
 
+from hybridnav.evaluation.time_score import ROBOT_INFLATION  # noqa: E402
 from ship_model import DETOUR_RATIO, detour_ratios  # noqa: E402
 
-ROBOT_INFLATION = 0.2  # the simulator's collision distance [m]
 ATTEMPTS = 20  # draws per world before giving up
 
 

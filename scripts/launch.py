@@ -419,7 +419,7 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
     guarded = args.safety == "monitor"
     # the experiments' goal checker judges as the simulator does: 0.2 m, at any speed
     checker = {"xy_goal_tolerance": args.xy_goal_tolerance} if bringup else EXPERIMENT_CHECKER
-    controller = f"{getattr(args, 'controller', 'td3')}_controller"  # td3 or dwa
+    controller = f"{args.controller}_controller"  # td3 or dwa
     group.start(
         controller,
         REPO / f"nodes/{controller}_node.py",
@@ -721,7 +721,7 @@ def run_settings(args: argparse.Namespace) -> dict:
         "versions": versions(),
         "world": args.world,
         "policy": args.policy,
-        "controller": getattr(args, "controller", "td3"),
+        "controller": args.controller,
         "planner": args.planner,
         "safety": args.safety,
         "goal_approach": args.goal_approach,
@@ -775,8 +775,6 @@ def cmd_evaluate_suite(args: argparse.Namespace) -> int:
     import copy
     import json
 
-    from hybridnav.evaluation.failure_analysis import failure_table
-    from hybridnav.evaluation.outcome_rates import outcome_rates
     from hybridnav.evaluation.time_score import astar_lengths, optimal_time, time_score
     from hybridnav.records.atomic_write import write_json_atomic
     from hybridnav.world.world_file import load_world
@@ -796,20 +794,22 @@ def cmd_evaluate_suite(args: argparse.Namespace) -> int:
         done = Path(sub.out) / "summary.json"
         settings = {**run_settings(sub), "scenario_seed": sub.scenario_seed,
                     "scenarios": sub.scenarios}  # fmt: skip
-        if not (done.exists() and same_settings(json.loads(done.read_text()), settings)):
+        summary = json.loads(done.read_text()) if done.exists() else {}
+        if not same_settings(summary, settings):
             print(f"suite: {entry['name']} ({entry['episodes']} episodes)", flush=True)
             rc = cmd_evaluate(sub)
             if rc != 0:
                 return rc
-        records = json.loads(done.read_text())["episodes"]
+            summary = json.loads(done.read_text())
+        records = summary["episodes"]
         pairs = [(tuple(r["start"][:2]), tuple(r["goal"])) for r in records]
         lengths = astar_lengths(load_world(entry["world"]), pairs)
         for r, n in zip(records, lengths, strict=True):
             t_opt = None if n is None else optimal_time(n)
             r["time_score"] = time_score(r["outcome"] == "SUCCESS", r["sim_time"], t_opt)
-        rows.append(suite_row(entry["name"], records, outcome_rates, failure_table))
+        rows.append(suite_row(entry["name"], records))
         pooled += records
-    rows.append(suite_row("pooled", pooled, outcome_rates, failure_table))
+    rows.append(suite_row("pooled", pooled))
     write_json_atomic(out / "suite_summary.json", {
         **run_settings(args), "suite": str(Path(args.suite).resolve()),
         "suite_name": suite.get("name"), "worlds": rows,
@@ -825,7 +825,11 @@ def same_settings(summary: dict, settings: dict) -> bool:
     return all(summary.get(k) == v for k, v in settings.items() if k not in ("command", "versions"))
 
 
-def suite_row(name: str, records: list[dict], outcome_rates, failure_table) -> dict:
+def suite_row(name: str, records: list[dict]) -> dict:
+    """A world's (or the pooled) row: rates with intervals, mean time score, failures."""
+    from hybridnav.evaluation.failure_analysis import failure_table
+    from hybridnav.evaluation.outcome_rates import outcome_rates
+
     rates = outcome_rates([r["outcome"] for r in records])
     scores = [r["time_score"] for r in records]
     return {"world": name, "episodes": len(records), "rates": rates,
@@ -869,7 +873,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     cmd = [sys.executable, str(Path(__file__).resolve()), "navigate", "--world", args.world,
-           "--policy", args.policy, "--controller", getattr(args, "controller", "td3"),
+           "--policy", args.policy, "--controller", args.controller,
            "--planner", args.planner, "--safety", args.safety,
            "--goal-approach", str(args.goal_approach), "--reverse", str(args.reverse),
            "--yield", str(args.yield_horizon),
@@ -1060,7 +1064,7 @@ def final_evaluation(
         world=world, policy=str(out / "checkpoint.pt"), planner=planner, scenarios=episodes,
         scenario_seed=scenario_seed, jobs=args.eval_jobs, out=str(ev_dir),
         safety="off", goal_approach=0.0, reverse=0.0, monitor_set=[],  # the controller alone
-        subgoal_set=[], yield_horizon=0.0,
+        subgoal_set=[], yield_horizon=0.0, controller="td3",  # the trained policy
     )  # fmt: skip
     rc = cmd_evaluate(ev_args)
     if rc != 0:

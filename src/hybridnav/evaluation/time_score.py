@@ -16,12 +16,13 @@ from hybridnav.planning.astar_planner import AStarPlanner
 from hybridnav.planning.costmap import Costmap, CostmapConfig
 from hybridnav.planning.planner import Path as PlanPath
 from hybridnav.planning.planner import plan_with_escape
+from hybridnav.sim.episode import SimConfig
 from hybridnav.world.occupancy import rasterize
 from hybridnav.world.robot import MAX_LINEAR
 from hybridnav.world.scene import Scene
 from hybridnav.world.world_file import World
 
-ROBOT_INFLATION = 0.2  # [m] the simulator's collision distance
+ROBOT_INFLATION = SimConfig().collision_distance  # [m] 0.2: a robot centre closer collides
 
 
 def astar_lengths(

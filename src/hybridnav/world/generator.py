@@ -47,8 +47,7 @@ def generate(family: str, seed: int, difficulty: float) -> Doc:
     if not 0.0 <= difficulty <= 1.0:
         raise ValueError(f"difficulty must be in [0, 1], got {difficulty}")
     rng = np.random.default_rng([FAMILIES.index(family), seed, round(difficulty * 1000)])
-    make: Callable[[np.random.Generator, float], Doc] = globals()[f"_{family}"]
-    doc = make(rng, difficulty)
+    doc = _MAKERS[family](rng, difficulty)
     doc["name"] = f"{family}_d{round(difficulty * 100):03d}_s{seed}"
     return doc
 
@@ -337,3 +336,12 @@ def _plaza(rng: np.random.Generator, d: float) -> Doc:
     doc["moving_obstacles"] = walkers
     doc["random_obstacles"] = [_boxes_that_appear(square, d)]
     return doc
+
+
+_MAKERS: dict[str, Callable[[np.random.Generator, float], Doc]] = {
+    "cluttered": _cluttered,
+    "rooms": _rooms,
+    "corridors": _corridors,
+    "aisles": _aisles,
+    "plaza": _plaza,
+}
