@@ -1,6 +1,6 @@
 """`launch.py navigate --controller dwa`: the classical baseline's node
 (nodes/dwa_controller_node.py) drives the robot to a goal round dynamic_8x8's interior
-walls on A*'s sub-goals, behind the collision monitor, as the TD3 controller would. Real
+walls on RRT's sub-goals, behind the collision monitor, as the TD3 controller would. Real
 node processes over DDS, lockstep."""
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ pytestmark = pytest.mark.integration
 
 def test_dwa_drives_round_the_walls_to_the_goal(tmp_path: Path) -> None:
     cmd = [sys.executable, str(REPO / "scripts/launch.py"), "navigate", "--world",
-           str(REPO / "worlds/dynamic_8x8.yaml"), "--controller", "dwa", "--planner", "astar",
+           str(REPO / "worlds/dynamic_8x8.yaml"), "--controller", "dwa", "--planner", "rrt",
            "--episodes", "1", "--seed", "0", "--summary", str(tmp_path / "summary.json"),
            "--log-dir", str(tmp_path / "logs")]  # fmt: skip
     run = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
