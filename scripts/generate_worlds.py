@@ -3,6 +3,12 @@
 
     python scripts/generate_worlds.py --family cluttered --count 20 --seed 0 \\
         --difficulty 0.5 -o worlds/generated/cluttered
+    python scripts/generate_worlds.py --family all --count 4 --seed 0 \\
+        --difficulty 0.1:0.9 --levels 5 -o runs/training_worlds
+
+The second form writes DIR/FAMILY/dLEVEL/ for every family and each of `--levels`
+difficulties spread over the range (world seeds apart between directories), the tree
+`launch.py train --in-process --worlds DIR` draws its episodes from.
 
 Each world is drawn by `hybridnav.world.generator` and written as a `hybridnav-world/1`
 file only once it passes what `check_world.py` checks: it loads, the first `--episodes`
@@ -50,49 +56,81 @@ def check(path: Path, episodes: int) -> tuple[str | None, float | None]:
     return None, sum(r >= DETOUR_RATIO for r in ratios) / len(ratios)
 
 
-def main(argv: list[str] | None = None) -> int:
+def write_family(
+    family: str, count: int, first_seed: int, difficulty: float, episodes: int, out: Path
+) -> int:
+    """`count` checked worlds of `family` into `out` with its index.json; 1 if one failed."""
     import yaml
 
-    from hybridnav.world.generator import FAMILIES, generate
+    from hybridnav.world.generator import generate
 
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--family", choices=FAMILIES, required=True)
-    ap.add_argument("--count", type=int, default=10)
-    ap.add_argument("--seed", type=int, default=0, help="the first world's seed")
-    ap.add_argument("--difficulty", type=float, default=0.5, help="0 (easy) .. 1 (hard)")
-    ap.add_argument("--episodes", type=int, default=20, help="scenarios checked per world")
-    ap.add_argument("-o", "--out", type=Path, required=True, help="directory to write into")
-    args = ap.parse_args(argv)
-    if not 0.0 <= args.difficulty <= 1.0:
-        ap.error(f"--difficulty {args.difficulty}: expected a number in [0, 1]")
-    args.out.mkdir(parents=True, exist_ok=True)
+    out.mkdir(parents=True, exist_ok=True)
     kept, rejected = [], []
-    for i in range(args.count):
+    for i in range(count):
         for attempt in range(ATTEMPTS):
-            seed = (args.seed + i) * ATTEMPTS + attempt  # world i's draws never meet world j's
-            doc = generate(args.family, seed, args.difficulty)
-            path = args.out / f"{doc['name']}.yaml"
+            seed = (first_seed + i) * ATTEMPTS + attempt  # world i's draws never meet world j's
+            doc = generate(family, seed, difficulty)
+            path = out / f"{doc['name']}.yaml"
             path.write_text(yaml.safe_dump(doc, sort_keys=False))
-            why, detours = check(path, args.episodes)
+            why, detours = check(path, episodes)
             if why is None:
-                kept.append({"file": path.name, "family": args.family, "seed": seed,
-                             "difficulty": args.difficulty, "draws": attempt + 1,
+                kept.append({"file": path.name, "family": family, "seed": seed,
+                             "difficulty": difficulty, "draws": attempt + 1,
                              "detour_share": detours})  # fmt: skip
                 print(f"{path}: ok ({attempt + 1} draw(s), detour share {detours:.0%})")
                 break
-            rejected.append({"family": args.family, "seed": seed, "reason": why})
+            rejected.append({"family": family, "seed": seed, "reason": why})
             path.unlink()
         else:
             sys.stderr.write(
-                f"generate_worlds.py: world {i}: no usable draw in {ATTEMPTS} "
+                f"generate_worlds.py: {family} world {i}: no usable draw in {ATTEMPTS} "
                 f"(last: {rejected[-1]['reason']})\n"
             )
             return 1
-    index = {"family": args.family, "difficulty": args.difficulty, "first_seed": args.seed,
-             "episodes_checked": args.episodes, "robot_inflation": ROBOT_INFLATION,
+    index = {"family": family, "difficulty": difficulty, "first_seed": first_seed,
+             "episodes_checked": episodes, "robot_inflation": ROBOT_INFLATION,
              "worlds": kept, "rejected": rejected}  # fmt: skip
-    (args.out / "index.json").write_text(json.dumps(index, indent=1) + "\n")
-    print(f"{len(kept)} world(s) in {args.out}; {len(rejected)} draw(s) rejected")
+    (out / "index.json").write_text(json.dumps(index, indent=1) + "\n")
+    print(f"{len(kept)} world(s) in {out}; {len(rejected)} draw(s) rejected")
+    return 0
+
+
+def difficulties(spec: str, levels: int) -> list[float]:
+    """`0.5` -> [0.5]; `LO:HI` with `levels` -> that many spread evenly from LO to HI."""
+    lo, _, hi = spec.partition(":")
+    a, b = float(lo), float(hi or lo)
+    if not (0.0 <= a <= 1.0 and 0.0 <= b <= 1.0 and a <= b):
+        raise ValueError(f"--difficulty {spec}: expected D or LO:HI within [0, 1]")
+    if not hi or levels <= 1:
+        return [a]
+    return [round(a + (b - a) * k / (levels - 1), 2) for k in range(levels)]
+
+
+def main(argv: list[str] | None = None) -> int:
+    from hybridnav.world.generator import FAMILIES
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--family", choices=[*FAMILIES, "all"], required=True)
+    ap.add_argument("--count", type=int, default=10, help="worlds per family and difficulty")
+    ap.add_argument("--seed", type=int, default=0, help="the first world's seed")
+    ap.add_argument("--difficulty", default="0.5", help="0 (easy) .. 1 (hard), or LO:HI")
+    ap.add_argument("--levels", type=int, default=1, help="difficulties in LO:HI (default 1)")
+    ap.add_argument("--episodes", type=int, default=20, help="scenarios checked per world")
+    ap.add_argument("-o", "--out", type=Path, required=True, help="directory to write into")
+    args = ap.parse_args(argv)
+    try:
+        levels = difficulties(args.difficulty, args.levels)
+    except ValueError as exc:
+        ap.error(str(exc))
+    families = FAMILIES if args.family == "all" else (args.family,)
+    if len(families) == 1 and len(levels) == 1:
+        return write_family(families[0], args.count, args.seed, levels[0], args.episodes,
+                            args.out)  # fmt: skip
+    for j, (family, d) in enumerate((f, d) for f in families for d in levels):
+        first = args.seed + j * args.count  # no two directories share a world seed
+        out = args.out / family / f"d{round(d * 100):03d}"
+        if write_family(family, args.count, first, d, args.episodes, out) != 0:
+            return 1
     return 0
 
 

@@ -948,15 +948,17 @@ def train_stage(
     out: Path,
     init_from: str | None,
     mix: list[tuple[str, float]] | None = None,
+    worlds: Path | None = None,
+    faults: bool = False,
 ) -> int:
-    """One training stage (through ROS, or `--in-process`, there with a world `mix`), then
-    its final evaluation (in `world`)."""
+    """One training stage (through ROS, or `--in-process`, there with a world `mix`, a pool of
+    `worlds` and sensor `faults`), then its final evaluation (in `world`)."""
     from hybridnav.learning.presets import load_preset
 
     preset = load_preset(args.preset)
     out.mkdir(parents=True, exist_ok=True)
     if args.in_process:
-        rc = train_stage_in_process(args, world, steps, out, init_from, mix)
+        rc = train_stage_in_process(args, world, steps, out, init_from, mix, worlds, faults)
     else:
         rc = train_stage_ros(args, world, steps, out, init_from)
     if rc != 0:
@@ -1027,17 +1029,27 @@ def train_stage_in_process(
     out: Path,
     init_from: str | None,
     mix: list[tuple[str, float]] | None = None,
+    worlds: Path | None = None,
+    faults: bool = False,
 ) -> int:
     """`--in-process`: the stage in this process on the Gymnasium environment (no nodes)."""
     from hybridnav.learning.in_process import train_in_process
+    from hybridnav.learning.world_pool import Curriculum
+    from hybridnav.sim.sensor_faults import FaultDistribution
 
     also = "".join(f", {Path(w).stem} {s:.0%}" for w, s in mix or [])
+    also += f", the worlds under {worlds} {args.worlds_share:.0%}" if worlds else ""
+    also += ", sensor faults" if faults else ""
     print(f"training in process (no ROS nodes): {steps} steps in {world}{also} -> {out}",
           flush=True)  # fmt: skip
+
     summary = train_in_process(
         algorithm=args.algorithm, preset=args.preset, world=world,
         planner=None if args.planner == "none" else args.planner, steps=steps, seed=args.seed,
         out=out, init_from=str(Path(init_from).resolve()) if init_from else None, mix=mix,
+        worlds=worlds, worlds_share=args.worlds_share,
+        curriculum=Curriculum(args.curriculum_ramp),
+        faults=FaultDistribution() if faults else None,
     )  # fmt: skip
     return 130 if summary["interrupted"] else 0
 
@@ -1092,10 +1104,16 @@ def cmd_train(args: argparse.Namespace) -> int:
             "use --safety off with it, or train through ROS\n"
         )
         return 2
-    if args.mix and not args.in_process:
+    pooled = [f for f, on in (("--mix", args.mix), ("--worlds", args.worlds),
+                              ("--sensor-faults", args.sensor_faults)) if on]  # fmt: skip
+    if pooled and not args.in_process:
         sys.stderr.write(
-            "launch.py train: --mix needs --in-process (a simulator node runs one world)\n"
+            f"launch.py train: {', '.join(pooled)}: needs --in-process (a simulator node "
+            "runs one world, with the faults of its parameters)\n"
         )
+        return 2
+    if not 0.0 < args.worlds_share < 1.0:
+        sys.stderr.write(f"launch.py train: --worlds-share {args.worlds_share}: expected (0, 1)\n")
         return 2
     mix = world_mix(args.mix)
     out = Path(args.out)
@@ -1111,7 +1129,8 @@ def cmd_train(args: argparse.Namespace) -> int:
                 return rc
         init_from = str(source / "checkpoint.pt")
         print(f"transfer, stage 2: {args.steps} steps in {args.world} -> {out}", flush=True)
-    return train_stage(args, args.world, args.steps, out, init_from, mix)
+    return train_stage(args, args.world, args.steps, out, init_from, mix, args.worlds,
+                       args.sensor_faults)  # fmt: skip
 
 
 def add_params_arguments(p: argparse.ArgumentParser) -> None:
@@ -1268,6 +1287,26 @@ def build_parser() -> argparse.ArgumentParser:
         help="with --in-process: also train in this world, on that share of the episodes "
         "(repeatable; --world gets the rest and stays the world of every evaluation; the "
         "transfer's source stage is not mixed)",
+    )  # fmt: skip
+    train.add_argument(
+        "--worlds", type=Path, metavar="DIR",
+        help="with --in-process: also train in every world under DIR (as scripts/"
+        "generate_worlds.py writes, with its index.json difficulties), drawn per episode "
+        "with a curriculum over difficulty, on --worlds-share of the episodes",
+    )  # fmt: skip
+    train.add_argument(
+        "--worlds-share", type=float, default=0.75, metavar="SHARE",
+        help="the share of episodes played in the --worlds pool (default: 0.75)",
+    )  # fmt: skip
+    train.add_argument(
+        "--curriculum-ramp", type=float, default=0.5, metavar="SHARE",
+        help="the share of the run over which the pool's hardest allowed difficulty rises "
+        "from its easiest to its hardest (0: all from the start; default: 0.5)",
+    )  # fmt: skip
+    train.add_argument(
+        "--sensor-faults", action="store_true",
+        help="with --in-process: draw LiDAR noise, dropped returns and scan latency per "
+        "training episode (hybridnav.sim.sensor_faults; evaluations stay fault-free)",
     )  # fmt: skip
     train.add_argument(
         "--transfer",

@@ -115,7 +115,7 @@ def test_launch_train_refuses_a_bad_world_mix_naming_it(tmp_path: Path, capsys) 
         ["train", "--mix", "worlds/static_4x4.yaml=0.2", "--out", str(tmp_path)]
     )
     assert launch.cmd_train(args) == 2  # a simulator node runs one world
-    assert "--mix needs --in-process" in capsys.readouterr().err
+    assert "--mix: needs --in-process" in capsys.readouterr().err
     bad = [("worlds/static_4x4.yaml", "expected WORLD_FILE=SHARE"),
            ("worlds/nowhere.yaml=0.2", "no world file worlds/nowhere.yaml")]  # fmt: skip
     for pair, says in bad:

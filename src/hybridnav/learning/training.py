@@ -16,6 +16,7 @@ import csv
 import math
 import time
 from collections import deque
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Protocol
@@ -143,8 +144,12 @@ class Trainer:
         out: Path,
         eval_env: Env | None = None,
         meta: dict | None = None,
+        progress_to: Callable[[float], None] | None = None,
     ) -> None:
+        """`progress_to` is told the share of the run's steps done at each episode start (a
+        curriculum over worlds listens)."""
         self.agent, self.env, self.cfg, self.out = agent, env, cfg, Path(out)
+        self.progress_to = progress_to
         self.eval_env = eval_env or env
         self.meta = meta or {}
         self.out.mkdir(parents=True, exist_ok=True)
@@ -232,6 +237,8 @@ class Trainer:
         try:
             while self.global_step < cfg.total_steps:
                 seed = episode_seed(cfg.seed, self.episode)
+                if self.progress_to is not None:
+                    self.progress_to(self.global_step / cfg.total_steps)
                 obs = self.env.reset(seed)
                 q_start = self.agent.value(obs)
                 ret, disc, length = 0.0, 0.0, 0

@@ -60,6 +60,7 @@ class NavigationEnv(gym.Env):
         `planner`)."""
         self.world = world if isinstance(world, World) else load_world(world)
         self.engine = EpisodeEngine(self.world, sim)
+        self.sim = self.engine.cfg  # the faults of an episode's `options` go on top of this
         self.obs_spec = obs or ObservationSpec()
         self.builder = ObservationBuilder(self.obs_spec)
         self.chain: PlanningChain | None = None
@@ -102,8 +103,12 @@ class NavigationEnv(gym.Env):
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         """`options={"episode_seed": s}` starts exactly the scenario of episode seed `s` (as a
-        training run's episode k is `episode_seed(run seed, k)`), leaving the count alone."""
+        training run's episode k is `episode_seed(run seed, k)`), leaving the count alone;
+        `options={"faults": SensorFaults(...)}` gives this episode those sensor faults (an
+        episode without them has the sensors of the `sim` the env was made with)."""
         super().reset(seed=seed)
+        faults = (options or {}).get("faults")
+        self.engine.cfg = faults.applied_to(self.sim) if faults is not None else self.sim
         if seed is not None:
             self.scenario_seed, self.episode = seed, 0
         if options and "episode_seed" in options:
