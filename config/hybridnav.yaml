@@ -45,6 +45,9 @@
     # only a mover moving away from the robot at least this fast [m/s] may turn back (the one it
     # follows); -1: every mover
     turn_back_min_recede: -1.0
+    # configure and activate this node as it starts (false: wait for a lifecycle manager, as the
+    # launcher is, to drive it through ~/change_state)
+    autostart: true
 
 /**/dwa_controller:
   ros__parameters:
@@ -85,6 +88,9 @@
     # metres from the final goal within which a go-to-goal law replaces the policy
     # (hybridnav.task.goal_approach); 0 turns it off
     goal_approach: 0.5
+    # configure and activate this node as it starts (false: wait for a lifecycle manager, as the
+    # launcher is, to drive it through ~/change_state)
+    autostart: true
 
 /**/foxglove_bridge:
   ros__parameters:
@@ -113,6 +119,9 @@
     # [s] wall time a simulator's episode end waits for the controller's goal-checker verdict
     # before it ends the goal without one
     verdict_wait: 1.0
+    # configure and activate this node as it starts (false: wait for a lifecycle manager, as the
+    # launcher is, to drive it through ~/change_state)
+    autostart: true
 
 /**/planner:
   ros__parameters:
@@ -138,6 +147,9 @@
     # a start or goal this close [m] to free space, inside the inflation but not in an obstacle,
     # is planned from / to the nearest free cell (0 disables)
     escape_distance: 0.3
+    # configure and activate this node as it starts (false: wait for a lifecycle manager, as the
+    # launcher is, to drive it through ~/change_state)
+    autostart: true
 
 /**/recorder:
   ros__parameters:
@@ -175,6 +187,9 @@
     scan_qos: "sensor_data"
     # the robot's frame (REP 105), which the scan's frame_id hangs on in TF
     robot_base_frame: "base_footprint"
+    # configure and activate this node as it starts (false: wait for a lifecycle manager, as the
+    # launcher is, to drive it through ~/change_state)
+    autostart: true
 
 /**/simulator:
   ros__parameters:
@@ -293,6 +308,9 @@
     scan_qos: "sensor_data"
     # the robot's frame (REP 105), which the scan's frame_id hangs on in TF
     robot_base_frame: "base_footprint"
+    # configure and activate this node as it starts (false: wait for a lifecycle manager, as the
+    # launcher is, to drive it through ~/change_state)
+    autostart: true
 
 /**/td3_controller:
   ros__parameters:
@@ -333,6 +351,9 @@
     # metres from the final goal within which a go-to-goal law replaces the policy
     # (hybridnav.task.goal_approach); 0 turns it off
     goal_approach: 0.5
+    # configure and activate this node as it starts (false: wait for a lifecycle manager, as the
+    # launcher is, to drive it through ~/change_state)
+    autostart: true
 
 /**/trainer:
   ros__parameters:

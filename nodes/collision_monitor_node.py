@@ -33,7 +33,6 @@ import numpy as np
 from geometry_msgs.msg import PoseStamped, Twist
 from hybridnav_msgs.msg import EpisodeResult, NavigationEvent, SafetyState, SafetyStats
 from nav_msgs.msg import Odometry
-from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
 from sensor_msgs.msg import LaserScan
 
@@ -42,7 +41,8 @@ from hybridnav.safety.safety_layer import SafetyLayer
 from hybridnav.task.stamp_history import StampHistory
 from hybridnav_ros.cmd_vel import STAMPED_PARAMS, CmdVelPublisher, subscribe_cmd_vel
 from hybridnav_ros.conversions import quaternion_yaw, scan_ranges, stamp_ns
-from hybridnav_ros.diagnostics import OK, WARN, Diagnostics
+from hybridnav_ros.diagnostics import OK, WARN
+from hybridnav_ros.lifecycle import ManagedNode
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import (
     ANY,
@@ -99,10 +99,13 @@ PARAMS: dict[str, tuple] = {
 }
 
 
-class CollisionMonitorNode(Node):
+class CollisionMonitorNode(ManagedNode):
     def __init__(self) -> None:
         super().__init__("collision_monitor")
-        p = declare_parameters(self, PARAMS, live={"source_timeout": self.set_source_timeout})
+        declare_parameters(self, PARAMS, live={"source_timeout": self.set_source_timeout})
+
+    def configure(self) -> None:
+        p = self.parameters_now(PARAMS)
         cfg = SafetyConfig(
             horizon=float(p["horizon"]),
             min_ttc=float(p["min_ttc"]),
@@ -117,7 +120,8 @@ class CollisionMonitorNode(Node):
             turn_back_min_recede=float(p["turn_back_min_recede"]),
         )
         self.layer = SafetyLayer(cfg)
-        self.tf = TfBuffer(self)  # where the LiDAR is on the robot: base -> the scan's frame
+        # where the LiDAR is on the robot: base -> the scan's frame
+        self.tf = self.own(TfBuffer(self))
         self.base_frame = str(p["robot_base_frame"])
         self.lidar_frame: str | None = None  # the scan frame the layer has the pose of
         self.no_lidar = ""  # why the LiDAR's pose is not known ("" when it is)
@@ -142,7 +146,6 @@ class CollisionMonitorNode(Node):
         subscribe_cmd_vel(self, "cmd_vel_nav", stamped, self.on_command)
         self.create_subscription(PoseStamped, "navigation/goal", self.on_goal, latched)
         self.create_subscription(EpisodeResult, "navigation/result", self.on_result, 10)
-        self.diag = Diagnostics(self)
         self.diag.watch("scan", "odom", "cmd_vel_nav")
         self.stale_reason = ""
         self.diag.add(lambda: (WARN if self.stale_reason else OK, self.stale_reason, {}))

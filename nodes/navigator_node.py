@@ -49,7 +49,6 @@ from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.action.server import ServerGoalHandle
 from rclpy.clock import Clock, ClockType
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
-from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from std_msgs.msg import Header
 
@@ -57,8 +56,9 @@ from hybridnav.planning.goal_validation import goal_problem, path_remaining
 from hybridnav.task.reward import Outcome
 from hybridnav.world.occupancy import Grid
 from hybridnav_ros.conversions import grid_from_msg, ns_time, stamp_ns, yaw_quaternion
-from hybridnav_ros.diagnostics import OK, WARN, Diagnostics
+from hybridnav_ros.diagnostics import OK, WARN
 from hybridnav_ros.latest_sample import LatestSample
+from hybridnav_ros.lifecycle import ManagedNode
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import ANY, declare_parameters
 from hybridnav_ros.tf_buffer import TfBuffer
@@ -120,18 +120,21 @@ class Job:
     start_remaining: float | None = None  # distance remaining when the robot was first seen
 
 
-class NavigatorNode(Node):
+class NavigatorNode(ManagedNode):
     def __init__(self) -> None:
         super().__init__("navigator")
-        p = declare_parameters(self, PARAMS)
+        declare_parameters(self, PARAMS)
+
+    def configure(self) -> None:
+        p = self.parameters_now(PARAMS)
         self.clearance = float(p["goal_clearance"])
         self.nominal_speed = max(float(p["nominal_speed"]), 1e-3)
         self.frame = str(p["map_frame"])
         self.stamp_tolerance_ns = int(float(p["stamp_tolerance"]) * 1e9)
         self.verdict_wait = float(p["verdict_wait"])
         self.grid: Grid | None = None
-        self.odom: LatestSample[Odometry] = LatestSample(self, Odometry, "odom")
-        self.tf = TfBuffer(self)  # for the pose in the map frame
+        self.odom: LatestSample[Odometry] = self.own(LatestSample(self, Odometry, "odom"))
+        self.tf = self.own(TfBuffer(self))  # for the pose in the map frame
         self.odom_ns = 0  # the stamp of the newest odometry taken
         self.last_end_ns = -1
         self.plan: list[tuple[float, float]] = []
@@ -160,7 +163,7 @@ class NavigatorNode(Node):
                 action,
                 name,
                 execute_callback=self.report,
-                goal_callback=lambda _req: GoalResponse.ACCEPT,
+                goal_callback=self.on_goal_request,
                 handle_accepted_callback=self.on_accepted,
                 cancel_callback=self.on_cancel,
             )
@@ -169,7 +172,6 @@ class NavigatorNode(Node):
         }  # fmt: skip
         steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.create_timer(float(p["feedback_period"]), self.on_timer, clock=steady)
-        self.diag = Diagnostics(self)
         self.diag.add(self.health)
         self.get_logger().info("serving navigate_to_pose, navigate_through_poses and goal_pose")
 
@@ -179,11 +181,6 @@ class NavigatorNode(Node):
         values = {"goal": job.waypoints[-1] if running else "none",
                   "recoveries": job.recoveries if running else 0}  # fmt: skip
         return (WARN, "no map yet", values) if self.grid is None else (OK, "", values)
-
-    def destroy_node(self) -> None:
-        self.odom.destroy()
-        self.tf.destroy()
-        super().destroy_node()
 
     def newest_odom(self) -> Odometry | None:
         msg = self.odom.take()
@@ -252,8 +249,18 @@ class NavigatorNode(Node):
                 self.get_logger().warning(why)
             self.end(job, ABORTED, UNKNOWN, why)
 
+    def on_goal_request(self, _request: object) -> GoalResponse:
+        """A goal is accepted only while the navigator is active (lifecycle)."""
+        if self.active:
+            return GoalResponse.ACCEPT
+        self.get_logger().warning(f"goal refused: the navigator is {self.state_label}")
+        return GoalResponse.REJECT
+
     def on_goal_pose(self, msg: PoseStamped) -> None:
         """A goal as RViz sends it: a NavigateToPose goal without a client."""
+        if not self.active:
+            self.get_logger().warning(f"goal_pose ignored: the navigator is {self.state_label}")
+            return
         job = self.begin([msg], None, through=False)
         if job.outcome is not None:
             self.get_logger().warning(f"goal_pose refused: {job.error_msg}")

@@ -16,14 +16,14 @@ import numpy as np
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import OccupancyGrid, Path
 from nav_msgs.srv import GetPlan
-from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
 
 from hybridnav.planning.costmap import Costmap, CostmapConfig
 from hybridnav.planning.planner import NoPath, plan_with_escape
 from hybridnav.planning.planner_registry import default_replan_timeout, make_planner, query_seed
 from hybridnav_ros.conversions import costmap_from_msg, grid_from_msg
-from hybridnav_ros.diagnostics import OK, WARN, Diagnostics
+from hybridnav_ros.diagnostics import OK, WARN
+from hybridnav_ros.lifecycle import ManagedNode
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import declare_parameters
 
@@ -54,10 +54,13 @@ PARAMS: dict[str, tuple] = {
 }
 
 
-class PlannerNode(Node):
+class PlannerNode(ManagedNode):
     def __init__(self) -> None:
         super().__init__("planner")
-        p = declare_parameters(self, PARAMS)
+        declare_parameters(self, PARAMS)
+
+    def configure(self) -> None:
+        p = self.parameters_now(PARAMS)
         algo = str(p["algorithm"])
         self.planner = make_planner(algo, float(p["waypoint_spacing"]), bool(p["reuse_tree"]))
         self.timeout = float(p["planning_timeout"])
@@ -78,7 +81,6 @@ class PlannerNode(Node):
         self.pub_plan = self.create_publisher(Path, "global_plan", latched)
         self.create_service(GetPlan, "plan_path", self.on_plan)
         self.calls = 0
-        self.diag = Diagnostics(self)
         self.diag.add(lambda: (WARN if self.costmap is None else OK,
                                "no map yet" if self.costmap is None else "",
                                {"plans": self.calls, "algorithm": algo}))  # fmt: skip

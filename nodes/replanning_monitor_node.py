@@ -42,7 +42,6 @@ from hybridnav_msgs.msg import EpisodeResult, PlanningStats
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from nav_msgs.srv import GetPlan
 from rclpy.clock import Clock, ClockType
-from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import Float64, Header, UInt32
@@ -60,7 +59,8 @@ from hybridnav_ros.conversions import (
     stamp_ns,
     yaw_quaternion,
 )
-from hybridnav_ros.diagnostics import OK, Diagnostics
+from hybridnav_ros.diagnostics import OK
+from hybridnav_ros.lifecycle import ManagedNode
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import FRAME_PARAMS, SENSOR_PARAMS, declare_parameters
 from hybridnav_ros.qos import scan_qos, subscribe
@@ -88,10 +88,13 @@ PARAMS: dict[str, tuple] = {
 }
 
 
-class ReplanningMonitorNode(Node):
+class ReplanningMonitorNode(ManagedNode):
     def __init__(self) -> None:
         super().__init__("replanning_monitor")
-        p = declare_parameters(self, PARAMS)
+        declare_parameters(self, PARAMS)
+
+    def configure(self) -> None:
+        p = self.parameters_now(PARAMS)
         self.cm_cfg = CostmapConfig(
             inflation_radius=float(p["inflation_radius"]), mark_max_range=float(p["mark_max_range"])
         )
@@ -107,7 +110,7 @@ class ReplanningMonitorNode(Node):
         self.frame = "map"
         self.odom: Odometry | None = None  # the newest
         self.odoms: StampHistory[Odometry] = StampHistory()
-        self.tf = TfBuffer(self)
+        self.tf = self.own(TfBuffer(self))
         self.base_frame = str(p["robot_base_frame"])
         self.tolerance = float(p["transform_tolerance"])
         self.tolerance_ns = int(float(p["transform_tolerance"]) * 1e9)
@@ -151,7 +154,6 @@ class ReplanningMonitorNode(Node):
         self.client = self.create_client(GetPlan, "plan_path")
         # wall clock: in lockstep sim time stands still while a call is in flight
         self.create_timer(0.2, self.check_call, clock=Clock(clock_type=ClockType.STEADY_TIME))
-        self.diag = Diagnostics(self)
         self.diag.watch("scan", "odom")
         self.diag.add(lambda: (OK, "", {"goal": self.goal or "none", "plan calls": len(
             self.call_times), "waiting for a plan": self.pending is not None}))  # fmt: skip

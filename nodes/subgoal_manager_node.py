@@ -35,7 +35,6 @@ import sys
 from geometry_msgs.msg import PoseStamped
 from hybridnav_msgs.msg import EpisodeResult, NavigationEvent, SubGoal
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
-from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import Header
@@ -53,7 +52,8 @@ from hybridnav_ros.conversions import (
     scan_ranges,
     stamp_ns,
 )
-from hybridnav_ros.diagnostics import OK, Diagnostics
+from hybridnav_ros.diagnostics import OK
+from hybridnav_ros.lifecycle import ManagedNode
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import FRAME_PARAMS, SENSOR_PARAMS, declare_parameters
 from hybridnav_ros.qos import scan_qos, subscribe
@@ -94,10 +94,13 @@ PARAMS: dict[str, tuple] = {
 }
 
 
-class SubGoalManagerNode(Node):
+class SubGoalManagerNode(ManagedNode):
     def __init__(self) -> None:
         super().__init__("subgoal_manager")
-        p = declare_parameters(self, PARAMS)
+        declare_parameters(self, PARAMS)
+
+    def configure(self) -> None:
+        p = self.parameters_now(PARAMS)
         self.selector = SubGoalSelector(
             lookahead=float(p["lookahead"]),
             reached=float(p["reached_distance"]),
@@ -117,7 +120,7 @@ class SubGoalManagerNode(Node):
         self.tracker = ObstacleTracker() if tracked else None
         self.tolerance_ns = int(float(p["transform_tolerance"]) * 1e9)
         self.poses: StampHistory[tuple[float, float, float]] = StampHistory()  # x, y, yaw
-        self.tf = TfBuffer(self)
+        self.tf = self.own(TfBuffer(self))
         self.base_frame = str(p["robot_base_frame"])
         self.transform_tolerance = float(p["transform_tolerance"])
         # this episode's sub-goals, those held back, and those that said wait
@@ -150,7 +153,6 @@ class SubGoalManagerNode(Node):
         self.pub = self.create_publisher(SubGoal, "subgoal", 10)
         self.pub_event = self.create_publisher(NavigationEvent, "navigation/events", 10)
         self.waiting = False  # the last sub-goal said wait
-        self.diag = Diagnostics(self)
         self.diag.watch("odom", *(["scan"] if self.tracker is not None else []))
         self.diag.add(lambda: (OK, "", {"goal": self.goal or "none", "waiting": self.waiting}))
 

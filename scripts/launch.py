@@ -358,6 +358,30 @@ def frame_ids(ns: str) -> dict[str, str]:
             "scan_frame": f"{prefix}/base_scan"}  # fmt: skip
 
 
+# the managed nodes in the order they are brought up: a node is activated after those it
+# asks (the planner before the monitor, the navigator, which accepts goals, last)
+MANAGED_ORDER = ("planner", "replanning_monitor", "subgoal_manager", "td3_controller",
+                 "dwa_controller", "collision_monitor", "navigator")  # fmt: skip
+
+
+def bring_up(node, group, executor, alive) -> None:
+    """The lifecycle manager's part: configure, then activate, the group's managed nodes (a
+    node already active, having started itself, is only asked its state)."""
+    from hybridnav_ros.lifecycle_manager import LifecycleError, LifecycleManager
+
+    children = {c.name: c for c in group.children}
+    try:
+        LifecycleManager(node, [n for n in MANAGED_ORDER if n in children], executor).startup(
+            60.0, alive
+        )
+    except LifecycleError as exc:
+        child = children[exc.node]
+        raise RuntimeError(
+            f"node '{exc.node}' failed to {exc.transition}; the end of its log "
+            f"({child.log_path}):\n{child.log_tail(15)}"
+        ) from None
+
+
 def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
     """Start the navigation graph of `navigate` (or, with `bringup`, of `bringup`: a
     free-running simulator in real time, the navigator, the goal checker's stop); returns
@@ -367,6 +391,11 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
     hybrid = args.planner != "none"
     every = namespace_remaps(namespace(args))  # every node's, for --namespace
     remaps = every + list(getattr(args, "remap", []))  # the navigation nodes'
+    # the managed nodes configure and activate themselves as they start, and `bring_up`
+    # checks that each is active; with autostart:=false here (the manager driving every
+    # transition) the episodes of a namespaced stack came out unlike those of the same stack
+    # started this way (NOTES, session 17): until that is understood the launcher does not
+    managed = {"autostart": True}
 
     lookahead = float(policy.meta.get("preset", {}).get("lookahead", 1.5))
     realtime = bringup or args.realtime
@@ -392,7 +421,7 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
         group.start(
             "planner",
             REPO / "nodes/planner_node.py",
-            node_args(args, {"algorithm": args.planner, **sim_time}, remaps=remaps),
+            node_args(args, {"algorithm": args.planner, **sim_time, **managed}, remaps=remaps),
         )
         group.start(
             "subgoal_manager",
@@ -407,6 +436,7 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
                     **sim_time,
                     **base,
                     **number_params(args.subgoal_set, "--subgoal-set"),
+                    **managed,
                 },
                 remaps=remaps,
             ),
@@ -414,7 +444,7 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
         group.start(
             "replanning_monitor",
             REPO / "nodes/replanning_monitor_node.py",
-            node_args(args, {**sim_time, **base}, remaps=remaps),
+            node_args(args, {**sim_time, **base, **managed}, remaps=remaps),
         )
     guarded = args.safety == "monitor"
     # the experiments' goal checker judges as the simulator does: 0.2 m, at any speed
@@ -427,7 +457,7 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
                   "watchdog": bool(realtime), **sim_time,
                   "cmd_topic": "cmd_vel_nav" if guarded else "cmd_vel",
                   "goal_approach": args.goal_approach, "publish_stop": bool(realtime),
-                  **checker, **stamped},
+                  **checker, **stamped, **managed},
                  remaps=remaps),
     )  # fmt: skip
     if guarded:
@@ -442,6 +472,7 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
                     "min_linear": -args.reverse or 0.0,
                     **stamped,
                     **number_params(args.monitor_set),
+                    **managed,
                 },
                 remaps=remaps,
             ),
@@ -449,7 +480,7 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
     group.start(
         "navigator",
         REPO / "nodes/navigator_node.py",
-        node_args(args, sim_time, remaps=remaps),
+        node_args(args, {**sim_time, **managed}, remaps=remaps),
     )
     if args.foxglove is not None:
         group.start(
@@ -530,6 +561,7 @@ def cmd_navigate(args: argparse.Namespace) -> int:
                 node, planning=hybrid, safety=guarded, stamped=bool(args.stamped_cmd_vel)
             )
             mon.client.wait_connected(60, alive)
+            bring_up(node, group, mon.client.executor, alive)
             names = {c.name for c in group.children}
             recorded = {node.resolve_topic_name(t) for t, _, _ in TOPICS}
             matching = RecorderMatching(node)
@@ -669,6 +701,7 @@ def cmd_bringup(args: argparse.Namespace) -> int:
 
         matching = RecorderMatching(node)
         try:
+            bring_up(node, group, ex, alive)
             spin_until(node, serving, 60, ex, what="the navigator's navigate_to_pose")
             if recorder is not None:
                 recorded = {node.resolve_topic_name(t) for t, _, _ in TOPICS}

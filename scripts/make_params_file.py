@@ -45,8 +45,19 @@ def node_tables() -> dict[str, dict[str, tuple]]:
         spec.loader.exec_module(module)
         table = getattr(module, "PARAMS", None)
         if table:
-            tables[path.stem.removesuffix("_node")] = table
+            tables[path.stem.removesuffix("_node")] = {**table, **lifecycle_params(module)}
     return tables
+
+
+def lifecycle_params(module: object) -> dict[str, tuple]:
+    """`autostart` for a module whose node is a managed (lifecycle) node."""
+    from hybridnav_ros.lifecycle import LIFECYCLE_PARAMS, ManagedNode
+
+    managed = any(
+        isinstance(v, type) and issubclass(v, ManagedNode) and v is not ManagedNode
+        for v in vars(module).values()
+    )
+    return LIFECYCLE_PARAMS if managed else {}
 
 
 def yaml_value(value: object) -> str:

@@ -48,7 +48,6 @@ import numpy as np
 from geometry_msgs.msg import PoseStamped
 from hybridnav_msgs.msg import ControlStats, EpisodeResult, NavigationEvent, SubGoal
 from nav_msgs.msg import Odometry
-from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import Header
@@ -64,7 +63,8 @@ from hybridnav.task.observation import ObservationBuilder, relative_target
 from hybridnav.task.stamp_history import StampHistory
 from hybridnav_ros.cmd_vel import STAMPED_PARAMS, CmdVelPublisher
 from hybridnav_ros.conversions import ns_time, scan_ranges, stamp_ns
-from hybridnav_ros.diagnostics import OK, Diagnostics
+from hybridnav_ros.diagnostics import OK
+from hybridnav_ros.lifecycle import ManagedNode
 from hybridnav_ros.node_main import run_node
 from hybridnav_ros.parameters import ANY, SENSOR_PARAMS, declare_parameters, nonnegative
 from hybridnav_ros.qos import scan_qos, subscribe
@@ -116,7 +116,7 @@ PARAMS: dict[str, tuple] = {
 }
 
 
-class ControllerNode(Node):
+class ControllerNode(ManagedNode):
     NAME = "td3_controller"
     TABLE = PARAMS  # its parameters (the DWA node's says controller: dwa)
 
@@ -127,7 +127,10 @@ class ControllerNode(Node):
             for name in ("xy_goal_tolerance", "trans_stopped_velocity", "rot_stopped_velocity")
         }
         live["input_timeout"] = self.set_input_timeout
-        p = declare_parameters(self, self.TABLE, live=live)
+        declare_parameters(self, self.TABLE, live=live)
+
+    def configure(self) -> None:
+        p = self.parameters_now(self.TABLE)
         set_threads(1)
         if p["controller"] not in ("td3", "dwa"):
             raise ValueError(f"parameter controller: expected td3 or dwa, got {p['controller']!r}")
@@ -150,7 +153,7 @@ class ControllerNode(Node):
         self.scan_wall = 0.0
         self.tolerance = float(p["transform_tolerance"])
         self.tolerance_ns = int(self.tolerance * 1e9)
-        self.tf = TfBuffer(self)
+        self.tf = self.own(TfBuffer(self))
         self.last_pose: tuple[Odometry | None, tuple | None] = (None, None)
         self.odom: StampHistory[Odometry] = StampHistory()
         self.subgoals: StampHistory[SubGoal] = StampHistory()
@@ -178,7 +181,6 @@ class ControllerNode(Node):
         self.create_subscription(EpisodeResult, "navigation/result", self.on_result, 10)
         if bool(p["watchdog"]):
             self.create_timer(0.1, self.watchdog)  # sim time: ticks with /clock
-        self.diag = Diagnostics(self)
         self.diag.watch("scan", "odom", *(["subgoal"] if self.use_subgoals else []))
         self.diag.add(
             lambda: (OK, "", {"goal": self.goal or "none", "commands": len(self.latencies)})
@@ -195,8 +197,16 @@ class ControllerNode(Node):
         self.timeout_ns = int(nonnegative(seconds) * 1e9)
 
     def set_checker(self, **change: float) -> None:
-        """A live change of the goal checker's tolerances (from the next odometry on)."""
-        self.checker = replace(self.checker, **change)
+        """A live change of the goal checker's tolerances (from the next odometry on; before
+        configure, the value is read there)."""
+        if hasattr(self, "checker"):
+            self.checker = replace(self.checker, **change)
+
+    def on_inactive(self) -> None:
+        """Deactivated: a zero command (where stops are published: in real time), so that the
+        robot does not go on with the last one."""
+        if self.publish_stop:
+            self.pub.publish(0.0, 0.0, self.get_clock().now().to_msg())
 
     # -- inputs ----------------------------------------------------------------------------
     def on_goal(self, msg: PoseStamped) -> None:
