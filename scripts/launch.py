@@ -358,6 +358,16 @@ def frame_ids(ns: str) -> dict[str, str]:
             "scan_frame": f"{prefix}/base_scan"}  # fmt: skip
 
 
+def recorded_names(node, args: argparse.Namespace) -> set[str]:
+    """The full names the recorder subscribes to: `bag.TOPICS` resolved in the launcher's
+    namespace, /tf, /tf_static and /clock moved under it as the stack's remaps move them."""
+    from hybridnav_ros.bag import TOPICS
+
+    ns = namespace(args).rstrip("/")
+    moved = {"/tf", "/tf_static", "/clock"} if ns else set()
+    return {ns + t if t in moved else node.resolve_topic_name(t) for t, _, _ in TOPICS}
+
+
 # the managed nodes in the order they are brought up: a node is activated after those it
 # asks (the planner before the monitor, the navigator, which accepts goals, last)
 MANAGED_ORDER = ("planner", "replanning_monitor", "subgoal_manager", "td3_controller",
@@ -545,7 +555,6 @@ def cmd_navigate(args: argparse.Namespace) -> int:
         import rclpy
         from rclpy.context import Context
 
-        from hybridnav_ros.bag import TOPICS
         from hybridnav_ros.episode_monitor import EpisodeMonitor
         from hybridnav_ros.recorder_matching import RecorderMatching
         from hybridnav_ros.waiting import spin_until
@@ -563,7 +572,7 @@ def cmd_navigate(args: argparse.Namespace) -> int:
             mon.client.wait_connected(60, alive)
             bring_up(node, group, mon.client.executor, alive)
             names = {c.name for c in group.children}
-            recorded = {node.resolve_topic_name(t) for t, _, _ in TOPICS}
+            recorded = recorded_names(node, args)
             matching = RecorderMatching(node)
             # controller, re-planning monitor and sub-goal manager, collision monitor, recorder
             readers = chain_readers(args, recorder is not None)
@@ -671,7 +680,6 @@ def cmd_bringup(args: argparse.Namespace) -> int:
         from hybridnav_msgs.srv import ResetEpisode
         from rclpy.context import Context
 
-        from hybridnav_ros.bag import TOPICS
         from hybridnav_ros.recorder_matching import RecorderMatching
         from hybridnav_ros.waiting import call_service, make_executor, spin_until
 
@@ -704,7 +712,7 @@ def cmd_bringup(args: argparse.Namespace) -> int:
             bring_up(node, group, ex, alive)
             spin_until(node, serving, 60, ex, what="the navigator's navigate_to_pose")
             if recorder is not None:
-                recorded = {node.resolve_topic_name(t) for t, _, _ in TOPICS}
+                recorded = recorded_names(node, args)
                 wait_recording(node, matching, recorded, ex)
             if args.start is not None:
                 req = ResetEpisode.Request(seed=args.seed, use_start=True)

@@ -14,6 +14,7 @@ from pathlib import Path
 import pytest
 
 from hybridnav_ros.process_group import lease_domain_id
+from tests.integration.test_navigate import read_bag
 
 REPO = Path(__file__).resolve().parents[2]
 pytestmark = pytest.mark.integration
@@ -37,7 +38,8 @@ def test_two_namespaced_stacks_share_a_domain(tmp_path: Path) -> None:
                "--world", str(REPO / "worlds/static_4x4.yaml"), "--policy",
                str(REPO / "models/td3_default.pt"), "--planner", "none", "--episodes", "2",
                "--seed", "77", "--domain-id", str(domain), "--namespace", ns,
-               "--summary", str(tmp_path / ns / "summary.json")]  # fmt: skip
+               "--summary", str(tmp_path / ns / "summary.json"),
+               *(["--record", str(tmp_path / "bag_a")] if ns == "robot_a" else [])]  # fmt: skip
         runs[ns] = subprocess.Popen(
             cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True
         )
@@ -85,5 +87,10 @@ def test_two_namespaced_stacks_share_a_domain(tmp_path: Path) -> None:
         for name in NAMES:
             assert f"/{ns}/{name}" in names, (ns, name)
         assert frames[ns] == {f"{ns}/odom", f"{ns}/base_footprint", f"{ns}/base_scan"}
+    # a namespaced stack's bag holds its own topics (the recorder's /tf, /tf_static and /clock
+    # are the namespace's, as the launcher waits for them)
+    counts = read_bag(tmp_path / "bag_a")
+    for topic in ("scan", "odom", "tf", "clock", "cmd_vel", "safety/state"):
+        assert counts[f"/robot_a/{topic}"] >= 71, (topic, counts)
     at_root = {"/scan", "/odom", "/cmd_vel", "/tf", "/map", "/sim/reset"} & names
     assert not at_root, f"names outside the namespaces: {sorted(at_root)}"
