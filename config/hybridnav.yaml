@@ -30,6 +30,14 @@
     # [s] a newest scan or odometry older than this (by this node's clock: sim time under a
     # simulator) stops the robot, as Nav2's collision monitor does (from 0)
     source_timeout: 0.5
+    # the simulator steps once per command (launch.py navigate and evaluate): a command is checked
+    # against the scan of its own step, held until that scan is in (at most hold_timeout), so that
+    # an episode does not depend on which of the controller's command and the simulator's scan
+    # reaches this node first
+    lockstep: false
+    # [s, wall] lockstep: a command held this long without its scan is checked against what there
+    # is (from 0)
+    hold_timeout: 1.0
     # [s] a scan pairs with the odometry (and sub-goal) nearest its stamp within this, never by
     # equal stamps; at most half a control period (in lockstep a step's scan must not pair with
     # the step before's odometry) (from 0 to 1)

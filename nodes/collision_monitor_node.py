@@ -33,6 +33,7 @@ import numpy as np
 from geometry_msgs.msg import PoseStamped, Twist
 from hybridnav_msgs.msg import EpisodeResult, NavigationEvent, SafetyState, SafetyStats
 from nav_msgs.msg import Odometry
+from rclpy.clock import Clock, ClockType
 from rclpy.qos import DurabilityPolicy, QoSProfile
 from sensor_msgs.msg import LaserScan
 
@@ -88,6 +89,19 @@ PARAMS: dict[str, tuple] = {
         "a simulator) stops the robot, as Nav2's collision monitor does",
         (0.0, ANY),
     ),
+    "lockstep": (
+        False,
+        "the simulator steps once per command (launch.py navigate and evaluate): a command "
+        "is checked against the scan of its own step, held until that scan is in (at most "
+        "hold_timeout), so that an episode does not depend on which of the controller's "
+        "command and the simulator's scan reaches this node first",
+    ),
+    "hold_timeout": (
+        1.0,
+        "[s, wall] lockstep: a command held this long without its scan is checked against "
+        "what there is",
+        (0.0, ANY),
+    ),
     **SENSOR_PARAMS,
     **FRAME_PARAMS,
     **STAMPED_PARAMS,
@@ -135,6 +149,10 @@ class CollisionMonitorNode(ManagedNode):
         self.last_observed: tuple | None = None  # (stamp ns, what layer.observe took)
         self.compute: list[float] = []
         self.stopping = False  # the last command was stopped or reversed
+        self.lockstep = bool(p["lockstep"])
+        self.hold_timeout = float(p["hold_timeout"])
+        self.held: tuple[Twist, float] | None = None  # a command waiting for its step's scan
+        self.checked_ns = -1  # stamp of the scan the last command was checked against
         stamped = bool(p["enable_stamped_cmd_vel"])
         self.pub = CmdVelPublisher(self, "cmd_vel", stamped)
         self.pub_event = self.create_publisher(NavigationEvent, "navigation/events", 10)
@@ -147,6 +165,9 @@ class CollisionMonitorNode(ManagedNode):
         self.create_subscription(PoseStamped, "navigation/goal", self.on_goal, latched)
         self.create_subscription(EpisodeResult, "navigation/result", self.on_result, 10)
         self.diag.watch("scan", "odom", "cmd_vel_nav")
+        if self.lockstep:
+            steady = Clock(clock_type=ClockType.STEADY_TIME)
+            self.create_timer(0.1, self.release_held, clock=steady)
         self.stale_reason = ""
         self.diag.add(lambda: (WARN if self.stale_reason else OK, self.stale_reason, {}))
         self.get_logger().info(
@@ -165,7 +186,7 @@ class CollisionMonitorNode(ManagedNode):
             self.layer.observe(*last[1:])
 
     def on_result(self, msg: EpisodeResult) -> None:
-        self.last_observed = None
+        self.last_observed, self.held = None, None
         c = self.layer.counts
         stats = SafetyStats(header=msg.header, commands=sum(c.values()))
         stats.passed, stats.slowed = c[Decision.PASS], c[Decision.SLOWED]
@@ -209,6 +230,9 @@ class CollisionMonitorNode(ManagedNode):
         self.layer.observe(*observation)
         self.last_observed = (stamp_ns(s.header.stamp), *observation)
         self.checked_stamp, self.scan = s.header.stamp, None
+        if self.held is not None:  # the command of this step came first: check it now
+            held, self.held = self.held[0], None
+            self.check_command(held)
 
     def knows_lidar(self, base: str, frame: str) -> bool:
         """The LiDAR's pose on the robot from TF (static: looked up once per scan frame);
@@ -224,9 +248,28 @@ class CollisionMonitorNode(ManagedNode):
         return True
 
     def on_command(self, msg: Twist) -> None:
-        t0 = time.perf_counter()
         self.diag.seen("cmd_vel_nav")
         self.observe(fallback=True)
+        newest = self.last_observed[0] if self.last_observed is not None else -1
+        if self.lockstep and newest <= self.checked_ns:
+            self.held = (msg, time.monotonic())  # its step's scan has not reached us yet
+            return
+        self.check_command(msg)
+
+    def release_held(self) -> None:
+        """Lockstep: a command whose scan never came is checked against what there is."""
+        if self.held is not None and time.monotonic() - self.held[1] > self.hold_timeout:
+            held, self.held = self.held[0], None
+            self.get_logger().warning(
+                f"a command waited {self.hold_timeout:g} s for its step's scan: checked "
+                "against the newest there is"
+            )
+            self.check_command(held)
+
+    def check_command(self, msg: Twist) -> None:
+        t0 = time.perf_counter()
+        if self.last_observed is not None:
+            self.checked_ns = self.last_observed[0]
         v, w = msg.linear.x, msg.angular.z
         if not (math.isfinite(v) and math.isfinite(w)):
             self.get_logger().warning(f"/cmd_vel_nav ({v}, {w}) is not finite: sending a stop")

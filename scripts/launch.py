@@ -401,11 +401,7 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
     hybrid = args.planner != "none"
     every = namespace_remaps(namespace(args))  # every node's, for --namespace
     remaps = every + list(getattr(args, "remap", []))  # the navigation nodes'
-    # the managed nodes configure and activate themselves as they start, and `bring_up`
-    # checks that each is active; with autostart:=false here (the manager driving every
-    # transition) the episodes of a namespaced stack came out unlike those of the same stack
-    # started this way (NOTES, session 17): until that is understood the launcher does not
-    managed = {"autostart": True}
+    managed = {"autostart": False}  # the launcher brings them up in order (`bring_up`)
 
     lookahead = float(policy.meta.get("preset", {}).get("lookahead", 1.5))
     realtime = bringup or args.realtime
@@ -479,6 +475,7 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
                 # sim time in lockstep too: its fail-safe stop ages the sources by /clock
                 {
                     "use_sim_time": True,
+                    "lockstep": not realtime,
                     "min_linear": -args.reverse or 0.0,
                     **stamped,
                     **number_params(args.monitor_set),

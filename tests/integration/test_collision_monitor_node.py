@@ -141,3 +141,59 @@ def test_commands_are_checked_one_for_one_and_a_nan_becomes_a_stop(
     )
     assert not timeout.read_only and timeout.floating_point_range[0].from_value == 0.0
     assert not set_parameter("source_timeout", -1.0).successful  # out of range
+
+
+def test_in_lockstep_a_command_waits_for_the_scan_of_its_step(
+    node_procs: ProcessGroup, ros_node
+) -> None:
+    """The controller's command can reach the monitor before the simulator's scan of the same
+    step (separate topics): in lockstep it is held until that scan is in and checked against
+    it, never against the step before (an episode then depends on no arrival order)."""
+    from builtin_interfaces.msg import Time
+    from geometry_msgs.msg import Twist
+    from hybridnav_msgs.msg import SafetyState
+    from nav_msgs.msg import Odometry
+    from rosgraph_msgs.msg import Clock
+    from sensor_msgs.msg import LaserScan
+
+    from hybridnav_ros.waiting import spin_until
+
+    node_procs.start("collision_monitor", REPO / "nodes/collision_monitor_node.py",
+                     ros_args({"use_sim_time": True, "lockstep": True}))  # fmt: skip
+    clock = ros_node.create_publisher(Clock, "/clock", 10)
+    odom = ros_node.create_publisher(Odometry, "/odom", 10)
+    scan = ros_node.create_publisher(LaserScan, "/scan", 10)
+    nav = ros_node.create_publisher(Twist, "/cmd_vel_nav", 10)
+    states: list[SafetyState] = []
+    ros_node.create_subscription(SafetyState, "/safety/state", states.append, 10)
+    spin_until(ros_node, lambda: min(p.get_subscription_count() for p in (nav, odom, scan)) > 0,
+               30, what="the monitor's subscriptions")  # fmt: skip
+    s = LaserScan(angle_increment=2 * math.pi / 360, range_min=0.12, range_max=3.5)
+    o = Odometry()
+    o.pose.pose.orientation.w = 1.0
+
+    def step(sec: int, wall: float | None) -> None:
+        """The observation of `sec`: a wall `wall` m ahead (None: nothing near)."""
+        s.ranges = [wall / math.cos(math.radians(a)) if wall and (a < 60 or a > 300)
+                    else math.inf for a in range(360)]  # fmt: skip
+        s.header.stamp = o.header.stamp = Time(sec=sec)
+        clock.publish(Clock(clock=Time(sec=sec)))
+        odom.publish(o)
+        scan.publish(s)
+
+    for sec in range(1, 30):  # until the monitor has matched the scans (discovery)
+        step(sec, None)
+        n = len(states)
+        nav.publish(Twist())  # this step's command, after its scan
+        spin_until(ros_node, lambda n=n: len(states) > n, 10, what="a check")
+        if states[-1].header.stamp.sec == sec:
+            break
+    assert states[-1].header.stamp.sec == sec, "the monitor never took a scan"
+    go = Twist()
+    go.linear.x = 0.5
+    n = len(states)
+    nav.publish(go)  # the next step's command first ...
+    step(sec + 1, 0.5)  # ... then its scan, with a wall 0.5 m ahead
+    spin_until(ros_node, lambda: len(states) > n, 10, what="the next step's check")
+    assert states[-1].header.stamp.sec == sec + 1  # checked against its own step's scan
+    assert states[-1].decision != SafetyState.PASS and states[-1].v_out < 0.5
