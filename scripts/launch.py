@@ -1039,7 +1039,7 @@ def train_stage_ros(
             group.start(
                 "collision_monitor",
                 REPO / "nodes/collision_monitor_node.py",
-                node_args(args, {"use_sim_time": True}),
+                node_args(args, {"use_sim_time": True, "lockstep": True}),
             )
         params = {
             "algorithm": args.algorithm,
