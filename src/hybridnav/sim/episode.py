@@ -141,6 +141,9 @@ class EpisodeEngine:
         self.blocked_steps = 0  # free-running steps not taken: they would have collided
         self.appeared: set[int] = set()
         self.appeared_at: dict[int, float] = {}  # random obstacle -> sim time it appeared
+        # other robots' bodies in the same world (`multi_robot`): seen, hit, and kept clear
+        # of by an appearing box, as any obstacle (the analytic LiDAR only)
+        self.others = ShapeSet.empty()
         self.rng = np.random.default_rng(0)
         self.faults = np.random.default_rng(0)  # dropped returns, slip, drift: apart from noise
         self.scans: list[F] = []  # the last scans measured, for the latency
@@ -149,13 +152,16 @@ class EpisodeEngine:
 
     # -- state at the current time -------------------------------------------------------
     def shapes_now(self, t: float) -> ShapeSet:
-        return self.scene.at(t, self.appeared)
+        at = self.scene.at(t, self.appeared)
+        return ShapeSet.concat(at, self.others) if len(self.others) else at
 
     def _update_appeared(self, t: float, pose: Pose2) -> None:
         for i, rb in enumerate(self.scene.random):
             if i in self.appeared or rb.appear_time > t:
                 continue
-            d = float(signed_distance(rb.shapes(), np.array([pose.x]), np.array([pose.y]))[0])
+            xs = np.array([pose.x, *self.others.circles[:, 0]])
+            ys = np.array([pose.y, *self.others.circles[:, 1]])
+            d = float(signed_distance(rb.shapes(), xs, ys).min())  # from every robot
             # never drop a box onto the robot, nor where turning in place would bring the LiDAR
             # within the collision distance of it
             reach = max(

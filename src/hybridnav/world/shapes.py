@@ -26,6 +26,10 @@ class ShapeSet:
     box_height: F
 
     @staticmethod
+    def empty() -> ShapeSet:
+        return ShapeSet(np.zeros((0, 3)), np.zeros(0), np.zeros((0, 5)), np.zeros(0))
+
+    @staticmethod
     def concat(*sets: ShapeSet) -> ShapeSet:
         return ShapeSet(
             np.concatenate([s.circles for s in sets]),
