@@ -706,6 +706,15 @@ def cmd_bringup(args: argparse.Namespace) -> int:
 
         matching = RecorderMatching(node)
         try:
+            if not args.autostart:
+                managed = [c.name for c in group.children if c.name in MANAGED_ORDER]
+                print(
+                    f"--no-autostart: {', '.join(managed)} wait unconfigured for a "
+                    "lifecycle manager (configure, then activate, in that order)",
+                    flush=True,
+                )
+                while alive():
+                    ex.spin_once(timeout_sec=0.1)
             bring_up(node, group, ex, alive)
             spin_until(node, serving, 60, ex, what="the navigator's navigate_to_pose")
             if recorder is not None:
@@ -1267,6 +1276,11 @@ def build_parser() -> argparse.ArgumentParser:
     up.add_argument(
         "--xy-goal-tolerance", type=float, default=0.25, metavar="M",
         help="the goal checker's tolerance [m] (Nav2's default 0.25)",
+    )  # fmt: skip
+    up.add_argument(
+        "--no-autostart", dest="autostart", action="store_false",
+        help="leave the managed nodes unconfigured, for your own lifecycle manager to bring "
+        "up through their ~/change_state services (Nav2's lifecycle_manager autostart: false)",
     )  # fmt: skip
     up.add_argument("--log-dir", metavar="DIR", help="the nodes' logs (runs/bringup/logs)")
     up.add_argument(

@@ -19,6 +19,7 @@ REPO = Path(__file__).resolve().parents[2]
 pytestmark = pytest.mark.integration
 START = (-1.2, -0.3, 0.0)
 RATE = 2.0  # sim seconds per wall second
+GOAL = (1.0, -0.6)
 
 
 @pytest.fixture
@@ -27,9 +28,11 @@ def bringup(tmp_path: Path, monkeypatch: pytest.MonkeyPatch):
                                                "--start", *map(str, START)])  # fmt: skip
 
 
-def bring_up(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, where: list[str]):
+def bring_up(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, where: list[str], ready: str = "ready:"
+):
     """The bring-up on a free domain (leased, let go, then taken by the launcher), and the
-    test's own node on it."""
+    test's own node on it, once the launcher prints a line starting with `ready`."""
     import rclpy
     from rclpy.context import Context
 
@@ -51,9 +54,9 @@ def bring_up(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, where: list[str]):
             if not line:
                 break
             lines.append(line)
-            if line.startswith("ready:"):
+            if line.startswith(ready):
                 break
-        assert lines and lines[-1].startswith("ready:"), "".join(lines)
+        assert lines and lines[-1].startswith(ready), "".join(lines)
         ctx = Context()
         rclpy.init(context=ctx, domain_id=ros_domain)
         node = rclpy.create_node("nav2_style_client", context=ctx)
@@ -287,3 +290,39 @@ def test_bringup_on_a_users_map_server_map_in_its_own_frame(tmp_path, monkeypatc
         assert inside.status == GoalStatus.STATUS_ABORTED and inside.result.error_code == 206
     finally:
         gen.close()
+
+
+def test_no_autostart_leaves_the_bring_up_to_the_users_lifecycle_manager(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """`bringup --no-autostart`: the managed nodes wait unconfigured (the navigator refuses
+    goals) until the user's own lifecycle manager brings them up, as with Nav2's
+    `autostart: false`; then a goal is accepted."""
+    from nav2_msgs.action import NavigateToPose
+    from rclpy.action import ActionClient
+
+    from hybridnav_ros.lifecycle_manager import LifecycleManager
+    from hybridnav_ros.waiting import spin_until
+
+    where = ["--world", str(REPO / "worlds/static_4x4.yaml"), "--start", *map(str, START),
+             "--no-autostart"]  # fmt: skip
+    up = bring_up(tmp_path, monkeypatch, where, ready="--no-autostart:")
+    proc, node = next(up)
+    try:
+        order = ["planner", "replanning_monitor", "subgoal_manager", "td3_controller",
+                 "collision_monitor", "navigator"]  # fmt: skip
+        manager = LifecycleManager(node, order)
+        assert {manager.state(n, 30) for n in order} == {"unconfigured"}
+        manager.startup(60)
+        assert {manager.state(n) for n in order} == {"active"}
+        goals = ActionClient(node, NavigateToPose, "navigate_to_pose")
+        assert goals.wait_for_server(timeout_sec=30)
+        goal = NavigateToPose.Goal()
+        goal.pose.header.frame_id = "map"
+        goal.pose.pose.position.x, goal.pose.pose.position.y = GOAL
+        future = goals.send_goal_async(goal)
+        spin_until(node, future.done, 30, what="the goal's answer")
+        assert future.result().accepted
+        assert proc.poll() is None
+    finally:
+        up.close()
