@@ -186,7 +186,10 @@ class CollisionMonitorNode(ManagedNode):
             self.layer.observe(*last[1:])
 
     def on_result(self, msg: EpisodeResult) -> None:
-        self.last_observed, self.held = None, None
+        if self.last_observed is None or self.last_observed[0] <= stamp_ns(msg.header.stamp):
+            # the episode's last observation and a command held for it go; one of the next
+            # episode (when the result comes after its first scan) stays
+            self.last_observed, self.held = None, None
         c = self.layer.counts
         stats = SafetyStats(header=msg.header, commands=sum(c.values()))
         stats.passed, stats.slowed = c[Decision.PASS], c[Decision.SLOWED]
