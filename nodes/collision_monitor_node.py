@@ -234,8 +234,7 @@ class CollisionMonitorNode(ManagedNode):
         self.last_observed = (stamp_ns(s.header.stamp), *observation)
         self.checked_stamp, self.scan = s.header.stamp, None
         if self.held is not None:  # the command of this step came first: check it now
-            held, self.held = self.held[0], None
-            self.check_command(held)
+            self.check_held()
 
     def knows_lidar(self, base: str, frame: str) -> bool:
         """The LiDAR's pose on the robot from TF (static: looked up once per scan frame);
@@ -262,12 +261,15 @@ class CollisionMonitorNode(ManagedNode):
     def release_held(self) -> None:
         """Lockstep: a command whose scan never came is checked against what there is."""
         if self.held is not None and time.monotonic() - self.held[1] > self.hold_timeout:
-            held, self.held = self.held[0], None
             self.get_logger().warning(
                 f"a command waited {self.hold_timeout:g} s for its step's scan: checked "
                 "against the newest there is"
             )
-            self.check_command(held)
+            self.check_held()
+
+    def check_held(self) -> None:
+        held, self.held = self.held, None
+        self.check_command(held[0])
 
     def check_command(self, msg: Twist) -> None:
         t0 = time.perf_counter()

@@ -359,13 +359,15 @@ def frame_ids(ns: str) -> dict[str, str]:
 
 
 def recorded_names(node, args: argparse.Namespace) -> set[str]:
-    """The full names the recorder subscribes to: `bag.TOPICS` resolved in the launcher's
-    namespace, /tf, /tf_static and /clock moved under it as the stack's remaps move them."""
+    """The full names the recorder subscribes to: `bag.TOPICS` through the stack's namespace
+    remaps (/tf, /tf_static and /clock become the namespace's), resolved in the launcher's
+    namespace, which is the recorder's."""
     from hybridnav_ros.bag import TOPICS
+    from hybridnav_ros.process_group import namespace_remaps
 
-    ns = namespace(args).rstrip("/")
-    moved = {"/tf", "/tf_static", "/clock"} if ns else set()
-    return {ns + t if t in moved else node.resolve_topic_name(t) for t, _, _ in TOPICS}
+    rules = dict(r.split(":=", 1) for r in namespace_remaps(namespace(args))
+                 if not r.startswith("__"))  # fmt: skip
+    return {node.resolve_topic_name(rules.get(t, t)) for t, _, _ in TOPICS}
 
 
 # the managed nodes in the order they are brought up: a node is activated after those it
@@ -395,13 +397,19 @@ def bring_up(node, group, executor, alive) -> None:
 def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
     """Start the navigation graph of `navigate` (or, with `bringup`, of `bringup`: a
     free-running simulator in real time, the navigator, the goal checker's stop); returns
-    the recorder's child, or None."""
+    the recorder's child, or None. The managed nodes start with `autostart:=false`: the
+    launcher brings them up in order (`bring_up`)."""
     from hybridnav_ros.process_group import namespace_remaps
 
     hybrid = args.planner != "none"
     every = namespace_remaps(namespace(args))  # every node's, for --namespace
     remaps = every + list(getattr(args, "remap", []))  # the navigation nodes'
-    managed = {"autostart": False}  # the launcher brings them up in order (`bring_up`)
+
+    def start(name: str, params: dict, node_remaps: list[str] = remaps):
+        if name in MANAGED_ORDER:
+            params = {**params, "autostart": False}
+        return group.start(name, REPO / f"nodes/{name}_node.py",
+                           node_args(args, params, remaps=node_remaps))  # fmt: skip
 
     lookahead = float(policy.meta.get("preset", {}).get("lookahead", 1.5))
     realtime = bringup or args.realtime
@@ -421,93 +429,47 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
     sim.update(frames)
     sim.update(sim_params(getattr(args, "sim_set", [])))
     base = {"robot_base_frame": frames["robot_base_frame"]} if frames else {}
-    group.start("simulator", REPO / "nodes/simulator_node.py",
-                node_args(args, sim, remaps=every))  # fmt: skip
+    start("simulator", sim, every)
     if hybrid:
-        group.start(
-            "planner",
-            REPO / "nodes/planner_node.py",
-            node_args(args, {"algorithm": args.planner, **sim_time, **managed}, remaps=remaps),
-        )
-        group.start(
-            "subgoal_manager",
-            REPO / "nodes/subgoal_manager_node.py",
-            node_args(
-                args,
-                {
-                    "lookahead": lookahead,
-                    "wait_for_monitor": True,
-                    "yield_horizon": args.yield_horizon,
-                    "yield_room": YIELD_ROOM,
-                    **sim_time,
-                    **base,
-                    **number_params(args.subgoal_set, "--subgoal-set"),
-                    **managed,
-                },
-                remaps=remaps,
-            ),
-        )
-        group.start(
-            "replanning_monitor",
-            REPO / "nodes/replanning_monitor_node.py",
-            node_args(args, {**sim_time, **base, **managed}, remaps=remaps),
-        )
+        start("planner", {"algorithm": args.planner, **sim_time})
+        start("subgoal_manager", {
+            "lookahead": lookahead,
+            "wait_for_monitor": True,
+            "yield_horizon": args.yield_horizon,
+            "yield_room": YIELD_ROOM,
+            **sim_time,
+            **base,
+            **number_params(args.subgoal_set, "--subgoal-set"),
+        })  # fmt: skip
+        start("replanning_monitor", {**sim_time, **base})
     guarded = args.safety == "monitor"
     # the experiments' goal checker judges as the simulator does: 0.2 m, at any speed
     checker = {"xy_goal_tolerance": args.xy_goal_tolerance} if bringup else EXPERIMENT_CHECKER
-    controller = f"{args.controller}_controller"  # td3 or dwa
-    group.start(
-        controller,
-        REPO / f"nodes/{controller}_node.py",
-        node_args(args, {"policy": str(Path(args.policy).resolve()), "use_subgoals": hybrid,
-                  "watchdog": bool(realtime), **sim_time,
-                  "cmd_topic": "cmd_vel_nav" if guarded else "cmd_vel",
-                  "goal_approach": args.goal_approach, "publish_stop": bool(realtime),
-                  **checker, **stamped, **managed},
-                 remaps=remaps),
-    )  # fmt: skip
+    start(f"{args.controller}_controller", {  # td3 or dwa
+        "policy": str(Path(args.policy).resolve()), "use_subgoals": hybrid,
+        "watchdog": bool(realtime), **sim_time,
+        "cmd_topic": "cmd_vel_nav" if guarded else "cmd_vel",
+        "goal_approach": args.goal_approach, "publish_stop": bool(realtime),
+        **checker, **stamped,
+    })  # fmt: skip
     if guarded:
-        group.start(
-            "collision_monitor",
-            REPO / "nodes/collision_monitor_node.py",
-            node_args(
-                args,
-                # sim time in lockstep too: its fail-safe stop ages the sources by /clock
-                {
-                    "use_sim_time": True,
-                    "lockstep": not realtime,
-                    "min_linear": -args.reverse or 0.0,
-                    **stamped,
-                    **number_params(args.monitor_set),
-                    **managed,
-                },
-                remaps=remaps,
-            ),
-        )
-    group.start(
-        "navigator",
-        REPO / "nodes/navigator_node.py",
-        node_args(args, {**sim_time, **managed}, remaps=remaps),
-    )
+        # sim time in lockstep too: its fail-safe stop ages the sources by /clock
+        start("collision_monitor", {
+            "use_sim_time": True,
+            "lockstep": not realtime,
+            "min_linear": -args.reverse or 0.0,
+            **stamped,
+            **number_params(args.monitor_set),
+        })  # fmt: skip
+    start("navigator", sim_time)
     if args.foxglove is not None:
-        group.start(
-            "foxglove_bridge",
-            REPO / "nodes/foxglove_bridge_node.py",
-            node_args(args, {"port": args.foxglove, "use_sim_time": True, **stamped}, remaps=every),
-        )
+        start("foxglove_bridge", {"port": args.foxglove, "use_sim_time": True, **stamped}, every)
         print(f"live view: Foxglove, Open connection, ws://127.0.0.1:{args.foxglove}, "
               f"layout {REPO / 'config/foxglove_layout.json'}", flush=True)  # fmt: skip
     if not args.record:
         return None
-    return group.start(
-        "recorder",
-        REPO / "nodes/recorder_node.py",
-        node_args(
-            args,
-            {"output": str(Path(args.record).resolve()), "use_sim_time": True, **stamped},
-            remaps=every,
-        ),
-    )
+    recorder = {"output": str(Path(args.record).resolve()), "use_sim_time": True, **stamped}
+    return start("recorder", recorder, every)
 
 
 def checked_policy(args: argparse.Namespace, command: str):

@@ -49,14 +49,17 @@ class ManagedNode(LifecycleNode):
         super().__init__(name, **kwargs)
         d = ParameterDescriptor(description=f"{AUTOSTART_DOC} (read at start-up)", read_only=True)
         self.autostart = bool(self.declare_parameter("autostart", True, d).value)
-        self.active = False
         self.state_label = "unconfigured"
         self.configure_error: Exception | None = None
         self._built: dict[str, list] = {}
         self._owned: list[Any] = []
         self.diag = Diagnostics(self)
-        self._own_extras = 1
         self.diag.add(self._lifecycle_status)
+        self._own_extras = len(self.diag.extras)  # the node's own, added at configure, go
+
+    @property
+    def active(self) -> bool:
+        return self.state_label == "active"
 
     # -- what a subclass provides -----------------------------------------------------------
     def configure(self) -> None:
@@ -127,12 +130,12 @@ class ManagedNode(LifecycleNode):
         except Exception as exc:  # the reason goes to the log and to whoever configures
             self.configure_error = exc
             self.get_logger().error(f"configure failed: {exc}")
+        finally:
             self._configuring = False
             self._built = self._new_since(before)
+        if self.configure_error is not None:
             self._destroy_built()
             return TransitionCallbackReturn.FAILURE
-        self._configuring = False
-        self._built = self._new_since(before)
         self.state_label = "inactive"
         return TransitionCallbackReturn.SUCCESS
 
@@ -155,21 +158,20 @@ class ManagedNode(LifecycleNode):
                 else:
                     destroy[kind](e)
         self._built = {}
-        while self._owned:
-            self._owned.pop().destroy()
+        self._destroy_owned()
         del self.diag.extras[self._own_extras :]
         self.diag.counts.clear()
 
     def on_activate(self, state: LifecycleState) -> TransitionCallbackReturn:
         super().on_activate(state)  # the lifecycle publishers speak from now on
-        self.active, self.state_label = True, "active"
+        self.state_label = "active"
         self.on_active()
         return TransitionCallbackReturn.SUCCESS
 
     def on_deactivate(self, state: LifecycleState) -> TransitionCallbackReturn:
         self.on_inactive()  # while its publishers can still say so (a stop)
         super().on_deactivate(state)
-        self.active, self.state_label = False, "inactive"
+        self.state_label = "inactive"
         return TransitionCallbackReturn.SUCCESS
 
     def on_cleanup(self, state: LifecycleState) -> TransitionCallbackReturn:
@@ -181,13 +183,15 @@ class ManagedNode(LifecycleNode):
         if self.active:
             self.on_inactive()
             super().on_deactivate(state)
-            self.active = False
         self.state_label = "finalized"
         return TransitionCallbackReturn.SUCCESS
 
-    def destroy_node(self) -> None:
+    def _destroy_owned(self) -> None:
         while self._owned:
             self._owned.pop().destroy()
+
+    def destroy_node(self) -> None:
+        self._destroy_owned()
         super().destroy_node()
 
     def start(self) -> None:

@@ -21,16 +21,13 @@ from rclpy.node import Node
 
 from hybridnav_ros.waiting import SpinExecutor, spin_until
 
+# transition -> (its id, the state it leads to)
 TRANSITIONS = {
-    "configure": Transition.TRANSITION_CONFIGURE,
-    "activate": Transition.TRANSITION_ACTIVATE,
-    "deactivate": Transition.TRANSITION_DEACTIVATE,
-    "cleanup": Transition.TRANSITION_CLEANUP,
+    "configure": (Transition.TRANSITION_CONFIGURE, "inactive"),
+    "activate": (Transition.TRANSITION_ACTIVATE, "active"),
+    "deactivate": (Transition.TRANSITION_DEACTIVATE, "inactive"),
+    "cleanup": (Transition.TRANSITION_CLEANUP, "unconfigured"),
 }
-
-
-TARGET = {"configure": "inactive", "activate": "active", "deactivate": "inactive",
-          "cleanup": "unconfigured"}  # fmt: skip
 # [s] how long a lifecycle service's answer is awaited before asking again (the state, for a
 # transition): an answer can be lost while DDS still matches the service's reply writer to a
 # new client. A transition that takes longer is no problem: the node answers the state
@@ -59,7 +56,6 @@ class LifecycleManager:
         past = {"configure": ("inactive", "active"), "activate": ("active",)}
         for transition in ("configure", "activate"):
             for name in self.names:
-                self.wait_offered(name, timeout, alive)
                 if self.state(name, timeout, alive) not in past[transition]:
                     self.change(name, transition, timeout, alive)
 
@@ -73,8 +69,7 @@ class LifecycleManager:
         deadline = time.monotonic() + timeout
         self.wait_offered(name, timeout, alive)
         req = ChangeState.Request()
-        req.transition.id = TRANSITIONS[transition]
-        target = TARGET[transition]
+        req.transition.id, target = TRANSITIONS[transition]
         while True:
             answer = self._call(self.clients[name], req, alive)
             if answer is not None:

@@ -124,6 +124,7 @@ class MultiRobotEngine:
         if len(commands) != len(self.engines):
             raise ValueError(f"{len(commands)} commands for {len(self.engines)} robots")
         others = [self._others(i) for i in range(len(self.engines))]  # at the step's start
+        targets = subgoals or [None] * len(commands)
         results: list[StepResult] = []
         moved: set[int] = set()
         for i, e in enumerate(self.engines):
@@ -134,7 +135,7 @@ class MultiRobotEngine:
                 continue
             e.others = others[i]
             moved.add(i)
-            results.append(e.step(*commands[i], subgoal=(subgoals or [None] * len(commands))[i]))
+            results.append(e.step(*commands[i], subgoal=targets[i]))
         for i in range(len(results)):  # robot-robot contact: a collision for both
             for j in range(i + 1, len(results)):
                 a, b = results[i].pose, results[j].pose
