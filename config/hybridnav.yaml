@@ -206,6 +206,14 @@
     # a map_server map (YAML + PGM/PNG) instead of `world`: its occupied cells become walls and it
     # is published on /map as map_server publishes it
     map: ""
+    # TurtleBot3s in the world; more than 1: each under its own namespace (robot_prefix + 1, + 2,
+    # ...), one /clock and one sim/reset for all (from 1 to 2)
+    robots: 1
+    # robots > 1: robot i's namespace is this followed by i (robot1)
+    robot_prefix: "robot"
+    # robots 2: where robot 2 goes (hybridnav.sim.multi_robot.pair_scenario): crossing (across
+    # robot 1's route), head_on (robot 1's route reversed) or independent
+    pair_mode: "crossing"
     # lockstep: one control period per /cmd_vel; realtime: timer-driven
     mode: "lockstep"
     # realtime mode: sim seconds per wall second (from 0.01 to 1000)

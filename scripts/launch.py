@@ -15,6 +15,7 @@ import argparse
 import sys
 import time
 from contextlib import contextmanager
+from functools import partial
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
@@ -382,10 +383,12 @@ def bring_up(node, group, executor, alive) -> None:
     from hybridnav_ros.lifecycle_manager import LifecycleError, LifecycleManager
 
     children = {c.name: c for c in group.children}
+    # by MANAGED_ORDER, each step over every robot (robot1/planner, robot2/planner, ...)
+    rank = {name: k for k, name in enumerate(MANAGED_ORDER)}
+    managed = sorted((n for n in children if n.rpartition("/")[2] in rank),
+                     key=lambda n: (rank[n.rpartition("/")[2]], n))  # fmt: skip
     try:
-        LifecycleManager(node, [n for n in MANAGED_ORDER if n in children], executor).startup(
-            60.0, alive
-        )
+        LifecycleManager(node, managed, executor).startup(60.0, alive)
     except LifecycleError as exc:
         child = children[exc.node]
         raise RuntimeError(
@@ -394,28 +397,38 @@ def bring_up(node, group, executor, alive) -> None:
         ) from None
 
 
+def robot_names(args: argparse.Namespace) -> list[str]:
+    """The robots' names in one simulator: "" for the one robot, robot1, robot2, ... for
+    `--robots N` (the simulator's `robot_prefix`)."""
+    n = getattr(args, "robots", 1)
+    return [""] if n == 1 else [f"robot{i + 1}" for i in range(n)]
+
+
+def robot_namespace(args: argparse.Namespace, robot: str) -> str:
+    """A robot's stack's namespace: `--namespace`, and the robot's name under it."""
+    ns = namespace(args).rstrip("/")
+    return f"{ns}/{robot}" if robot else ns or "/"
+
+
 def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
     """Start the navigation graph of `navigate` (or, with `bringup`, of `bringup`: a
     free-running simulator in real time, the navigator, the goal checker's stop); returns
     the recorder's child, or None. The managed nodes start with `autostart:=false`: the
-    launcher brings them up in order (`bring_up`)."""
+    launcher brings them up in order (`bring_up`). With `--robots N` one simulator holds
+    the N robots and each robot's stack runs under its own namespace (robot1/, robot2/: its
+    nodes' logs too), on the one /clock."""
     from hybridnav_ros.process_group import namespace_remaps
 
-    hybrid = args.planner != "none"
-    every = namespace_remaps(namespace(args))  # every node's, for --namespace
-    remaps = every + list(getattr(args, "remap", []))  # the navigation nodes'
+    every = namespace_remaps(namespace(args))  # the simulator's and recorder's
 
-    def start(name: str, params: dict, node_remaps: list[str] = remaps):
+    def start(name: str, params: dict, node_remaps: list[str], robot: str = ""):
         if name in MANAGED_ORDER:
             params = {**params, "autostart": False}
-        return group.start(name, REPO / f"nodes/{name}_node.py",
+        prefix = f"{robot}/" if robot else ""
+        return group.start(prefix + name, REPO / f"nodes/{name}_node.py",
                            node_args(args, params, remaps=node_remaps))  # fmt: skip
 
-    lookahead = float(policy.meta.get("preset", {}).get("lookahead", 1.5))
     realtime = bringup or args.realtime
-    # in lockstep every message carries its stamp and the simulator waits for each command:
-    # only realtime needs /clock in the nodes (and the controller's stale-input watchdog)
-    sim_time = {"use_sim_time": bool(realtime)}
     sim = {"world": args.world, "seed": args.seed, "mode": "realtime" if realtime else "lockstep",
            "min_linear": -args.reverse or 0.0}  # fmt: skip
     if getattr(args, "map", None):
@@ -425,11 +438,41 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
         sim.update({"real_time_factor": args.rate, "end_episodes": False})
     stamped = {"enable_stamped_cmd_vel": bool(getattr(args, "stamped_cmd_vel", False))}
     sim.update(stamped)
-    frames = frame_ids(namespace(args))
-    sim.update(frames)
+    robots = robot_names(args)
+    if len(robots) > 1:  # the simulator names each robot's topics and frames
+        sim.update({"robots": len(robots), "pair_mode": args.pair})
+    else:
+        sim.update(frame_ids(namespace(args)))
     sim.update(sim_params(getattr(args, "sim_set", [])))
-    base = {"robot_base_frame": frames["robot_base_frame"]} if frames else {}
     start("simulator", sim, every)
+    for robot in robots:
+        ns = robot_namespace(args, robot)
+        # one robot: its own clock under --namespace; several: the simulator's one /clock
+        remaps = namespace_remaps(ns, own_clock=not robot) + list(getattr(args, "remap", []))
+        frames = frame_ids(robot or namespace(args))
+        node_start = partial(start, node_remaps=remaps, robot=robot)
+        start_navigation(node_start, args, policy, frames, realtime, bringup, stamped)
+    if args.foxglove is not None:
+        start("foxglove_bridge", {"port": args.foxglove, "use_sim_time": True, **stamped}, every)
+        print(f"live view: Foxglove, Open connection, ws://127.0.0.1:{args.foxglove}, "
+              f"layout {REPO / 'config/foxglove_layout.json'}", flush=True)  # fmt: skip
+    if not args.record:
+        return None
+    recorder = {"output": str(Path(args.record).resolve()), "use_sim_time": True, **stamped}
+    return start("recorder", recorder, every)
+
+
+def start_navigation(
+    start, args: argparse.Namespace, policy, frames: dict, realtime: bool, bringup: bool,
+    stamped: dict,
+) -> None:  # fmt: skip
+    """One robot's navigation nodes, each through `start(name, params)`."""
+    hybrid = args.planner != "none"
+    lookahead = float(policy.meta.get("preset", {}).get("lookahead", 1.5))
+    # in lockstep every message carries its stamp and the simulator waits for each command:
+    # only realtime needs /clock in the nodes (and the controller's stale-input watchdog)
+    sim_time = {"use_sim_time": bool(realtime)}
+    base = {"robot_base_frame": frames["robot_base_frame"]} if frames else {}
     if hybrid:
         start("planner", {"algorithm": args.planner, **sim_time})
         start("subgoal_manager", {
@@ -459,17 +502,10 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
             "lockstep": not realtime,
             "min_linear": -args.reverse or 0.0,
             **stamped,
+            **base,
             **number_params(args.monitor_set),
         })  # fmt: skip
     start("navigator", sim_time)
-    if args.foxglove is not None:
-        start("foxglove_bridge", {"port": args.foxglove, "use_sim_time": True, **stamped}, every)
-        print(f"live view: Foxglove, Open connection, ws://127.0.0.1:{args.foxglove}, "
-              f"layout {REPO / 'config/foxglove_layout.json'}", flush=True)  # fmt: skip
-    if not args.record:
-        return None
-    recorder = {"output": str(Path(args.record).resolve()), "use_sim_time": True, **stamped}
-    return start("recorder", recorder, every)
 
 
 def checked_policy(args: argparse.Namespace, command: str):
@@ -486,11 +522,60 @@ def checked_policy(args: argparse.Namespace, command: str):
     if args.record and Path(args.record).exists():
         sys.stderr.write(f"launch.py {command}: {args.record} exists; choose another --record\n")
         return None
+    if getattr(args, "robots", 1) > 1 and (args.record or args.foxglove is not None):
+        sys.stderr.write(f"launch.py {command}: --record and --foxglove take one robot's "
+                         "topics; not with --robots 2\n")  # fmt: skip
+        return None
     return policy
 
 
-def cmd_navigate(args: argparse.Namespace) -> int:
+STOPS = (KeyboardInterrupt, TimeoutError, RuntimeError)  # what ends a run early
+
+
+def report_stop(exc: BaseException) -> int:
+    """One line on why a run stopped early (a child died, Ctrl-C, a timeout); its exit code."""
+    if isinstance(exc, KeyboardInterrupt):
+        sys.stderr.write("launch.py: Ctrl-C: stopping every node\n")
+        return 130
+    more = "\nstopping the others" if isinstance(exc, ChildDiedError) else ""
+    sys.stderr.write(f"launch.py: {exc}{more}\n")
+    return 1
+
+
+def navigate_log_dir(args: argparse.Namespace) -> Path:
+    """The nodes' logs: --log-dir, else logs/ beside --summary (runs/navigate/logs)."""
+    if args.log_dir:
+        return Path(args.log_dir)
+    return (Path(args.summary).parent if args.summary else Path("runs/navigate")) / "logs"
+
+
+def child_watch(group):
+    """`alive()`: raises ChildDiedError naming the first child that has exited, else True."""
+
+    def alive() -> bool:
+        dead = group.first_dead()
+        if dead is not None:
+            raise ChildDiedError(died(dead))
+        return True
+
+    return alive
+
+
+def launcher_node(group, ns: str):
+    """The launcher's own rclpy context and node on the group's domain, in namespace `ns`
+    (not our CLI's arguments; discovery on loopback)."""
     import os
+
+    import rclpy
+    from rclpy.context import Context
+
+    os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+    ctx = Context()
+    rclpy.init(args=[], context=ctx, domain_id=group.domain_id)
+    return ctx, rclpy.create_node("launcher", context=ctx, namespace=ns)
+
+
+def cmd_navigate(args: argparse.Namespace) -> int:
 
     from hybridnav.records.atomic_write import write_json_atomic
     from hybridnav.world.scenario import episode_seed
@@ -498,30 +583,20 @@ def cmd_navigate(args: argparse.Namespace) -> int:
     policy = checked_policy(args, "navigate")
     if policy is None:
         return 2
+    if args.robots > 1:
+        return navigate_robots(args, policy)
     hybrid = args.planner != "none"
     guarded = args.safety == "monitor"
-    run_dir = Path(args.summary).parent if args.summary else Path("runs/navigate")
-    log_dir = Path(args.log_dir) if args.log_dir else run_dir / "logs"
-    with domain_group(log_dir, args.domain_id, namespace(args)) as group:
+    with domain_group(navigate_log_dir(args), args.domain_id, namespace(args)) as group:
         recorder = start_stack(group, args, policy)
         print("nodes: " + ", ".join(f"{c.name} (pid {c.pid})" for c in group.children), flush=True)
-
-        def alive() -> None:
-            dead = group.first_dead()
-            if dead is not None:
-                raise ChildDiedError(died(dead))
-
-        import rclpy
-        from rclpy.context import Context
+        alive = child_watch(group)
 
         from hybridnav_ros.episode_monitor import EpisodeMonitor
         from hybridnav_ros.recorder_matching import RecorderMatching
         from hybridnav_ros.waiting import spin_until
 
-        os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
-        ctx = Context()
-        rclpy.init(args=[], context=ctx, domain_id=group.domain_id)  # not our CLI
-        node = rclpy.create_node("launcher", context=ctx, namespace=namespace(args))
+        ctx, node = launcher_node(group, namespace(args))
         records: list[dict] = []
         rc = 0
         try:
@@ -573,15 +648,8 @@ def cmd_navigate(args: argparse.Namespace) -> int:
                     f"({rec['wall_time']:.1f} s wall)",
                     flush=True,
                 )
-        except ChildDiedError as e:
-            sys.stderr.write(f"launch.py: {e}\nstopping the others\n")
-            rc = 1
-        except KeyboardInterrupt:
-            sys.stderr.write("launch.py: Ctrl-C: stopping every node\n")
-            rc = 130
-        except (TimeoutError, RuntimeError) as e:
-            sys.stderr.write(f"launch.py: {e}\n")
-            rc = 1
+        except STOPS as e:
+            rc = report_stop(e)
         finally:
             node.destroy_node()
             ctx.try_shutdown()
@@ -620,11 +688,102 @@ def cmd_navigate(args: argparse.Namespace) -> int:
     return rc
 
 
+def navigate_robots(args: argparse.Namespace, policy) -> int:
+    """`navigate --robots N`: each episode starts every robot's episode of its seed at once
+    (robot 2's route from `--pair`), each robot's goal goes to its own navigate_to_pose,
+    and the episode is over when every robot's is; per robot the rates and failures, and
+    the episodes with a robot-robot contact, with Wilson intervals."""
+
+    import rclpy
+
+    from hybridnav.evaluation.outcome_rates import wilson_interval
+    from hybridnav.records.atomic_write import write_json_atomic
+    from hybridnav.world.scenario import episode_seed
+    from hybridnav_ros.episode_monitor import EpisodeMonitor, run_together
+    from hybridnav_ros.waiting import make_executor, spin_until
+
+    hybrid, guarded = args.planner != "none", args.safety == "monitor"
+    robots = robot_names(args)
+    episodes: list[dict[str, dict]] = []
+    rc = 0
+    with domain_group(navigate_log_dir(args), args.domain_id, namespace(args)) as group:
+        start_stack(group, args, policy)
+        print("nodes: " + ", ".join(f"{c.name} (pid {c.pid})" for c in group.children), flush=True)
+        alive = child_watch(group)
+        ctx, launcher = launcher_node(group, namespace(args))
+        ex = make_executor(ctx)
+        ex.add_node(launcher)
+        reset = launcher.resolve_service_name("sim/reset")
+        stamped = bool(args.stamped_cmd_vel)
+        monitors = []
+        for r in robots:
+            node = rclpy.create_node("launcher", context=ctx, namespace=robot_namespace(args, r))
+            monitors.append(EpisodeMonitor(node, hybrid, guarded, stamped, ex, reset))
+        readers = chain_readers(args, False)
+
+        def ready(m: EpisodeMonitor) -> bool:
+            n = m.node
+            return (
+                n.count_publishers("cmd_vel") >= 2  # the controller's (or monitor's) and ours
+                and all(n.count_subscribers(t) >= k for t, k in readers.items())
+                and (not guarded or n.count_publishers("cmd_vel_nav") >= 1)
+                and m.publishers_ready()
+            )
+
+        try:
+            for m in monitors:
+                m.client.wait_connected(60, alive)
+            bring_up(launcher, group, ex, alive)
+            spin_until(launcher, lambda: (alive() or True) and all(ready(m) for m in monitors),
+                       60, ex, what=f"the stacks of {', '.join(robots)}")  # fmt: skip
+            limit = 600.0 if args.realtime else 300.0
+            for k in range(args.first_episode, args.first_episode + args.episodes):
+                recs = run_together(monitors, k, episode_seed(args.seed, k), limit, alive)
+                episodes.append({r: rec.as_dict() for r, rec in zip(robots, recs, strict=True)})
+                line = "  ".join(f"{r} {rec.outcome:<9} {rec.sim_time:5.1f} s"
+                                 for r, rec in zip(robots, recs, strict=True))  # fmt: skip
+                print(f"episode {k}: {line}", flush=True)
+        except STOPS as e:
+            rc = report_stop(e)
+        finally:
+            for m in monitors:
+                m.client.close()
+                m.node.destroy_node()
+            ex.remove_node(launcher)
+            launcher.destroy_node()
+            ctx.try_shutdown()
+            group.stop_all()
+    if not episodes:
+        return rc
+    summary: dict = {}
+    for r in robots:
+        print(f"\n== {r} ==")
+        summary[r] = print_summary([e[r] for e in episodes])
+
+    def share(name: str, hits: int) -> dict:
+        lo, hi = wilson_interval(hits, len(episodes))
+        print(f"{name}: {hits} of {len(episodes)} episodes ({100 * hits / len(episodes):.0f}%, "
+              f"95% [{100 * lo:.0f}, {100 * hi:.0f}])")  # fmt: skip
+        return {"episodes": hits, "rate": hits / len(episodes), "low": lo, "high": hi}
+
+    print()
+    contact = [any((rec.get("failure") or {}).get("hit_kind") == "robot" for rec in e.values())
+               for e in episodes]  # fmt: skip
+    summary["robot_contact"] = share("robot-robot contact", sum(contact))
+    arrived = [all(rec["outcome"] == "SUCCESS" for rec in e.values()) for e in episodes]
+    summary["all_arrived"] = share("every robot arrived", sum(arrived))
+    if args.summary:
+        write_json_atomic(args.summary, {
+            **run_settings(args), "robots": len(robots), "pair": args.pair, "seed": args.seed,
+            "mode": "realtime" if args.realtime else "lockstep",
+            "episodes": episodes, "summary": summary,
+        })  # fmt: skip
+    return rc
+
+
 def cmd_bringup(args: argparse.Namespace) -> int:
     """The stack up with the simulator free-running in real time, waiting for goals on
     `navigate_to_pose`, `navigate_through_poses` and `goal_pose` until Ctrl-C."""
-    import os
-
     policy = checked_policy(args, "bringup")
     if policy is None:
         return 2
@@ -634,42 +793,34 @@ def cmd_bringup(args: argparse.Namespace) -> int:
     ) as group:
         recorder = start_stack(group, args, policy, bringup=True)
         print("nodes: " + ", ".join(f"{c.name} (pid {c.pid})" for c in group.children), flush=True)
-        import rclpy
         from geometry_msgs.msg import Pose2D
         from hybridnav_msgs.srv import ResetEpisode
-        from rclpy.context import Context
 
         from hybridnav_ros.recorder_matching import RecorderMatching
         from hybridnav_ros.waiting import call_service, make_executor, spin_until
 
-        os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
-        ctx = Context()
-        rclpy.init(args=[], context=ctx, domain_id=group.domain_id)  # not our CLI
-        node = rclpy.create_node("launcher", context=ctx, namespace=namespace(args))
+        ctx, node = launcher_node(group, namespace(args))
         ex = make_executor(ctx)
         ex.add_node(node)
-
-        def alive() -> bool:
-            dead = group.first_dead()
-            if dead is not None:
-                raise ChildDiedError(died(dead))
-            return True
+        alive = child_watch(group)
 
         goal_readers = chain_readers(args, recorder is not None)["navigation/goal"]
+        stacks = [robot_namespace(args, r).rstrip("/") for r in robot_names(args)]
 
         def serving() -> bool:
             names = {n for n, _ in node.get_service_names_and_types()}
-            return (
-                alive()
-                and node.resolve_service_name("navigate_to_pose") + "/_action/send_goal" in names
-                and node.count_subscribers("navigation/goal") >= goal_readers
-                and node.count_publishers("subgoal") >= (args.planner != "none")
+            return alive() and all(
+                f"{ns}/navigate_to_pose/_action/send_goal" in names
+                and node.count_subscribers(f"{ns}/navigation/goal") >= goal_readers
+                and node.count_publishers(f"{ns}/subgoal") >= (args.planner != "none")
+                for ns in stacks
             )
 
         matching = RecorderMatching(node)
         try:
             if not args.autostart:
-                managed = [c.name for c in group.children if c.name in MANAGED_ORDER]
+                managed = [c.name for c in group.children
+                           if c.name.rpartition("/")[2] in MANAGED_ORDER]  # fmt: skip
                 print(
                     f"--no-autostart: {', '.join(managed)} wait unconfigured for a "
                     "lifecycle manager (configure, then activate, in that order)",
@@ -682,6 +833,9 @@ def cmd_bringup(args: argparse.Namespace) -> int:
             if recorder is not None:
                 recorded = recorded_names(node, args)
                 wait_recording(node, matching, recorded, ex)
+            if args.start is not None and len(stacks) > 1:
+                raise RuntimeError("--start takes one robot: with --robots 2 the starts come "
+                                   "from --seed and --pair")  # fmt: skip
             if args.start is not None:
                 req = ResetEpisode.Request(seed=args.seed, use_start=True)
                 req.start = Pose2D(x=args.start[0], y=args.start[1], theta=args.start[2])
@@ -691,13 +845,12 @@ def cmd_bringup(args: argparse.Namespace) -> int:
                     raise RuntimeError(
                         f"--start {args.start}: the simulator refused: {res.message}"
                     )
-            name = node.resolve_topic_name
+            goals = " and ".join(f"{ns}/navigate_to_pose" for ns in stacks)
             print(
-                f"ready: send a nav2_msgs/action/NavigateToPose goal to "
-                f"{name('navigate_to_pose')} (or NavigateThroughPoses to "
-                f"{name('navigate_through_poses')}), or publish a geometry_msgs/PoseStamped in "
-                f"frame map on {name('goal_pose')} (RViz's 2D Goal Pose, Foxglove's 3D panel); "
-                "Ctrl-C stops",
+                f"ready: send a nav2_msgs/action/NavigateToPose goal to {goals} (or "
+                "NavigateThroughPoses to navigate_through_poses beside it), or publish a "
+                "geometry_msgs/PoseStamped in frame map on goal_pose beside it (RViz's 2D Goal "
+                "Pose, Foxglove's 3D panel); Ctrl-C stops",
                 flush=True,
             )
             while alive():
@@ -1187,6 +1340,21 @@ def add_stack_arguments(p: argparse.ArgumentParser) -> None:
     )  # fmt: skip
 
 
+def add_robots_arguments(p: argparse.ArgumentParser) -> None:
+    """Several robots in one simulator (navigate, bringup)."""
+    p.add_argument(
+        "--robots", type=int, choices=[1, 2], default=1,
+        help="TurtleBot3s in the one simulator (default 1); 2: each robot's stack under its "
+        "own namespace (robot1/, robot2/ under --namespace: robot1/navigate_to_pose, "
+        "robot1/scan, robot1/tf, ...), each robot an obstacle in the other's scan, one /clock",
+    )  # fmt: skip
+    p.add_argument(
+        "--pair", choices=["crossing", "head_on", "independent"], default="crossing",
+        help="--robots 2: robot 2's route against robot 1's, from the scenario seed: crossing "
+        "it (default), head_on (robot 1's reversed) or independent (its own draw)",
+    )  # fmt: skip
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="launch.py", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -1199,6 +1367,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--first-episode", type=int, default=0, help="run episodes K.. of the scenario seed"
     )
     add_stack_arguments(nav)
+    add_robots_arguments(nav)
     nav.add_argument("--realtime", action="store_true")
     nav.add_argument(
         "--log-dir", metavar="DIR", help="the nodes' logs (default: logs/ beside --summary)"
@@ -1235,6 +1404,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--rate", type=float, default=1.0, metavar="R", help="R times real time (default 1)"
     )
     add_stack_arguments(up)
+    add_robots_arguments(up)
     up.add_argument(
         "--xy-goal-tolerance", type=float, default=0.25, metavar="M",
         help="the goal checker's tolerance [m] (Nav2's default 0.25)",

@@ -27,6 +27,7 @@ from rclpy.node import Node
 from hybridnav.task.reward import Outcome
 from hybridnav_ros.conversions import ns_time, stamp_ns
 from hybridnav_ros.lockstep import LockstepClient
+from hybridnav_ros.waiting import SpinExecutor
 
 OUTCOME_NAMES = {o.value: o.name for o in Outcome}
 GOAL_STATUS = {GoalStatus.STATUS_SUCCEEDED: "SUCCEEDED", GoalStatus.STATUS_ABORTED: "ABORTED",
@@ -99,16 +100,24 @@ class EpisodeMonitor:
     """Runs episodes one after another and gathers each one's account from the nodes.
 
     `planning`: a re-planning monitor runs and sends /navigation/planning_stats; `safety`: a
-    collision monitor runs and sends /safety/stats."""
+    collision monitor runs and sends /safety/stats. One robot of several in one simulator:
+    `node` in the robot's namespace, `executor` shared, `reset_service` the simulator's
+    (`run_together` runs their episodes)."""
 
     def __init__(
-        self, node: Node, planning: bool, safety: bool = False, stamped: bool = False
+        self,
+        node: Node,
+        planning: bool,
+        safety: bool = False,
+        stamped: bool = False,
+        executor: SpinExecutor | None = None,
+        reset_service: str = "sim/reset",
     ) -> None:
         self.node = node
         self.planning = planning
         self.safety = safety
         self.safety_stats: dict[int, SafetyStats] = {}
-        self.client = LockstepClient(node, with_scan=False, stamped=stamped)
+        self.client = LockstepClient(node, False, "cmd_vel", stamped, executor, reset_service)
         # every episode's goal goes to the navigator as a user's would
         self.navigator = ActionClient(node, NavigateToPose, "navigate_to_pose")
         self.goal_result = None  # the navigator's answer for the running episode's goal
@@ -281,3 +290,40 @@ class EpisodeMonitor:
             rec.failure = failure_dict(res, rec.outcome, plan)
         rec.wall_time = wall
         return rec
+
+
+def run_together(
+    monitors: list[EpisodeMonitor], index: int, seed: int, timeout: float, alive: Callable[[], None]
+) -> list[EpisodeRecord]:
+    """One episode of several robots in one simulator (its `robots`), one monitor each, in
+    the simulator's order: one reset starts every robot's episode of `seed`, each robot's
+    navigator gets its goal, and the episode is over when every robot's result is in."""
+    lead = monitors[0]
+    before = [len(m.client.results) for m in monitors]
+    end = time.monotonic() + 30.0
+    while True:  # as reset_seen_by_all, over every robot's readers
+        want = min(m.node.count_subscribers("scan") for m in monitors)
+        res = lead.client.reset(seed, timeout=30.0)
+        if not res.success:
+            raise RuntimeError(f"/sim/reset refused seed {seed}: {res.message}")
+        if res.scan_subscribers >= want or time.monotonic() > end:
+            break
+        alive()
+    first = stamp_ns(res.stamp)
+    for m in monitors[1:]:
+        m.client.wait_newer(first - 1, 30.0, after_reset=True)
+    t0 = time.monotonic()
+    records = []
+    for m, start, goal in zip(monitors, res.starts, res.goals, strict=True):
+        records.append(
+            EpisodeRecord(index, seed, [start.x, start.y, start.theta], [goal.x, goal.y])
+        )
+        m.send_goal(goal.x, goal.y, first)
+    while any(len(m.client.results) <= n for m, n in zip(monitors, before, strict=True)):
+        alive()
+        lead.client.executor.spin_once(timeout_sec=0.05)
+        if time.monotonic() - t0 > timeout:
+            raise TimeoutError(f"episode {index} (seed {seed}) not over after {timeout} s")
+    wall = time.monotonic() - t0
+    return [m._finish(rec, m.client.results[-1], wall)
+            for m, rec in zip(monitors, records, strict=True)]  # fmt: skip

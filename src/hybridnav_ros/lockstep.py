@@ -18,7 +18,7 @@ from sensor_msgs.msg import LaserScan
 
 from hybridnav_ros.cmd_vel import CmdVelPublisher
 from hybridnav_ros.conversions import stamp_ns
-from hybridnav_ros.waiting import call_service, make_executor
+from hybridnav_ros.waiting import SpinExecutor, call_service, make_executor
 
 
 class EpisodeEndedError(RuntimeError):
@@ -29,7 +29,11 @@ class LockstepClient:
     """`with_scan=False` (a watcher such as the launcher, which only needs to know that the
     episode moves on): /odom alone marks a new observation, and no scan is delivered to it.
     `command_topic` "cmd_vel_nav" sends the commands through the collision monitor;
-    `stamped` sends them as TwistStamped (a stack with `enable_stamped_cmd_vel`)."""
+    `stamped` sends them as TwistStamped (a stack with `enable_stamped_cmd_vel`).
+
+    One robot of several in one simulator: `node` in the robot's namespace, `reset_service`
+    the simulator's (`/sim/reset`, one for all), and one `executor` shared by the robots'
+    clients."""
 
     def __init__(
         self,
@@ -37,14 +41,17 @@ class LockstepClient:
         with_scan: bool = True,
         command_topic: str = "cmd_vel",
         stamped: bool = False,
+        executor: SpinExecutor | None = None,
+        reset_service: str = "sim/reset",
     ) -> None:
         self.node = node
         self.with_scan = with_scan
-        self.executor = make_executor(node.context)
+        self.own_executor = executor is None
+        self.executor = make_executor(node.context) if executor is None else executor
         self.executor.add_node(node)
         self.stamped = stamped
         self.cmd_vel = CmdVelPublisher(node, command_topic, stamped)
-        self.reset_client = node.create_client(ResetEpisode, "sim/reset")
+        self.reset_client = node.create_client(ResetEpisode, reset_service)
         self.scan: LaserScan | None = None
         self.odom: Odometry | None = None
         self.results: list[EpisodeResult] = []
@@ -152,4 +159,5 @@ class LockstepClient:
 
     def close(self) -> None:
         self.executor.remove_node(self.node)
-        self.executor.shutdown(timeout_sec=0)
+        if self.own_executor:
+            self.executor.shutdown(timeout_sec=0)

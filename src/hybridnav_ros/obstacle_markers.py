@@ -1,5 +1,6 @@
 """Ground truth for bags, plots and the live view: the moving obstacles and the appeared
-boxes of an episode as a `visualization_msgs/MarkerArray` (frame `map`).
+boxes of an episode (and, in a world of several robots, the robots) as a
+`visualization_msgs/MarkerArray` (frame `map`).
 
 Per moving obstacle a CYLINDER or CUBE marker (namespace `moving`, its id in the text of
 a label marker beside it); per random box once it has appeared a CUBE or CYLINDER
@@ -15,11 +16,14 @@ import math
 from builtin_interfaces.msg import Time
 from visualization_msgs.msg import Marker, MarkerArray
 
+from hybridnav.sim.multi_robot import BODY_HEIGHT
+from hybridnav.world.robot import FOOTPRINT_RADIUS
 from hybridnav.world.scene import Scene, moving_position, shape_row
 from hybridnav_ros.conversions import yaw_quaternion
 
 MOVING_RGBA = (0.9, 0.35, 0.1, 0.9)
 BOX_RGBA = (0.15, 0.35, 0.95, 0.9)
+ROBOT_RGBA = (0.2, 0.8, 0.3, 0.9)
 
 
 def shape_marker(ns: str, ident: int, is_circle: bool, row, height: float, rgba, stamp: Time):
@@ -53,9 +57,15 @@ def label_marker(ns: str, ident: int, x: float, y: float, text: str, stamp: Time
 
 
 def obstacle_markers(
-    scene: Scene, appeared_at: dict[int, float], t: float, stamp: Time, first: bool
+    scene: Scene,
+    appeared_at: dict[int, float],
+    t: float,
+    stamp: Time,
+    first: bool,
+    robots: list[tuple[str, float, float]] = (),
 ) -> MarkerArray:
-    """The markers at episode time `t` [s]; `first`: the episode's first array."""
+    """The markers at episode time `t` [s]; `first`: the episode's first array. `robots`
+    (name, x, y): the robots of a world with several, each an obstacle to the others."""
     out = MarkerArray()
     if first:
         clear = Marker(action=Marker.DELETEALL)
@@ -75,4 +85,8 @@ def obstacle_markers(
         text = f"{rb.obstacle_id} at {when:.1f} s" if math.isfinite(when) else rb.obstacle_id
         x, y = float(rb.row[0]), float(rb.row[1])
         out.markers.append(label_marker("appeared_box_label", i, x, y, text, stamp))
+    for k, (name, x, y) in enumerate(robots):
+        row = (x, y, FOOTPRINT_RADIUS)
+        out.markers.append(shape_marker("robot", k, True, row, BODY_HEIGHT, ROBOT_RGBA, stamp))
+        out.markers.append(label_marker("robot_label", k, x, y, name, stamp))
     return out

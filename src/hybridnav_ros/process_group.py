@@ -227,8 +227,8 @@ class ProcessGroup:
     ) -> NodeProcess:
         """Start `script` with `args`; its output goes to LOG_DIR/NAME.log, or to our terminal
         with `to_terminal` (a progress bar the user should see)."""
-        self.log_dir.mkdir(parents=True, exist_ok=True)
-        log_path = None if to_terminal else self.log_dir / f"{name}.log"
+        log_path = None if to_terminal else self.log_dir / f"{name}.log"  # robot1/planner: a folder
+        (self.log_dir if log_path is None else log_path.parent).mkdir(parents=True, exist_ok=True)
         log = None if log_path is None else open(log_path, "wb")  # noqa: SIM115
         popen = subprocess.Popen(
             [self.python, str(script), *args],

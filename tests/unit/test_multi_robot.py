@@ -101,6 +101,26 @@ def test_paired_scenarios_follow_their_mode(world) -> None:
         pair_scenario(world, scene, 0, "sideways")
 
 
+def test_a_crossing_that_meets_a_wall_draws_robot_0_again() -> None:
+    """In dynamic_8x8 the crossing of episode 0 of scenario seed 8 runs into a wall: robot
+    0's route is drawn again, the same one each time, and the pair crosses."""
+    from hybridnav.world.scenario import episode_seed, sample_scenario
+
+    world = load_world(REPO / "worlds/dynamic_8x8.yaml")
+    scene = Scene.of(world)
+    seed = episode_seed(8, 0)
+    first, cross = pair_scenario(world, scene, seed, "crossing")
+    assert first.start != sample_scenario(world, scene, seed).start  # drawn again
+    again = pair_scenario(world, scene, seed, "crossing")
+    assert [(s.start, s.goal) for s in again] == [
+        (first.start, first.goal),
+        (cross.start, cross.goal),
+    ]
+    (sx, sy, _), (gx, gy) = first.start, first.goal
+    (cx, cy, _), (hx, hy) = cross.start, cross.goal
+    assert (gx - sx) * (hx - cx) + (gy - sy) * (hy - cy) == pytest.approx(0.0, abs=1e-9)
+
+
 def test_one_robot_alone_is_the_single_robot_engine() -> None:
     world = load_world(REPO / "worlds/dynamic_8x8.yaml")
     single, multi = EpisodeEngine(world, SimConfig()), MultiRobotEngine(world, 1)

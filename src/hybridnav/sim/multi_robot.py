@@ -51,16 +51,30 @@ def _facing(x: float, y: float, tx: float, ty: float) -> tuple[float, float, flo
 
 
 def pair_scenario(world: World, scene: Scene, seed: int, mode: Mode) -> list[Scenario]:
-    """Robot 0's and robot 1's scenarios of scenario seed `seed` (module docstring); raises
-    SpawnError naming the mode when robot 1 cannot be placed."""
+    """Robot 0's and robot 1's scenarios of scenario seed `seed` (module docstring). When
+    robot 1's route cannot be placed against robot 0's (a crossing into a wall), robot 0's
+    start and goal are drawn again, from `[seed, k]`, k = 1, 2, ...: every seed gives a
+    pair, the same each time. Raises SpawnError naming the mode if 20 draws give none."""
     if mode not in MODES:
         raise ValueError(f"unknown two-robot mode {mode!r}: use one of {', '.join(MODES)}")
-    first = sample_scenario(world, scene, seed)
+    for k in range(20):
+        draw = seed if k == 0 else int(np.random.default_rng([seed, 1000 + k]).integers(2**62))
+        first = sample_scenario(world, scene, draw)
+        if k:  # the episode's random boxes stay the seed's
+            first = sample_scenario(world, scene, seed, first.start, first.goal)
+        try:
+            return [first, _second(world, scene, seed, first, mode)]
+        except SpawnError:
+            continue
+    raise SpawnError(f"two robots, {mode}, seed {seed}: no pair of routes in 20 draws")
+
+
+def _second(world: World, scene: Scene, seed: int, first: Scenario, mode: Mode) -> Scenario:
+    """Robot 1's scenario against robot 0's `first` (SpawnError: none)."""
     (sx, sy, _), (gx, gy) = first.start, first.goal
     clear = 2 * FOOTPRINT_RADIUS + world.spawn.robot.clearance
     if mode == "head_on":
-        second = sample_scenario(world, scene, seed, _facing(gx, gy, sx, sy), (sx, sy))
-        return [first, second]
+        return sample_scenario(world, scene, seed, _facing(gx, gy, sx, sy), (sx, sy))
     if mode == "crossing":
         mx, my = (sx + gx) / 2, (sy + gy) / 2
         half = math.hypot(gx - sx, gy - sy) / 2
@@ -73,7 +87,7 @@ def pair_scenario(world: World, scene: Scene, seed: int, mode: Mode) -> list[Sce
                 half *= 0.8
                 continue
             if min(math.dist(a, (sx, sy)), math.dist(a, (gx, gy))) >= clear:
-                return [first, second]
+                return second
             half *= 0.8
         raise SpawnError(f"two robots, crossing, seed {seed}: no valid route across robot 0's")
     for k in range(1, 100):
@@ -81,7 +95,7 @@ def pair_scenario(world: World, scene: Scene, seed: int, mode: Mode) -> list[Sce
         second = sample_scenario(world, scene, draw)
         (x, y, _), goal = second.start, second.goal
         if math.dist((x, y), (sx, sy)) >= clear and math.dist(goal, (gx, gy)) >= clear:
-            return [first, second]
+            return second
     raise SpawnError(f"two robots, independent, seed {seed}: robot 1 never clear of robot 0")
 
 
