@@ -15,7 +15,6 @@ import argparse
 import sys
 import time
 from contextlib import contextmanager
-from functools import partial
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
@@ -334,18 +333,13 @@ def wait_recording(node, matching, recorded: set[str], executor, timeout: float 
         )
 
 
+NODES = REPO / "nodes"
 PARAMS_FILE = REPO / "config/hybridnav.yaml"  # every node's defaults (make_params_file.py)
 
 
-def node_args(
-    args: argparse.Namespace, params: dict[str, object] | None = None, remaps: list[str] = ()
-) -> list[str]:
-    """A node's `--ros-args`: config/hybridnav.yaml, then the user's `--params-file`s, then
-    `params` (what this run's options set), its remaps and `--log-level`."""
-    from hybridnav_ros.process_group import ros_args
-
-    files = [PARAMS_FILE, *(Path(f).resolve() for f in getattr(args, "params_file", []))]
-    return ros_args(params, files, remaps=remaps, log_level=getattr(args, "log_level", None))
+def params_files(args: argparse.Namespace) -> list[Path]:
+    """config/hybridnav.yaml, then the user's `--params-file`s (a later one wins)."""
+    return [PARAMS_FILE, *(Path(f).resolve() for f in getattr(args, "params_file", []))]
 
 
 def frame_ids(ns: str) -> dict[str, str]:
@@ -410,24 +404,17 @@ def robot_namespace(args: argparse.Namespace, robot: str) -> str:
     return f"{ns}/{robot}" if robot else ns or "/"
 
 
-def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
-    """Start the navigation graph of `navigate` (or, with `bringup`, of `bringup`: a
-    free-running simulator in real time, the navigator, the goal checker's stop); returns
-    the recorder's child, or None. The managed nodes start with `autostart:=false`: the
-    launcher brings them up in order (`bring_up`). With `--robots N` one simulator holds
-    the N robots and each robot's stack runs under its own namespace (robot1/, robot2/: its
-    nodes' logs too), on the one /clock."""
+def stack_graph(args: argparse.Namespace, policy, bringup: bool = False) -> list:
+    """The navigation graph of `navigate` and `evaluate` (or, with `bringup`, of `bringup`:
+    a free-running simulator in real time, the navigator, the goal checker's stop) as data,
+    in start order. The managed nodes get `autostart:=false`: the launcher brings them up
+    in order (`bring_up`). With `--robots N` one simulator holds the N robots and each
+    robot's stack runs under its own namespace (robot1/, robot2/: its nodes' logs too), on
+    the one /clock."""
+    from hybridnav_ros.launch_graph import NodeSpec
     from hybridnav_ros.process_group import namespace_remaps
 
     every = namespace_remaps(namespace(args))  # the simulator's and recorder's
-
-    def start(name: str, params: dict, node_remaps: list[str], robot: str = ""):
-        if name in MANAGED_ORDER:
-            params = {**params, "autostart": False}
-        prefix = f"{robot}/" if robot else ""
-        return group.start(prefix + name, REPO / f"nodes/{name}_node.py",
-                           node_args(args, params, remaps=node_remaps))  # fmt: skip
-
     realtime = bringup or args.realtime
     sim = {"world": args.world, "seed": args.seed, "mode": "realtime" if realtime else "lockstep",
            "min_linear": -args.reverse or 0.0}  # fmt: skip
@@ -444,38 +431,61 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
     else:
         sim.update(frame_ids(namespace(args)))
     sim.update(sim_params(getattr(args, "sim_set", [])))
-    start("simulator", sim, every)
+    graph = [NodeSpec("simulator", NODES / "simulator_node.py", sim, every)]
     for robot in robots:
         ns = robot_namespace(args, robot)
         # one robot: its own clock under --namespace; several: the simulator's one /clock
         remaps = namespace_remaps(ns, own_clock=not robot) + list(getattr(args, "remap", []))
         frames = frame_ids(robot or namespace(args))
-        node_start = partial(start, node_remaps=remaps, robot=robot)
-        start_navigation(node_start, args, policy, frames, realtime, bringup, stamped)
+        nodes = navigation_nodes(args, policy, frames, realtime, bringup, stamped)
+        for name, params in nodes:
+            params = {**params, "autostart": False}  # every one is managed
+            prefix = f"{robot}/" if robot else ""
+            graph.append(NodeSpec(prefix + name, NODES / f"{name}_node.py", params, remaps))
     if args.foxglove is not None:
-        start("foxglove_bridge", {"port": args.foxglove, "use_sim_time": True, **stamped}, every)
+        params = {"port": args.foxglove, "use_sim_time": True, **stamped}
+        graph.append(NodeSpec("foxglove_bridge", NODES / "foxglove_bridge_node.py", params, every))
+    if args.record:
+        params = {"output": str(Path(args.record).resolve()), "use_sim_time": True, **stamped}
+        graph.append(NodeSpec("recorder", NODES / "recorder_node.py", params, every))
+    return graph
+
+
+def print_graph(args: argparse.Namespace, graph: list) -> int:
+    """`--print-graph`: the graph as YAML on stdout, nothing started."""
+    from hybridnav_ros.launch_graph import graph_yaml
+
+    print(graph_yaml(graph, params_files(args), getattr(args, "log_level", None)), end="")
+    return 0
+
+
+def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
+    """Start `stack_graph`; returns the recorder's child, or None."""
+    from hybridnav_ros.launch_graph import start_graph
+
+    children = start_graph(group, stack_graph(args, policy, bringup), params_files(args),
+                           getattr(args, "log_level", None))  # fmt: skip
+    if args.foxglove is not None:
         print(f"live view: Foxglove, Open connection, ws://127.0.0.1:{args.foxglove}, "
               f"layout {REPO / 'config/foxglove_layout.json'}", flush=True)  # fmt: skip
-    if not args.record:
-        return None
-    recorder = {"output": str(Path(args.record).resolve()), "use_sim_time": True, **stamped}
-    return start("recorder", recorder, every)
+    return children.get("recorder")
 
 
-def start_navigation(
-    start, args: argparse.Namespace, policy, frames: dict, realtime: bool, bringup: bool,
+def navigation_nodes(
+    args: argparse.Namespace, policy, frames: dict, realtime: bool, bringup: bool,
     stamped: dict,
-) -> None:  # fmt: skip
-    """One robot's navigation nodes, each through `start(name, params)`."""
+) -> list[tuple[str, dict]]:  # fmt: skip
+    """One robot's navigation nodes and their parameters, in start order."""
     hybrid = args.planner != "none"
     lookahead = float(policy.meta.get("preset", {}).get("lookahead", 1.5))
     # in lockstep every message carries its stamp and the simulator waits for each command:
     # only realtime needs /clock in the nodes (and the controller's stale-input watchdog)
     sim_time = {"use_sim_time": bool(realtime)}
     base = {"robot_base_frame": frames["robot_base_frame"]} if frames else {}
+    nodes: list[tuple[str, dict]] = []
     if hybrid:
-        start("planner", {"algorithm": args.planner, **sim_time})
-        start("subgoal_manager", {
+        nodes.append(("planner", {"algorithm": args.planner, **sim_time}))
+        nodes.append(("subgoal_manager", {
             "lookahead": lookahead,
             "wait_for_monitor": True,
             "yield_horizon": args.yield_horizon,
@@ -483,29 +493,30 @@ def start_navigation(
             **sim_time,
             **base,
             **number_params(args.subgoal_set, "--subgoal-set"),
-        })  # fmt: skip
-        start("replanning_monitor", {**sim_time, **base})
+        }))  # fmt: skip
+        nodes.append(("replanning_monitor", {**sim_time, **base}))
     guarded = args.safety == "monitor"
     # the experiments' goal checker judges as the simulator does: 0.2 m, at any speed
     checker = {"xy_goal_tolerance": args.xy_goal_tolerance} if bringup else EXPERIMENT_CHECKER
-    start(f"{args.controller}_controller", {  # td3 or dwa
+    nodes.append((f"{args.controller}_controller", {  # td3 or dwa
         "policy": str(Path(args.policy).resolve()), "use_subgoals": hybrid,
         "watchdog": bool(realtime), **sim_time,
         "cmd_topic": "cmd_vel_nav" if guarded else "cmd_vel",
         "goal_approach": args.goal_approach, "publish_stop": bool(realtime),
         **checker, **stamped,
-    })  # fmt: skip
+    }))  # fmt: skip
     if guarded:
         # sim time in lockstep too: its fail-safe stop ages the sources by /clock
-        start("collision_monitor", {
+        nodes.append(("collision_monitor", {
             "use_sim_time": True,
             "lockstep": not realtime,
             "min_linear": -args.reverse or 0.0,
             **stamped,
             **base,
             **number_params(args.monitor_set),
-        })  # fmt: skip
-    start("navigator", sim_time)
+        }))  # fmt: skip
+    nodes.append(("navigator", sim_time))
+    return nodes
 
 
 def checked_policy(args: argparse.Namespace, command: str):
@@ -583,6 +594,8 @@ def cmd_navigate(args: argparse.Namespace) -> int:
     policy = checked_policy(args, "navigate")
     if policy is None:
         return 2
+    if args.print_graph:
+        return print_graph(args, stack_graph(args, policy))
     if args.robots > 1:
         return navigate_robots(args, policy)
     hybrid = args.planner != "none"
@@ -787,6 +800,8 @@ def cmd_bringup(args: argparse.Namespace) -> int:
     policy = checked_policy(args, "bringup")
     if policy is None:
         return 2
+    if args.print_graph:
+        return print_graph(args, stack_graph(args, policy, bringup=True))
     rc = 0
     with domain_group(
         Path(args.log_dir or "runs/bringup/logs"), args.domain_id, namespace(args)
@@ -1129,58 +1144,58 @@ def train_stage(
     return final_evaluation(out, world, args.planner, preset.training.eval_seed, episodes, args)
 
 
+def training_graph(
+    args: argparse.Namespace, world: str, steps: int, out: Path, init_from: str | None
+) -> list:
+    """The graph of a training stage through ROS, as data: the simulator, the planning
+    chain (and the collision monitor) and the trainer node, whose progress bar goes to
+    the terminal. Its nodes start themselves (`autostart`): the trainer waits for them."""
+    from hybridnav.learning.presets import load_preset
+    from hybridnav_ros.launch_graph import NodeSpec
+
+    preset = load_preset(args.preset)
+    hybrid = args.planner != "none"
+    graph = [
+        NodeSpec("simulator", NODES / "simulator_node.py", {"world": world, "seed": args.seed})
+    ]
+    if hybrid:
+        graph += [
+            NodeSpec("planner", NODES / "planner_node.py", {"algorithm": args.planner}),
+            NodeSpec("subgoal_manager", NODES / "subgoal_manager_node.py",
+                     {"lookahead": preset.lookahead, "wait_for_monitor": True}),
+            NodeSpec("replanning_monitor", NODES / "replanning_monitor_node.py"),
+        ]  # fmt: skip
+    if args.safety == "monitor":  # in the loop, without reverse (the simulator's v >= 0)
+        params = {"use_sim_time": True, "lockstep": True}
+        graph.append(NodeSpec("collision_monitor", NODES / "collision_monitor_node.py", params))
+    params = {
+        "algorithm": args.algorithm,
+        "preset": args.preset,
+        "use_subgoals": hybrid,
+        "steps": steps,
+        "seed": args.seed,
+        "out": str(out.resolve()),
+        "world": world,
+        "safety": args.safety == "monitor",
+    }
+    if init_from:
+        params["init_from"] = str(Path(init_from).resolve())
+    params["final_eval"] = 0  # evaluated below, over parallel chains
+    graph.append(NodeSpec("trainer", NODES / "trainer_node.py", params, to_terminal=True))
+    return graph
+
+
 def train_stage_ros(
     args: argparse.Namespace, world: str, steps: int, out: Path, init_from: str | None
 ) -> int:
     """The stage through ROS: the simulator, the planning chain (and the collision monitor)
     and the trainer node on a private domain."""
-    from hybridnav.learning.presets import load_preset
+    from hybridnav_ros.launch_graph import start_graph
 
-    preset = load_preset(args.preset)
-    hybrid = args.planner != "none"
     with domain_group(out / "logs", args.domain_id) as group:
-        sim_params = {"world": world, "seed": args.seed}
-        group.start(
-            "simulator",
-            REPO / "nodes/simulator_node.py",
-            node_args(args, sim_params),
-        )
-        if hybrid:
-            group.start(
-                "planner",
-                REPO / "nodes/planner_node.py",
-                node_args(args, {"algorithm": args.planner}),
-            )
-            group.start(
-                "subgoal_manager",
-                REPO / "nodes/subgoal_manager_node.py",
-                node_args(args, {"lookahead": preset.lookahead, "wait_for_monitor": True}),
-            )
-            group.start(
-                "replanning_monitor", REPO / "nodes/replanning_monitor_node.py", node_args(args)
-            )
-        if args.safety == "monitor":  # in the loop, without reverse (the simulator's v >= 0)
-            group.start(
-                "collision_monitor",
-                REPO / "nodes/collision_monitor_node.py",
-                node_args(args, {"use_sim_time": True, "lockstep": True}),
-            )
-        params = {
-            "algorithm": args.algorithm,
-            "preset": args.preset,
-            "use_subgoals": hybrid,
-            "steps": steps,
-            "seed": args.seed,
-            "out": str(out.resolve()),
-            "world": world,
-            "safety": args.safety == "monitor",
-        }
-        if init_from:
-            params["init_from"] = str(Path(init_from).resolve())
-        params["final_eval"] = 0  # evaluated below, over parallel chains
-        trainer = group.start(
-            "trainer", REPO / "nodes/trainer_node.py", node_args(args, params), to_terminal=True
-        )
+        graph = training_graph(args, world, steps, out, init_from)
+        children = start_graph(group, graph, params_files(args), getattr(args, "log_level", None))
+        trainer = children["trainer"]
         return watch(group, trainer)
 
 
@@ -1332,6 +1347,11 @@ def add_stack_arguments(p: argparse.ArgumentParser) -> None:
     )  # fmt: skip
     p.add_argument("--remap", **REMAP)
     add_params_arguments(p)
+    p.add_argument(
+        "--print-graph", action="store_true",
+        help="print the node graph this command would start (each node's executable, "
+        "parameters over the parameter files, remaps) as YAML, and start nothing",
+    )  # fmt: skip
     p.add_argument(
         "--namespace", default="", metavar="NS",
         help="run the whole stack under the ROS namespace NS (its topics, services and "
