@@ -15,36 +15,35 @@ from hybridnav_ros.process_group import ProcessGroup, ros_args
 REPO = Path(__file__).resolve().parents[2]
 pytestmark = pytest.mark.integration
 
-OPEN_ROOM = """\
+
+def room(name: str, size: float, spawn: str) -> str:
+    """A world file of an empty square room of `size` m with the `spawn` section given."""
+    return f"""\
 format: hybridnav-world/1
-name: open_room
-arena: {size: [5.0, 5.0], wall_thickness: 0.15, wall_height: 0.5}
+name: {name}
+arena: {{size: [{size}, {size}], wall_thickness: 0.15, wall_height: 0.5}}
 walls: []
 static_obstacles: []
 moving_obstacles: []
 random_obstacles: []
 spawn:
+{spawn}"""
+
+
+OPEN_ROOM = room("open_room", 5.0, """\
   robot: {regions: [{type: rect, x: [-1.8, 1.8], y: [-1.8, 1.8]}], clearance: 0.4}
   goal:
     regions: [{type: rect, x: [-1.8, 1.8], y: [-1.8, 1.8]}]
     clearance: 0.4
     min_start_distance: 2.0
-"""
-EMPTY_ROOM = """\
-format: hybridnav-world/1
-name: empty_room
-arena: {size: [4.0, 4.0], wall_thickness: 0.15, wall_height: 0.5}
-walls: []
-static_obstacles: []
-moving_obstacles: []
-random_obstacles: []
-spawn:
+""")  # fmt: skip
+EMPTY_ROOM = room("empty_room", 4.0, """\
   robot:
     regions: [{type: rect, x: [-1.5, -1.4], y: [-0.05, 0.05]}]
     clearance: 0.3
     yaw: [0.0, 0.0]
   goal: {regions: [{type: rect, x: [1.4, 1.5], y: [-0.05, 0.05]}], clearance: 0.3}
-"""
+""")  # fmt: skip
 
 
 def test_two_robots_in_one_simulator(node_procs: ProcessGroup, ros_node, tmp_path: Path) -> None:
