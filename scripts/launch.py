@@ -891,13 +891,23 @@ def cmd_bringup(args: argparse.Namespace) -> int:
     return rc
 
 
+def repo_relative(path: str) -> str:
+    """A file inside this checkout by its path in the repository, so that a committed summary
+    names the same world and policy in every clone (and a suite resumes from it); any other
+    file as given."""
+    try:
+        return str(Path(path).resolve().relative_to(REPO))
+    except ValueError:
+        return path
+
+
 def run_settings(args: argparse.Namespace) -> dict:
     """What `navigate` and `evaluate` ran with, for their summary JSON."""
     return {
         "command": sys.argv,
         "versions": versions(),
-        "world": args.world,
-        "policy": args.policy,
+        "world": repo_relative(args.world),
+        "policy": repo_relative(args.policy),
         "controller": args.controller,
         "planner": args.planner,
         "safety": args.safety,

@@ -82,6 +82,10 @@ def test_a_suite_writes_every_table_and_runs_a_world_once(tmp_path: Path) -> Non
         assert 0.0 <= row["time_score"] <= 0.5
         assert row["rates"]["success"]["low"] <= row["rates"]["success"]["rate"]
     assert (rows["static_4x4"]["time_score"] > 0) == (wins > 0)
+    for world in ("static_4x4", "dynamic_8x8"):  # repository paths: a clone resumes from them
+        summary = json.loads((tmp_path / "ev" / world / "summary.json").read_text())
+        assert summary["world"] == f"worlds/{world}.yaml"
+        assert summary["policy"] == "models/td3_default.pt"
     table = (tmp_path / "ev/suite.md").read_text()
     assert table.startswith("| world | episodes | success |") and "| pooled | 3 |" in table
     again = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
