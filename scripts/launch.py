@@ -270,17 +270,18 @@ def died(child) -> str:
 
 
 @contextmanager
-def domain_group(log_dir: Path, domain_id: int | None, ns: str = "/"):
+def domain_group(log_dir: Path, domain_id: int | None, ns: str = "/", discovery: str = "LOCALHOST"):
     """The run's process group on `--domain-id` (or a leased free one; with a namespace `ns`
     shared with runs in other namespaces), the domain printed so that a user can attach
     their own nodes and tools."""
     from hybridnav_ros.process_group import process_group
 
     exact = domain_id is not None
-    with process_group(log_dir, domain_id, exact=exact, namespace=ns) as group:
+    with process_group(log_dir, domain_id, exact=exact, namespace=ns,
+                       discovery=discovery) as group:  # fmt: skip
         print(
             f"domain: ROS_DOMAIN_ID={group.domain_id} (attach with ROS_DOMAIN_ID="
-            f"{group.domain_id} ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST)",
+            f"{group.domain_id} ROS_AUTOMATIC_DISCOVERY_RANGE={discovery})",
             flush=True,
         )
         yield group
@@ -416,6 +417,9 @@ def stack_graph(args: argparse.Namespace, policy, bringup: bool = False) -> list
 
     every = namespace_remaps(namespace(args))  # the simulator's and recorder's
     realtime = bringup or args.realtime
+    clock = sim_clock(args, realtime)
+    # the recorder and the live view stamp by /clock whenever our simulator runs
+    viewers_clock = clock or not external_robot(args)
     sim = {"world": args.world, "seed": args.seed, "mode": "realtime" if realtime else "lockstep",
            "min_linear": -args.reverse or 0.0}  # fmt: skip
     if getattr(args, "map", None):
@@ -431,22 +435,24 @@ def stack_graph(args: argparse.Namespace, policy, bringup: bool = False) -> list
     else:
         sim.update(frame_ids(namespace(args)))
     sim.update(sim_params(getattr(args, "sim_set", [])))
-    graph = [NodeSpec("simulator", NODES / "simulator_node.py", sim, every)]
+    graph = [] if external_robot(args) else [
+        NodeSpec("simulator", NODES / "simulator_node.py", sim, every)]  # fmt: skip
     for robot in robots:
         ns = robot_namespace(args, robot)
         # one robot: its own clock under --namespace; several: the simulator's one /clock
         remaps = namespace_remaps(ns, own_clock=not robot) + list(getattr(args, "remap", []))
         frames = frame_ids(robot or namespace(args))
-        nodes = navigation_nodes(args, policy, frames, realtime, bringup, stamped)
+        nodes = navigation_nodes(args, policy, frames, realtime, bringup, stamped, clock)
         for name, params in nodes:
             params = {**params, "autostart": False}  # every one is managed
             prefix = f"{robot}/" if robot else ""
             graph.append(NodeSpec(prefix + name, NODES / f"{name}_node.py", params, remaps))
     if args.foxglove is not None:
-        params = {"port": args.foxglove, "use_sim_time": True, **stamped}
+        params = {"port": args.foxglove, "use_sim_time": viewers_clock, **stamped}
         graph.append(NodeSpec("foxglove_bridge", NODES / "foxglove_bridge_node.py", params, every))
     if args.record:
-        params = {"output": str(Path(args.record).resolve()), "use_sim_time": True, **stamped}
+        params = {"output": str(Path(args.record).resolve()),
+                  "use_sim_time": viewers_clock, **stamped}  # fmt: skip
         graph.append(NodeSpec("recorder", NODES / "recorder_node.py", params, every))
     return graph
 
@@ -471,16 +477,30 @@ def start_stack(group, args: argparse.Namespace, policy, bringup: bool = False):
     return children.get("recorder")
 
 
+def external_robot(args: argparse.Namespace) -> bool:
+    """`bringup --no-simulator`: the robot, its map and its clock are someone else's."""
+    return not getattr(args, "simulator", True)
+
+
+def sim_clock(args: argparse.Namespace, realtime: bool) -> bool:
+    """Whether the navigation nodes run on /clock. In lockstep every message carries its
+    stamp and the simulator waits for each command: only realtime needs /clock (and the
+    controller's stale-input watchdog). Without our simulator: `--use-sim-time` (a
+    simulator of yours publishes /clock) or the wall clock (a physical robot)."""
+    if external_robot(args):
+        return bool(args.use_sim_time)
+    return bool(realtime)
+
+
 def navigation_nodes(
     args: argparse.Namespace, policy, frames: dict, realtime: bool, bringup: bool,
-    stamped: dict,
+    stamped: dict, clock: bool,
 ) -> list[tuple[str, dict]]:  # fmt: skip
-    """One robot's navigation nodes and their parameters, in start order."""
+    """One robot's navigation nodes and their parameters, in start order; `clock`: on
+    /clock (`use_sim_time`)."""
     hybrid = args.planner != "none"
     lookahead = float(policy.meta.get("preset", {}).get("lookahead", 1.5))
-    # in lockstep every message carries its stamp and the simulator waits for each command:
-    # only realtime needs /clock in the nodes (and the controller's stale-input watchdog)
-    sim_time = {"use_sim_time": bool(realtime)}
+    sim_time = {"use_sim_time": clock}
     base = {"robot_base_frame": frames["robot_base_frame"]} if frames else {}
     nodes: list[tuple[str, dict]] = []
     if hybrid:
@@ -508,7 +528,7 @@ def navigation_nodes(
     if guarded:
         # sim time in lockstep too: its fail-safe stop ages the sources by /clock
         nodes.append(("collision_monitor", {
-            "use_sim_time": True,
+            "use_sim_time": clock or not external_robot(args),
             "lockstep": not realtime,
             "min_linear": -args.reverse or 0.0,
             **stamped,
@@ -574,13 +594,14 @@ def child_watch(group):
 
 def launcher_node(group, ns: str):
     """The launcher's own rclpy context and node on the group's domain, in namespace `ns`
-    (not our CLI's arguments; discovery on loopback)."""
+    (not our CLI's arguments; discovery as the group's children have it: loopback unless
+    `--discovery-range SUBNET`)."""
     import os
 
     import rclpy
     from rclpy.context import Context
 
-    os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+    os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = getattr(group, "discovery", "LOCALHOST")
     ctx = Context()
     rclpy.init(args=[], context=ctx, domain_id=group.domain_id)
     return ctx, rclpy.create_node("launcher", context=ctx, namespace=ns)
@@ -800,11 +821,18 @@ def cmd_bringup(args: argparse.Namespace) -> int:
     policy = checked_policy(args, "bringup")
     if policy is None:
         return 2
+    refused = external_robot_refusal(args)
+    if refused:
+        sys.stderr.write(f"launch.py bringup: {refused}\n")
+        return 2
     if args.print_graph:
         return print_graph(args, stack_graph(args, policy, bringup=True))
     rc = 0
     with domain_group(
-        Path(args.log_dir or "runs/bringup/logs"), args.domain_id, namespace(args)
+        Path(args.log_dir or "runs/bringup/logs"),
+        args.domain_id,
+        namespace(args),
+        args.discovery_range,
     ) as group:
         recorder = start_stack(group, args, policy, bringup=True)
         print("nodes: " + ", ".join(f"{c.name} (pid {c.pid})" for c in group.children), flush=True)
@@ -860,6 +888,8 @@ def cmd_bringup(args: argparse.Namespace) -> int:
                     raise RuntimeError(
                         f"--start {args.start}: the simulator refused: {res.message}"
                     )
+            if external_robot(args):
+                wait_robot_topics(node, args, ex)
             goals = " and ".join(f"{ns}/navigate_to_pose" for ns in stacks)
             print(
                 f"ready: send a nav2_msgs/action/NavigateToPose goal to {goals} (or "
@@ -889,6 +919,39 @@ def cmd_bringup(args: argparse.Namespace) -> int:
         if recorder is not None:
             report_bag(Path(args.record), codes.get("recorder"))
     return rc
+
+
+def external_robot_refusal(args: argparse.Namespace) -> str:
+    """Why `bringup`'s options do not go together around `--no-simulator` ('' when they do)."""
+    if not external_robot(args):
+        return "--use-sim-time goes with --no-simulator (our simulator's /clock is always used)" \
+            if args.use_sim_time else ""  # fmt: skip
+    for flag, given in (("--start", args.start is not None), ("--map", args.map),
+                        ("--robots", getattr(args, "robots", 1) > 1)):  # fmt: skip
+        if given:
+            return (f"{flag} needs our simulator; with --no-simulator the robot is where your "
+                    "localiser says, the map is your map_server's, and one launcher runs one "
+                    "robot's stack (another under --namespace)")  # fmt: skip
+    return ""
+
+
+ROBOT_TOPICS = {"scan": "your LiDAR driver", "odom": "your base's odometry",
+                "map": "your map_server (latched)"}  # fmt: skip
+
+
+def wait_robot_topics(node, args: argparse.Namespace, executor, timeout: float = 10.0) -> None:
+    """With `--no-simulator`: wait a while for someone to publish the robot's scan, odometry
+    and map, and name those nobody publishes (the stack stays up; goals wait for them)."""
+    topics = {stack_topic(args, name): who for name, who in ROBOT_TOPICS.items()}
+    end = time.monotonic() + timeout
+    while (missing := [t for t in topics if node.count_publishers(t) == 0]) and (
+        time.monotonic() < end
+    ):
+        executor.spin_once(timeout_sec=0.1)
+    for t in missing:
+        sys.stderr.write(f"launch.py bringup: nobody publishes {node.resolve_topic_name(t)} "
+                         f"after {timeout:g} s ({topics[t]}); the robot will not move "
+                         "until it does\n")  # fmt: skip
 
 
 def repo_relative(path: str) -> str:
@@ -1386,6 +1449,8 @@ def add_robots_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from hybridnav_ros.process_group import DISCOVERY_RANGES
+
     parser = argparse.ArgumentParser(prog="launch.py", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
 
@@ -1443,6 +1508,23 @@ def build_parser() -> argparse.ArgumentParser:
         "--no-autostart", dest="autostart", action="store_false",
         help="leave the managed nodes unconfigured, for your own lifecycle manager to bring "
         "up through their ~/change_state services (Nav2's lifecycle_manager autostart: false)",
+    )  # fmt: skip
+    up.add_argument(
+        "--no-simulator", dest="simulator", action="store_false",
+        help="start only the navigation nodes, for a robot that is not ours: a physical "
+        "TurtleBot3 or your own simulator publishes scan, odom, /tf (odom -> base_footprint), "
+        "/tf_static (base_footprint -> the LiDAR), map (map_server) and map -> odom (a "
+        "localiser); --world, --map, --seed, --start, --rate and --sim-set do not apply",
+    )  # fmt: skip
+    up.add_argument(
+        "--use-sim-time", action="store_true",
+        help="with --no-simulator: the nodes follow /clock (your simulator's, as Nav2's "
+        "use_sim_time:=True); without it they run on the wall clock, as on a physical robot",
+    )  # fmt: skip
+    up.add_argument(
+        "--discovery-range", choices=DISCOVERY_RANGES, default="LOCALHOST",
+        help="ROS_AUTOMATIC_DISCOVERY_RANGE of every node (default LOCALHOST); SUBNET to "
+        "reach a robot's drivers on another machine (then the DDS traffic leaves loopback)",
     )  # fmt: skip
     up.add_argument("--log-dir", metavar="DIR", help="the nodes' logs (runs/bringup/logs)")
     up.add_argument(

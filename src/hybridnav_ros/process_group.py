@@ -121,11 +121,19 @@ def lease_domain_id(
     raise RuntimeError(f"no free ROS_DOMAIN_ID in {DOMAIN_IDS} (locks in {LOCK_DIR})")
 
 
-def ros_env(domain_id: int, base: dict[str, str] | None = None) -> dict[str, str]:
-    """The environment of a child node: private domain, loopback discovery, unbuffered."""
+DISCOVERY_RANGES = ("LOCALHOST", "SUBNET")  # SUBNET only when asked: a robot on the network
+
+
+def ros_env(
+    domain_id: int, base: dict[str, str] | None = None, discovery: str = "LOCALHOST"
+) -> dict[str, str]:
+    """The environment of a child node: private domain, loopback discovery (unless
+    `discovery` says SUBNET, to reach a robot's drivers), unbuffered."""
+    if discovery not in DISCOVERY_RANGES:
+        raise ValueError(f"discovery range {discovery!r}: use one of {DISCOVERY_RANGES}")
     env = dict(os.environ if base is None else base)
     env["ROS_DOMAIN_ID"] = str(domain_id)
-    env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+    env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = discovery
     env.pop("ROS_STATIC_PEERS", None)
     env["RMW_IMPLEMENTATION"] = "rmw_fastrtps_cpp"
     env["PYTHONUNBUFFERED"] = "1"
@@ -216,6 +224,7 @@ class ProcessGroup:
     log_dir: Path
     python: str = sys.executable
     children: list[NodeProcess] = field(default_factory=list)
+    discovery: str = "LOCALHOST"  # ROS_AUTOMATIC_DISCOVERY_RANGE of every child
 
     def start(
         self,
@@ -234,7 +243,7 @@ class ProcessGroup:
             [self.python, str(script), *args],
             stdout=log,
             stderr=None if log is None else subprocess.STDOUT,
-            env=ros_env(self.domain_id, env),
+            env=ros_env(self.domain_id, env, self.discovery),
             start_new_session=True,  # our Ctrl-C reaches children only through stop()
         )
         if log is not None:
@@ -266,12 +275,17 @@ class ProcessGroup:
 
 @contextmanager
 def process_group(
-    log_dir: Path, domain_id: int | None = None, exact: bool = False, namespace: str = ""
+    log_dir: Path,
+    domain_id: int | None = None,
+    exact: bool = False,
+    namespace: str = "",
+    discovery: str = "LOCALHOST",
 ) -> Iterator[ProcessGroup]:
     """A `ProcessGroup` on a leased domain (exactly `domain_id` with `exact`, shared with
     other namespaces with a `namespace`); on exit every child is stopped, even on error."""
+    ros_env(0, {}, discovery)  # a bad range fails before a domain is taken
     lease = lease_domain_id(domain_id, exact, namespace)
-    group = ProcessGroup(lease.domain_id, log_dir)
+    group = ProcessGroup(lease.domain_id, log_dir, discovery=discovery)
     try:
         yield group
     finally:

@@ -29,19 +29,25 @@ def bringup(tmp_path: Path, monkeypatch: pytest.MonkeyPatch):
 
 
 def bring_up(
-    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, where: list[str], ready: str = "ready:"
-):
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, where: list[str], ready: str = "ready:",
+    robot: dict | None = None,
+):  # fmt: skip
     """The bring-up on a free domain (leased, let go, then taken by the launcher), and the
-    test's own node on it, once the launcher prints a line starting with `ready`."""
+    test's own node on it, once the launcher prints a line starting with `ready`. With
+    `robot` (the simulator's parameters), a simulator started by hand plays a robot that is
+    not the launcher's (`bringup --no-simulator`)."""
     import rclpy
     from rclpy.context import Context
 
-    from hybridnav_ros.process_group import lease_domain_id
+    from hybridnav_ros.process_group import ProcessGroup, lease_domain_id, ros_args
 
     lease = lease_domain_id()
     ros_domain = lease.domain_id
     lease.release()
     monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    outside = ProcessGroup(ros_domain, tmp_path / "robot_logs")
+    if robot is not None:
+        outside.start("robot", REPO / "nodes/simulator_node.py", ros_args(robot))
     cmd = [sys.executable, str(REPO / "scripts/launch.py"), "bringup", *where,
            "--rate", str(RATE), "--domain-id", str(ros_domain),
            "--log-dir", str(tmp_path / "logs")]  # fmt: skip
@@ -72,6 +78,7 @@ def bring_up(
         except subprocess.TimeoutExpired:
             proc.kill()
             proc.wait()
+        outside.stop_all()
 
 
 class Client:
@@ -326,3 +333,39 @@ def test_no_autostart_leaves_the_bring_up_to_the_users_lifecycle_manager(
         assert proc.poll() is None
     finally:
         up.close()
+
+
+def test_bringup_without_our_simulator_drives_a_robot_that_is_not_ours(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """`bringup --no-simulator --use-sim-time`: the launcher starts only the navigation
+    nodes; the robot, its map, /tf and /clock come from a simulator started apart from it
+    (as a user's Gazebo, or a TurtleBot3's drivers and map_server, would publish them), and
+    a NavigateToPose goal is reached."""
+    from action_msgs.msg import GoalStatus
+    from geometry_msgs.msg import Pose2D
+    from hybridnav_msgs.srv import ResetEpisode
+
+    from hybridnav_ros.waiting import call_service
+
+    robot = {"world": str(REPO / "worlds/static_4x4.yaml"), "mode": "realtime",
+             "real_time_factor": RATE, "end_episodes": False, "publish_goal": False}  # fmt: skip
+    up = bring_up(tmp_path, monkeypatch, ["--no-simulator", "--use-sim-time"], robot=robot)
+    proc, node = next(up)
+    try:
+        c = Client(node)
+        assert c.to_pose.wait_for_server(timeout_sec=10)
+        req = ResetEpisode.Request(seed=0, use_start=True)
+        req.start = Pose2D(x=START[0], y=START[1], theta=START[2])
+        reset = node.create_client(ResetEpisode, "sim/reset")
+        assert call_service(node, reset, req, 30.0, c.ex).success
+        c.spin_until(lambda: c.odom is not None and distance(c.odom, *START[:2]) < 0.05, 10,
+                     "the robot at its start")  # fmt: skip
+        res = c.result(c.send(*GOAL), 120)
+        assert res.status == GoalStatus.STATUS_SUCCEEDED, res.result.error_msg
+        assert distance(c.odom, *GOAL) < 0.25
+        assert proc.poll() is None
+    finally:
+        up.close()
+    graph = (tmp_path / "logs").glob("*.log")
+    assert "simulator" not in {p.stem for p in graph}  # the launcher started none of its own

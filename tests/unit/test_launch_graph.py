@@ -59,6 +59,27 @@ def test_bringup_graph_two_robots_one_clock() -> None:
     assert manager["parameters"]["robot_base_frame"] == "robot2/base_footprint"
 
 
+def test_bringup_graph_for_a_robot_that_is_not_ours() -> None:
+    """`bringup --no-simulator`: only the navigation nodes, on the wall clock (a physical
+    robot) or, with `--use-sim-time`, on a simulator's /clock; options that need our
+    simulator are refused, naming themselves."""
+    for flags, on_clock in (((), False), (("--use-sim-time",), True)):
+        doc = printed("bringup", "--no-simulator", *flags)
+        names = [n["name"] for n in doc["nodes"]]
+        assert names == ["planner", "subgoal_manager", "replanning_monitor", "td3_controller",
+                         "collision_monitor", "navigator"]  # fmt: skip
+        assert {n["parameters"]["use_sim_time"] for n in doc["nodes"]} == {on_clock}
+    refusals = ((("--no-simulator", "--start", "0", "0", "0"), "--start needs"),
+                (("--no-simulator", "--robots", "2"), "--robots needs"),
+                (("--use-sim-time",), "--use-sim-time goes with --no-simulator"))  # fmt: skip
+    for flags, refused in refusals:
+        run = subprocess.run([sys.executable, str(REPO / "scripts/launch.py"), "bringup",
+                              *flags, "--print-graph"], capture_output=True, text=True,
+                             timeout=120)  # fmt: skip
+        assert run.returncode == 2 and refused in run.stderr, run.stderr
+        assert run.stdout == ""
+
+
 def test_the_training_graph() -> None:
     """ROS training's graph is data too: the trainer's progress bar goes to the terminal."""
     import argparse
