@@ -14,6 +14,9 @@
     min_ttc_moving: 2.0
     # clearance [m] from the LiDAR to a still point that counts as a collision in the roll-out
     stop_distance: 0.22
+    # clearance [m] from the LiDAR that is contact (the collision rule): when no twist keeps the
+    # margins, the one that keeps off contact longest is sent (from 0)
+    contact_distance: 0.2
     # extra clearance [m] from a moving obstacle
     moving_margin: 0.05
     # growth [m/s] of that margin along the roll-out (the velocity is an estimate)

@@ -67,6 +67,12 @@ PARAMS: dict[str, tuple] = {
         DEFAULTS.stop_distance,
         "clearance [m] from the LiDAR to a still point that counts as a collision in the roll-out",
     ),
+    "contact_distance": (
+        DEFAULTS.contact_distance,
+        "clearance [m] from the LiDAR that is contact (the collision rule): when no twist keeps "
+        "the margins, the one that keeps off contact longest is sent",
+        (0.0, ANY),
+    ),
     "moving_margin": (DEFAULTS.moving_margin, "extra clearance [m] from a moving obstacle"),
     "moving_margin_rate": (
         DEFAULTS.moving_margin_rate,
@@ -125,6 +131,7 @@ class CollisionMonitorNode(ManagedNode):
             min_ttc=float(p["min_ttc"]),
             min_ttc_moving=float(p["min_ttc_moving"]),
             stop_distance=float(p["stop_distance"]),
+            contact_distance=float(p["contact_distance"]),
             moving_margin=float(p["moving_margin"]),
             moving_margin_rate=float(p["moving_margin_rate"]),
             min_linear=float(p["min_linear"]),

@@ -237,6 +237,35 @@ def test_with_the_layer_it_does_not_and_the_interventions_are_counted():
     assert changed > 0 and layer.counts[Decision.PASS] > changed
 
 
+def walker_in_a_corridor(cmd: tuple[float, float], y0: float) -> tuple[float, float]:
+    """A corridor 1.3 m wide; a walker (r 0.15 m) comes down it at 0.24 m/s, 0.1 m off its
+    middle, and does not give way; the policy asks for the same twist all along. Too narrow
+    to pass the walker with the margins: what the layer sends is judged by the collision
+    rule. Returns the least LiDAR clearance to the walls and to the walker over 10 s."""
+    layer = SafetyLayer()
+    p = Pose2(-0.5, y0, 0.0)
+    walls = [wall((-5, 0.725), (5, 0.725)), wall((-5, -0.725), (5, -0.725))]
+    least_wall = least_walker = math.inf
+    for k in range(100):
+        t = 0.1 * k
+        walker = (2.0 - 0.24 * t, 0.1, 0.15)
+        least_wall = min(least_wall, clearance(scene(boxes=walls), p))
+        least_walker = min(least_walker, clearance(scene(circles=[walker]), p))
+        layer.observe(t, (p.x, p.y, p.yaw), scan(scene(circles=[walker], boxes=walls), p), INC)
+        out = layer.check(*cmd)
+        p = integrate_arc(p, out.v, out.w, 0.1)
+    return least_wall, least_walker
+
+
+@pytest.mark.parametrize("cmd, y0", [((0.5, 0.0), 0.4), ((0.5, 2.0), 0.4), ((0.3, 1.0), 0.3)])
+def test_with_no_room_for_the_margins_it_neither_drives_into_a_wall_nor_a_walker(cmd, y0):
+    # as recorded in a generated corridors world: choosing by the margins alone (which all
+    # twists broke), the layer sent these into the wall or the walker (0.135 m, 0.15 m,
+    # 0.179 m); by the time to contact, none comes within the 0.2 m rule
+    least_wall, least_walker = walker_in_a_corridor(cmd, y0)
+    assert least_wall >= 0.2 and least_walker >= 0.2
+
+
 def test_a_robot_wedged_just_outside_the_stop_distance_is_let_go_after_a_while():
     # as recorded in a fixed-scenario timeout: a box corner 0.226 m from the LiDAR, 72 deg
     # to the left, and the policy asking again and again for a hard right turn at full

@@ -7,9 +7,12 @@ velocities. A twist's time to collision is the first time its LiDAR comes within
 `stop_distance` of a still point, or within `stop_distance + moving_margin +
 moving_margin_rate * t` of a moving one (its velocity is an estimate). The command
 passes when that time is at least `min_ttc` for still points and `min_ttc_moving` for
-moving ones; otherwise the admissible twist closest to the command is sent, and when there
-is none, the twist that stays clear longest (relative to those times). A bare stop is no
-refuge here: a stopped robot gets hit by what moves, so stopping is just one candidate.
+moving ones; otherwise the admissible twist closest to the command is sent. When there is
+none (a walker coming down a corridor too narrow to pass it with the margins), the margins
+are no guide: the twist that keeps off contact itself (`contact_distance`, the collision
+rule) longest is sent, then the one that keeps the margins longest. A bare stop is no
+refuge here: a stopped robot gets hit by what moves, so stopping is just one candidate;
+but neither is driving into a wall to keep a margin from a mover.
 
 Two cases a plain approach check gets wrong (Nav2 collision_monitor issues 3171, 4355):
 - pure rotation moves the LiDAR, which sits behind the centre; the roll-out moves it too;
@@ -46,6 +49,10 @@ class SafetyConfig:
     min_ttc_moving: float = 2.0  # [s] the same with a moving obstacle: the robot cannot back
     # away, so it must leave a mover's path while it still has room to turn
     stop_distance: float = 0.22  # [m] from the LiDAR to a still point: the 0.2 m rule + 2 cm
+    # [m] the collision rule itself (design section 6: any surface within 0.2 m of the LiDAR),
+    # what the twists are judged by when none keeps the margins; a mover's points get
+    # `moving_margin_rate` more along the roll-out (its velocity is an estimate)
+    contact_distance: float = 0.2
     moving_margin: float = 0.05  # [m] more for a moving obstacle's points ...
     moving_margin_rate: float = 0.05  # [m/s] ... growing along the roll-out (velocity error)
     stuck_steps: int = 10  # commands stopped in a row after which the robot counts as stuck ...
@@ -133,6 +140,15 @@ class CollisionMonitor:
     ) -> tuple[np.ndarray, np.ndarray, float]:
         """Per twist: the first time along its roll-out that breaks the clearance rule for
         still points, and for moving ones (inf when none); and the clearance now."""
+        clear = self.clearances(v, w, static, moving)
+        ttc_still, ttc_moved = self.breaches(*clear)
+        return ttc_still, ttc_moved, float(min(clear[0][0, 0], clear[1][0, 0]))
+
+    def clearances(
+        self, v: np.ndarray, w: np.ndarray, static: np.ndarray, moving: list[MovingPoints]
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(C, H) distances along each twist's roll-out from its LiDAR to the still points,
+        to the moving ones moved on, and to those turned back (`turn_back_ttc`)."""
         cfg = self.cfg
         paths = lidar_paths(v, w, self.times, self.lidar)  # (C, H, 2)
         reach = cfg.max_linear * cfg.horizon + cfg.stop_distance + 0.1
@@ -156,6 +172,14 @@ class CollisionMonitor:
             moved = np.minimum(moved, self._clearance(paths, p2, m.points, vel))
             if cfg.turn_back_ttc > 0 and receding(m) >= cfg.turn_back_min_recede:
                 back = np.minimum(back, self._clearance(paths, p2, m.points, -vel))
+        return still, moved, back
+
+    def breaches(
+        self, still: np.ndarray, moved: np.ndarray, back: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Per roll-out: the first time it breaks the margins for still points and for
+        moving ones (inf: never)."""
+        cfg = self.cfg
         stuck = self.stopped >= cfg.stuck_steps
         need_still = np.full(len(self.times), cfg.recovery_distance if stuck else cfg.stop_distance)
         need_moved = cfg.stop_distance + cfg.moving_margin + cfg.moving_margin_rate * self.times
@@ -165,7 +189,16 @@ class CollisionMonitor:
         )
         if cfg.turn_back_ttc > 0:  # in units of min_ttc_moving, so margin() takes it as it is
             ttc_moved = np.minimum(ttc_moved, ttc_back * cfg.min_ttc_moving / cfg.turn_back_ttc)
-        return ttc_still, ttc_moved, float(min(still[0, 0], moved[0, 0]))
+        return ttc_still, ttc_moved
+
+    def time_to_contact(self, still: np.ndarray, moved: np.ndarray) -> np.ndarray:
+        """Per roll-out: the first time its LiDAR comes within `contact_distance` of a still
+        point or (plus `moving_margin_rate` a second) of a moving one: the collision rule,
+        without the margins (inf: never)."""
+        cfg = self.cfg
+        touch = np.full(len(self.times), cfg.contact_distance)
+        moving_touch = touch + cfg.moving_margin_rate * self.times
+        return np.minimum(self._first_breach(still, touch), self._first_breach(moved, moving_touch))
 
     def _clearance(
         self, paths: np.ndarray, p2: np.ndarray, points: np.ndarray, vel: np.ndarray
@@ -208,14 +241,16 @@ class CollisionMonitor:
         vs = np.union1d(self.grid_v, [min(max(v_cmd, cfg.min_linear), cfg.max_linear)])
         ws = np.union1d(self.grid_w, [w_cmd])
         gv, gw = (a.ravel() for a in np.meshgrid(vs, ws, indexing="ij"))
-        ts, tm, _ = self.time_to_collision(gv, gw, static, moving)
+        clear = self.clearances(gv, gw, static, moving)
+        ts, tm = self.breaches(*clear)
         margin = self.margin(ts, tm)
         cost = ((gv - v_cmd) / cfg.max_linear) ** 2 + ((gw - w_cmd) / cfg.max_angular) ** 2
         ok = margin >= 1.0
         if ok.any():
             k = int(np.argmin(np.where(ok, cost, np.inf)))
-        else:  # nothing stays clear long enough: the longest clear, then the closest
-            k = int(np.lexsort((cost, -margin))[0])
+        else:  # nothing keeps the margins: the longest off contact, the longest clear, the closest
+            touch = self.time_to_contact(clear[0], clear[1])
+            k = int(np.lexsort((cost, -margin, -touch))[0])
         v, w = float(gv[k]), float(gw[k])
         if v == 0.0 and w == 0.0:
             decision = Decision.STOPPED
