@@ -40,7 +40,7 @@ DEMO_OUT := runs/demo
 demo: setup
 	rm -rf $(DEMO_OUT)
 	$(VPY) scripts/launch.py navigate --world worlds/dynamic_8x8.yaml --episodes 5 --seed 0 \
-	  --policy models/td3_rrt_default.pt --planner rrt \
+	  --policy models/td3_rrt_worlds.pt --planner rrt \
 	  --record $(DEMO_OUT)/bag --summary $(DEMO_OUT)/summary.json
 	$(VPY) scripts/plot_bag.py $(DEMO_OUT)/bag -o $(DEMO_OUT)/demo.png
 	@echo "demo: bag $(DEMO_OUT)/bag, drawing $(DEMO_OUT)/demo.png, summary $(DEMO_OUT)/summary.json"

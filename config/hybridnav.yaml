@@ -66,7 +66,7 @@
     # classical baseline on the same inputs (nodes/dwa_controller_node.py)
     controller: "dwa"
     # trained policy file (scripts/launch.py train)
-    policy: "models/td3_rrt_default.pt"
+    policy: "models/td3_rrt_worlds.pt"
     # act towards /subgoal (false: towards /navigation/goal, TD3 alone)
     use_subgoals: true
     # sim seconds after which a stale scan or sub-goal stops the robot (from 0)
@@ -337,7 +337,7 @@
     # classical baseline on the same inputs (nodes/dwa_controller_node.py)
     controller: "td3"
     # trained policy file (scripts/launch.py train)
-    policy: "models/td3_rrt_default.pt"
+    policy: "models/td3_rrt_worlds.pt"
     # act towards /subgoal (false: towards /navigation/goal, TD3 alone)
     use_subgoals: true
     # sim seconds after which a stale scan or sub-goal stops the robot (from 0)

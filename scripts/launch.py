@@ -18,6 +18,8 @@ from contextlib import contextmanager
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
+# the shipped default (models/README.md): TD3 + RRT trained across generated worlds
+DEFAULT_POLICY = "models/td3_rrt_worlds.pt"
 SAFETY = {
     "choices": ["off", "monitor"],
     "default": "monitor",
@@ -1399,7 +1401,7 @@ def add_params_arguments(p: argparse.ArgumentParser) -> None:
 
 def add_stack_arguments(p: argparse.ArgumentParser) -> None:
     """The navigation stack's options, the same for navigate, evaluate and bringup."""
-    p.add_argument("--policy", default=str(REPO / "models/td3_rrt_default.pt"))
+    p.add_argument("--policy", default=str(REPO / DEFAULT_POLICY))
     p.add_argument(
         "--controller", choices=["td3", "dwa"], default="td3",
         help="the local controller: td3 (the trained --policy) or dwa (the dynamic window "

@@ -8,6 +8,13 @@ steps, seed, world, commit, preset, training wall time, and the evaluation on th
 fixed 100-scenario set from RUN/final_eval.json, also split by whether an episode
 needs a detour: an A* path at least 1.3x the straight line, design section 5), and
 copies the CSV learning curves to results/learning_curves/NAME_*.csv.
+
+    python scripts/ship_model.py runs/td3_rrt_worlds --name td3_rrt_worlds \
+        --evaluation results/issue26/td3_pool_seed11_280k_alone_dynamic_8x8.json
+
+`--evaluation` takes the evaluation from a `launch.py evaluate` summary instead (a run
+trained in process across worlds has no final_eval.json of the fixed set): its episodes'
+seeds and outcomes, and the command that ran it.
 """
 
 from __future__ import annotations
@@ -70,6 +77,17 @@ def train_wall_s(run: Path) -> float | None:
     return round(logged_training(path)[1], 1) if path.exists() else None
 
 
+def final_eval(summary_path: Path) -> dict:
+    """An `evaluate` summary in final_eval.json's shape: one row per episode (seed,
+    outcome), the mean return, and where it came from."""
+    summary = json.loads(summary_path.read_text())
+    episodes = summary["episodes"]
+    rows = [{"seed": e["seed"], "outcome": e["outcome"]} for e in episodes]
+    mean = sum(e["cumulative_reward"] for e in episodes) / max(len(episodes), 1)
+    return {"rows": rows, "mean_return": mean, "command": summary.get("command"),
+            "file": str(summary_path)}  # fmt: skip
+
+
 def outcome_rates(rows: list[dict]) -> dict:
     return {"episodes": len(rows), **rates([r["outcome"] for r in rows])}
 
@@ -79,11 +97,17 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("run", type=Path)
     ap.add_argument("--name", required=True)
     ap.add_argument("--notes", default="")
+    ap.add_argument(
+        "--evaluation", type=Path, metavar="SUMMARY.json",
+        help="a `launch.py evaluate` summary to take the evaluation from (default: "
+        "RUN/final_eval.json)",
+    )  # fmt: skip
     args = ap.parse_args(argv)
     import torch
 
     run = args.run
-    ev = json.loads((run / "final_eval.json").read_text())
+    ev = final_eval(args.evaluation) if args.evaluation else json.loads(
+        (run / "final_eval.json").read_text())  # fmt: skip
     ckpt = torch.load(run / "checkpoint.pt", map_location="cpu", weights_only=True)
     meta = ckpt["extra"]["meta"]
     world = meta["world"]
@@ -117,6 +141,7 @@ def main(argv: list[str] | None = None) -> int:
             "needs_detour": outcome_rates(detour),
             "direct": outcome_rates(direct),
             "mean_return": ev["mean_return"],
+            **({"command": ev["command"], "file": ev["file"]} if "file" in ev else {}),
         },
         "observation_size": int(ckpt["obs_size"]),
         "notes": args.notes,

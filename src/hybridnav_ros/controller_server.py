@@ -76,7 +76,7 @@ PARAMS: dict[str, tuple] = {
         "td3: the trained policy; dwa: the dynamic window approach (hybridnav.planning.dwa), "
         "a classical baseline on the same inputs (nodes/dwa_controller_node.py)",
     ),
-    "policy": ("models/td3_rrt_default.pt", "trained policy file (scripts/launch.py train)"),
+    "policy": ("models/td3_rrt_worlds.pt", "trained policy file (scripts/launch.py train)"),
     "use_subgoals": (True, "act towards /subgoal (false: towards /navigation/goal, TD3 alone)"),
     "input_timeout": (
         0.5,
