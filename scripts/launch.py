@@ -420,8 +420,7 @@ def stack_graph(args: argparse.Namespace, policy, bringup: bool = False) -> list
     every = namespace_remaps(namespace(args))  # the simulator's and recorder's
     realtime = bringup or args.realtime
     clock = sim_clock(args, realtime)
-    # the recorder and the live view stamp by /clock whenever our simulator runs
-    viewers_clock = clock or not external_robot(args)
+    viewers_clock = always_sim_clock(args, realtime)
     sim = {"world": args.world, "seed": args.seed, "mode": "realtime" if realtime else "lockstep",
            "min_linear": -args.reverse or 0.0}  # fmt: skip
     if getattr(args, "map", None):
@@ -494,6 +493,13 @@ def sim_clock(args: argparse.Namespace, realtime: bool) -> bool:
     return bool(realtime)
 
 
+def always_sim_clock(args: argparse.Namespace, realtime: bool) -> bool:
+    """Whether the nodes that age or stamp by /clock even in lockstep (the collision
+    monitor's fail-safe stop, the recorder, the live view) run on it: whenever our
+    simulator runs, else as `sim_clock` says."""
+    return sim_clock(args, realtime) or not external_robot(args)
+
+
 def navigation_nodes(
     args: argparse.Namespace, policy, frames: dict, realtime: bool, bringup: bool,
     stamped: dict, clock: bool,
@@ -530,7 +536,7 @@ def navigation_nodes(
     if guarded:
         # sim time in lockstep too: its fail-safe stop ages the sources by /clock
         nodes.append(("collision_monitor", {
-            "use_sim_time": clock or not external_robot(args),
+            "use_sim_time": always_sim_clock(args, realtime),
             "lockstep": not realtime,
             "min_linear": -args.reverse or 0.0,
             **stamped,
@@ -603,7 +609,7 @@ def launcher_node(group, ns: str):
     import rclpy
     from rclpy.context import Context
 
-    os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = getattr(group, "discovery", "LOCALHOST")
+    os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = group.discovery
     ctx = Context()
     rclpy.init(args=[], context=ctx, domain_id=group.domain_id)
     return ctx, rclpy.create_node("launcher", context=ctx, namespace=ns)
