@@ -891,7 +891,7 @@ def cmd_bringup(args: argparse.Namespace) -> int:
                 req = ResetEpisode.Request(seed=args.seed, use_start=True)
                 req.start = Pose2D(x=args.start[0], y=args.start[1], theta=args.start[2])
                 client = node.create_client(ResetEpisode, "sim/reset")
-                res = call_service(node, client, req, 30.0, ex)
+                res = call_service(node, client, req, 30.0, ex, resend_after=10.0)
                 if not res.success:
                     raise RuntimeError(
                         f"--start {args.start}: the simulator refused: {res.message}"

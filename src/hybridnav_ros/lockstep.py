@@ -134,7 +134,9 @@ class LockstepClient:
             req.use_start, req.start = True, Pose2D(x=start[0], y=start[1], theta=start[2])
         if goal is not None:
             req.use_goal, req.goal = True, Pose2D(x=goal[0], y=goal[1], theta=0.0)
-        res = call_service(self.node, self.reset_client, req, timeout, self.executor)
+        res = call_service(
+            self.node, self.reset_client, req, timeout, self.executor, resend_after=timeout / 3
+        )  # a reset with its seed may be served twice: the same episode
         if res.success:  # the episode's first observation (not an older one still in flight)
             self.wait_newer(stamp_ns(res.stamp) - 1, timeout, after_reset=True)
         return res

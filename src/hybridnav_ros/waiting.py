@@ -141,13 +141,31 @@ def call_service(
     request: Any,
     timeout: float = 10.0,
     executor: SpinExecutor | None = None,
+    resend_after: float | None = None,
 ) -> Any:
-    """Call a service and wait for the response, spinning once at a time."""
+    """Call a service and wait for the response, spinning once at a time.
+
+    `resend_after` (only for a request that may be served twice, such as a reset with its
+    seed): with no answer by then, forget the request and send it again, and wait for the
+    answer to the second (a first that was only slow is then served first, and the second
+    reset is the one the caller sees). Fast DDS drops a response when the server's reply
+    writer has not yet matched a client it has just discovered ("failed to send response
+    (timeout)"), which a loaded host shows on the first call; `wait_for_service` cannot tell
+    that from the client's side."""
     srv = client.srv_name
     if not client.wait_for_service(timeout_sec=timeout):
         raise TimeoutError(f"service {srv} not available after {timeout:.1f} s")
+    deadline = time.monotonic() + timeout
     future = client.call_async(request)
-    spin_until(node, future.done, timeout, executor, what=f"response of {srv}")
+    what = f"response of {srv}"
+    if resend_after is not None and resend_after < timeout:
+        try:
+            spin_until(node, future.done, resend_after, executor, what=what)
+        except TimeoutError:
+            client.remove_pending_request(future)
+            future = client.call_async(request)
+            what += " (sent twice)"
+    spin_until(node, future.done, max(0.0, deadline - time.monotonic()), executor, what=what)
     exc = future.exception()
     if exc is not None:
         raise RuntimeError(f"service {srv} failed: {exc}") from exc
