@@ -27,11 +27,13 @@ def reset_server(ros_node, on_reset: Callable, threads: int) -> Iterator[None]:
     )
     ex = MultiThreadedExecutor(num_threads=threads, context=ros_node.context)
     ex.add_node(server)
-    threading.Thread(target=ex.spin, daemon=True).start()
+    spinner = threading.Thread(target=ex.spin, daemon=True)
+    spinner.start()
     try:
         yield
     finally:
         ex.shutdown(timeout_sec=2.0)
+        spinner.join(timeout=5.0)
         server.destroy_node()
 
 
