@@ -3,8 +3,11 @@
 
 Plans on the newest /global_costmap, or on /map until one arrives. Cells of
 value >= 99 (obstacle or inflated) are blocked; a /map is inflated here by
-`inflation_radius`. A bad request returns an empty plan and logs one line with
-the reason; the node never dies of a request.
+`inflation_radius`. Where the costmap's free cells do not join start and goal but the
+inflated /map's do (what the scan sees fills a corridor), the route is planned on /map
+alone (`hybridnav.planning.planner.plan_route`); where neither does, the answer comes at
+once. A bad request returns an empty plan and logs one line with the reason; the node
+never dies of a request.
 """
 
 from __future__ import annotations
@@ -19,7 +22,7 @@ from nav_msgs.srv import GetPlan
 from rclpy.qos import DurabilityPolicy, QoSProfile
 
 from hybridnav.planning.costmap import Costmap, CostmapConfig
-from hybridnav.planning.planner import NoPath, plan_with_escape
+from hybridnav.planning.planner import NoPath, plan_route
 from hybridnav.planning.planner_registry import default_replan_timeout, make_planner, query_seed
 from hybridnav_ros.conversions import costmap_from_msg, grid_from_msg
 from hybridnav_ros.diagnostics import OK, WARN
@@ -73,6 +76,7 @@ class PlannerNode(ManagedNode):
         self.escape = float(p["escape_distance"])
         self.hard: np.ndarray | None = None  # obstacle cells (None: the costmap's lethal cells)
         self.costmap: Costmap | None = None
+        self.map_costmap: Costmap | None = None  # /map alone, inflated: the fallback
         self.frame = "map"
         self.from_costmap = False
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
@@ -89,10 +93,12 @@ class PlannerNode(ManagedNode):
         )
 
     def on_map(self, msg: OccupancyGrid) -> None:
-        if self.from_costmap:
-            return
-        self.frame = msg.header.frame_id or "map"
-        self.costmap = Costmap(grid_from_msg(msg), CostmapConfig(inflation_radius=self.inflation))
+        self.map_costmap = Costmap(
+            grid_from_msg(msg), CostmapConfig(inflation_radius=self.inflation)
+        )
+        if not self.from_costmap:
+            self.frame = msg.header.frame_id or "map"
+            self.costmap = self.map_costmap
 
     def on_costmap(self, msg: OccupancyGrid) -> None:
         self.costmap, self.hard = costmap_from_msg(msg)
@@ -121,9 +127,8 @@ class PlannerNode(ManagedNode):
             if not replan and self.seed >= 0 and hasattr(self.planner, "reseed"):
                 self.planner.reseed(query_seed(self.seed, start, goal))
             try:
-                out = plan_with_escape(
-                    self.planner, self.costmap, start, goal, timeout, self.escape, self.hard
-                )
+                out = plan_route(self.planner, self.costmap, start, goal, timeout,
+                                 self.escape, self.hard, self.map_costmap)  # fmt: skip
             except Exception as exc:  # a planner bug must not take the service down
                 out = NoPath(f"planner error: {exc!r}")
             self.calls += 1

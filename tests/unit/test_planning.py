@@ -16,6 +16,7 @@ from hybridnav.planning.planner import (
     NoPath,
     Path,
     path_is_free,
+    plan_route,
     plan_with_escape,
     resample,
     shortcut,
@@ -55,6 +56,50 @@ def test_finds_a_path_through_the_gap(name: str) -> None:
 def test_reports_no_path_when_there_is_none(name: str) -> None:
     res = make(name).plan(wall_grid(gap=False), (-1.5, -1.5), (1.5, -1.5), 0.2)
     assert isinstance(res, NoPath) and "no path" in res.reason
+
+
+def corridor(marked: bool) -> Costmap:
+    """6 x 2 m, walls along both long sides; `marked`: a scan saw a body across the middle."""
+    data = np.zeros((40, 120), np.int8)
+    data[:4], data[-4:] = OCCUPIED, OCCUPIED
+    cm = Costmap(Grid(data, 0.05, (-3.0, -1.0)), CostmapConfig(inflation_radius=0.15))
+    if marked:
+        marks = np.zeros(data.shape, bool)
+        marks[4:36:3, 60] = True  # hits 15 cm apart: with the inflation, a wall of them
+        cm.set_marks(marks)
+    return cm
+
+
+def test_free_regions_join_or_not() -> None:
+    assert corridor(False).joined((-2.5, 0.0), (2.5, 0.0))
+    assert not corridor(True).joined((-2.5, 0.0), (2.5, 0.0))
+    assert corridor(True).joined((-2.5, 0.0), (-1.0, 0.3))
+    assert not corridor(False).joined((-2.5, 0.0), (-2.5, 0.95))  # in the wall's inflation
+    assert not corridor(False).joined((-2.5, 0.0), (9.0, 0.0))  # off the map
+
+
+@pytest.mark.parametrize("name", ["rrt", "astar"])
+def test_a_route_the_scan_cuts_is_planned_on_the_map_alone(name: str) -> None:
+    """A walker fills the corridor: no search on the marked costmap can succeed, so the route
+    comes from the map alone, at once, and says so; without the map it is refused at once."""
+    marked, alone = corridor(True), corridor(False)
+    out = plan_route(make(name), marked, (-2.5, 0.0), (2.5, 0.0), 1.0, 0.3, static=alone)
+    assert isinstance(out, Path), getattr(out, "reason", "")
+    assert out.info.get("static_map") == 1.0
+    assert path_is_free(alone, out.points) and not path_is_free(marked, out.points)
+    refused = plan_route(make(name), marked, (-2.5, 0.0), (2.5, 0.0), 1.0, 0.3)
+    assert isinstance(refused, NoPath) and "no free cells join start" in refused.reason
+    # a route the marks leave open is planned on the costmap, as before
+    near = plan_route(make(name), marked, (-2.5, 0.0), (-1.0, 0.3), 1.0, 0.3, static=alone)
+    assert isinstance(near, Path) and "static_map" not in near.info
+    assert path_is_free(marked, near.points)
+
+
+def test_a_route_the_walls_cut_is_refused_naming_both_ends() -> None:
+    out = plan_route(make("rrt"), wall_grid(gap=False), (-1.5, -1.5), (1.5, -1.5), 1.0, 0.3,
+                     static=wall_grid(gap=False))  # fmt: skip
+    assert isinstance(out, NoPath)
+    assert "start (-1.50, -1.50) and goal (1.50, -1.50) at inflation 0.15 m" in out.reason
 
 
 @pytest.mark.parametrize("name", PLANNERS)

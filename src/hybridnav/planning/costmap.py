@@ -48,6 +48,7 @@ class Costmap:
         self._inflated: NDArray[np.bool_] | None = None
         self._lethal: NDArray[np.bool_] | None = None
         self._obstructed: NDArray[np.bool_] | None = None
+        self._regions: NDArray[np.int32] | None = None
 
     @property
     def resolution(self) -> float:
@@ -108,7 +109,7 @@ class Costmap:
         np.add.at(self._cover.reshape(-1), rr[ok] * w + cc[ok], per[ok])
 
     def _invalidate(self) -> None:
-        self._lethal = self._inflated = self._obstructed = None
+        self._lethal = self._inflated = self._obstructed = self._regions = None
 
     def lethal(self) -> NDArray[np.bool_]:
         if self._lethal is None:
@@ -137,6 +138,18 @@ class Costmap:
         if self._obstructed is None:
             self._obstructed = self.lethal() | (self._cover > 0)
         return self._obstructed
+
+    def joined(self, a: tuple[float, float], b: tuple[float, float]) -> bool:
+        """Whether free cells join the cells of `a` and `b` (through cells sharing an edge, as
+        a segment passes from cell to cell): a search between them can succeed at all.
+        The free regions are labelled once per change of the costmap (~1 ms on 11 x 7 m)."""
+        if self._regions is None:
+            self._regions = ndimage.label(~self.blocked())[0]
+        ra, rb = self.static.cell_of(*a), self.static.cell_of(*b)
+        if not (self.static.contains(*ra) and self.static.contains(*rb)):
+            return False
+        la, lb = self._regions[ra], self._regions[rb]
+        return bool(la != 0 and la == lb)
 
     def is_free(self, x: float, y: float) -> bool:
         row, col = self.static.cell_of(x, y)

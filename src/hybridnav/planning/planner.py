@@ -175,3 +175,45 @@ def plan_with_escape(
         pts.append(goal)
     out.points = pts
     return out
+
+
+def plan_route(
+    planner: Planner,
+    costmap: Costmap,
+    start: Point,
+    goal: Point,
+    timeout: float,
+    escape: float,
+    hard: NDArray[np.bool_] | None = None,
+    static: Costmap | None = None,
+) -> Path | NoPath:
+    """The planner server's query: `plan_with_escape` on `costmap`, unless its free cells do
+    not join start and goal at all. Then no search is run for the timeout: if `static` (the
+    map alone, inflated alike) joins them, what the scan sees cuts the route (a walker
+    filling a corridor, a cart in an aisle) and the route is planned on the map alone, as
+    Nav2's clear-costmap recovery would (at once): the robot keeps a way past the walls,
+    and the yield rule and the collision monitor deal with what stands in it (the path's
+    `info["static_map"]` is 1). Else the walls cut it off and the answer says so."""
+    ends = (start, goal)
+    if not all(math.isfinite(v) for v in (*start, *goal)):
+        return plan_with_escape(planner, costmap, start, goal, timeout, escape, hard)
+
+    def cut_off(cm: Costmap, hard_cells: NDArray[np.bool_] | None) -> bool | None:
+        """True: both ends free (after escaping the inflation) but apart; None: an end is not."""
+        s, g = (nearest_free(cm, p, escape, hard_cells) if escape > 0 else p for p in ends)
+        if s is None or g is None or not (cm.is_free(*s) and cm.is_free(*g)):
+            return None
+        return not cm.joined(s, g)
+
+    if not cut_off(costmap, hard):  # joined, or an end the planner names the reason for
+        return plan_with_escape(planner, costmap, start, goal, timeout, escape, hard)
+    if static is not None and static is not costmap and cut_off(static, None) is False:
+        out = plan_with_escape(planner, static, start, goal, timeout, escape)
+        if isinstance(out, Path):
+            out.info["static_map"] = 1.0
+        return out
+    r = costmap.cfg.inflation_radius
+    return NoPath(
+        f"no free cells join start ({start[0]:.2f}, {start[1]:.2f}) and goal "
+        f"({goal[0]:.2f}, {goal[1]:.2f})" + (f" at inflation {r:.2f} m" if r > 0 else "")
+    )

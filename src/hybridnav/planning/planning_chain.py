@@ -20,7 +20,7 @@ import numpy as np
 
 from hybridnav.planning.costmap import Costmap, CostmapConfig
 from hybridnav.planning.obstacle_tracker import ObstacleTracker, Track
-from hybridnav.planning.planner import NoPath, Point, plan_with_escape
+from hybridnav.planning.planner import NoPath, Point, plan_route
 from hybridnav.planning.planner_registry import default_replan_timeout, make_planner, query_seed
 from hybridnav.planning.subgoals import ReplanTriggers, SubGoal, SubGoalSelector
 from hybridnav.world.occupancy import Grid
@@ -69,10 +69,11 @@ class PlanningChain:
             if cfg.replan_timeout >= 0
             else default_replan_timeout(cfg.algorithm, cfg.planning_timeout)
         )
-        self.costmap = Costmap(
-            static,
-            CostmapConfig(inflation_radius=cfg.inflation_radius, mark_max_range=cfg.mark_max_range),
+        cm_cfg = CostmapConfig(
+            inflation_radius=cfg.inflation_radius, mark_max_range=cfg.mark_max_range
         )
+        self.costmap = Costmap(static, cm_cfg)
+        self.map_costmap = Costmap(static, cm_cfg)  # never marked: the planner node's /map
         self.triggers = ReplanTriggers(
             max_deviation=cfg.max_deviation,
             check_radius=cfg.mark_max_range + cfg.inflation_radius + 0.5,
@@ -91,6 +92,7 @@ class PlanningChain:
     def reset(self, goal: Point) -> None:
         """A new episode: forget its marks and plan; the first step plans for `goal`."""
         self.costmap.clear_marks()
+        self.map_costmap.clear_marks()  # the static grid is read afresh, as the costmap's
         self.goal = goal
         self.path: list[Point] = []
         self.progress = 0
@@ -140,8 +142,8 @@ class PlanningChain:
         self.planned, self.last_request = True, t
         t0 = time.perf_counter()
         try:
-            out = plan_with_escape(self.planner, self.costmap, robot, goal, timeout,
-                                   cfg.escape_distance)  # fmt: skip
+            out = plan_route(self.planner, self.costmap, robot, goal, timeout,
+                             cfg.escape_distance, static=self.map_costmap)  # fmt: skip
         except Exception as exc:  # as the planner node: a planner bug is a failed query
             out = NoPath(f"planner error: {exc!r}")
         self.stats.planning_time += time.perf_counter() - t0
