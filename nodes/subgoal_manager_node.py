@@ -20,6 +20,8 @@ With `yield_horizon` > 0 a sub-goal also says `wait` while the robot, driven alo
 plan at `yield_speed`, would meet a tracked mover within that horizon and its own spot is
 clear of it (`hybridnav.planning.yielding.YieldRule`), and with `yield_room` > 0 only for a
 meeting within that distance of a wall or still obstacle of /map: the controller then stops.
+With `yield_refuge` > 0, where the robot's own spot is in the mover's way, the sub-goal is
+first a spot that near to step aside to (no `wait`), then the wait there.
 The robot's pose in the plan's frame is its odometry brought over by TF (`map -> odom`
 at the odometry's stamp), the LiDAR's on the robot `base_footprint -> <the scan's
 frame_id>` (`hybridnav_ros.tf_buffer`). The first sub-goal of each wait also goes out as
@@ -85,6 +87,11 @@ PARAMS: dict[str, tuple] = {
         "[m] wait only for a meeting this near a wall of /map, a passage too narrow to share "
         "(0: anywhere)",
     ),
+    "yield_refuge": (
+        YieldRule.refuge_radius,
+        "[m] where the robot's own spot is in the mover's path, step aside to a safe spot "
+        "this near first (0: never)",
+    ),
     "wait_for_monitor": (
         False,
         "answer an /odom only after the re-planning monitor's tick for it (and the plan it made)",
@@ -114,8 +121,9 @@ class SubGoalManagerNode(ManagedNode):
             wait_clearance=float(p["yield_wait_clearance"]),
             max_wait=float(p["yield_max_wait"]),
             room=float(p["yield_room"]),
+            refuge_radius=float(p["yield_refuge"]),
         )
-        self.walls: WallDistance | None = None  # from /map, for `yield_room`
+        self.walls: WallDistance | None = None  # from /map, for `yield_room` and `yield_refuge`
         tracked = self.selector.mover_horizon > 0 or self.yielding.horizon > 0
         self.tracker = ObstacleTracker() if tracked else None
         self.tolerance_ns = int(float(p["transform_tolerance"]) * 1e9)
@@ -171,7 +179,7 @@ class SubGoalManagerNode(ManagedNode):
         self.tracker.update(stamp * 1e-9, (at.x, at.y, at.yaw), ranges, increment)
 
     def on_map(self, msg: OccupancyGrid) -> None:
-        if self.yielding.room > 0:
+        if self.yielding.room > 0 or self.yielding.refuge_radius > 0:
             self.walls = WallDistance(grid_from_msg(msg))
         if not self.from_costmap:
             cfg = CostmapConfig(inflation_radius=self.inflation)
@@ -259,22 +267,27 @@ class SubGoalManagerNode(ManagedNode):
         if sg is None:
             return
         path, progress = self.selector.path, self.selector.progress
-        wait = self.yielding.should_wait(stamp * 1e-9, (x, y), path, progress, movers, self.walls)
+        yielding = self.yielding.should_wait(
+            stamp * 1e-9, (x, y), path, progress, movers, self.walls
+        )
+        refuge = self.yielding.refuge if yielding else None
+        wait = yielding and refuge is None
+        target = sg.target if refuge is None else refuge
         self.answered += 1
         self.held_back += sg.held_back
         self.waits += wait
         out = SubGoal()
         out.header.stamp, out.header.frame_id = msg.header.stamp, self.frame
-        out.target.x, out.target.y = float(sg.target[0]), float(sg.target[1])
-        out.distance, out.angle = relative_target(x, y, yaw, *sg.target)
-        out.index, out.count, out.is_final = sg.index, sg.count, sg.is_final
+        out.target.x, out.target.y = float(target[0]), float(target[1])
+        out.distance, out.angle = relative_target(x, y, yaw, *target)
+        out.index, out.count, out.is_final = sg.index, sg.count, sg.is_final and refuge is None
         out.wait = wait
         self.pub.publish(out)
-        if wait and not self.waiting:
+        if yielding and not self.waiting:
             event = NavigationEvent(header=out.header, event=NavigationEvent.YIELD)
             event.position.x, event.position.y = x, y
             self.pub_event.publish(event)
-        self.waiting = wait
+        self.waiting = yielding
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -55,6 +55,7 @@ REVERSE = {
 EXPERIMENT_CHECKER = {"xy_goal_tolerance": 0.2, "trans_stopped_velocity": 1e9,
                       "rot_stopped_velocity": 1e9}  # fmt: skip
 YIELD_ROOM = 0.8  # [m] a meeting this near a wall is waited for (the sub-goal manager's yield_room)
+YIELD_REFUGE = 1.0  # [m] a robot in a mover's way steps aside this far at most (yield_refuge)
 YIELD = {
     "dest": "yield_horizon",
     "type": float,
@@ -518,6 +519,7 @@ def navigation_nodes(
             "wait_for_monitor": True,
             "yield_horizon": args.yield_horizon,
             "yield_room": YIELD_ROOM,
+            "yield_refuge": YIELD_REFUGE,
             **sim_time,
             **base,
             **number_params(args.subgoal_set, "--subgoal-set"),

@@ -87,3 +87,38 @@ def test_with_a_room_it_waits_for_a_meeting_in_a_corridor_but_not_in_the_open() 
     assert rule.should_wait(10.0, DOORWAY, PLAN, 0, coming, corridor)
     assert not rule.should_wait(10.0, DOORWAY, PLAN, 0, coming, room)
     assert rule.should_wait(10.0, DOORWAY, PLAN, 0, coming)  # no map: anywhere
+
+
+MIDDLE_PLAN = [(0.0, 0.0), (-1.0, 0.0), (-2.0, 0.0), (-3.0, 0.0)]  # west, down the middle
+
+
+def test_a_robot_in_the_walkers_way_steps_aside_to_a_refuge_then_waits_there() -> None:
+    """The walker comes down the middle of a 2 m corridor, at the robot: waiting where it
+    stands would be waiting to be hit, so the robot first goes to the nearest safe spot
+    off the walker's line, clear of the walls, then waits there."""
+    rule = YieldRule(horizon=6.0, room=1.2, refuge_radius=1.0)
+    coming = [walker(-2.5, 0.3)]
+    walls = WallDistance(corridor_map(1.0))
+    assert rule.should_wait(10.0, (0.0, 0.0), MIDDLE_PLAN, 0, coming, walls)
+    refuge = rule.refuge
+    assert refuge is not None and np.hypot(*refuge) <= 1.0 + 1e-9
+    assert rule.safe_to_wait(refuge, coming) and walls(*refuge) >= rule.wall_margin
+    assert rule.reachable_safely((0.0, 0.0), refuge, coming)
+    # on its way there the refuge holds; once there, the robot waits where it stands
+    half = (refuge[0] / 2, refuge[1] / 2)
+    assert rule.should_wait(10.1, half, MIDDLE_PLAN, 0, coming, walls)
+    assert rule.refuge in (refuge, None)
+    assert rule.should_wait(10.2, refuge, MIDDLE_PLAN, 0, coming, walls)
+    assert rule.refuge is None
+
+
+def test_no_refuge_in_a_corridor_too_narrow_nor_without_a_radius() -> None:
+    coming = [walker(-2.5, 0.3)]
+    narrow = WallDistance(corridor_map(0.55))
+    rule = YieldRule(horizon=6.0, room=1.2, refuge_radius=1.0)
+    assert not rule.should_wait(10.0, (0.0, 0.0), MIDDLE_PLAN, 0, coming, narrow)
+    assert rule.refuge is None
+    wide = WallDistance(corridor_map(1.0))
+    plain = YieldRule(horizon=6.0, room=1.2)
+    assert not plain.should_wait(10.0, (0.0, 0.0), MIDDLE_PLAN, 0, coming, wide)
+    assert plain.refuge is None

@@ -15,6 +15,13 @@ asks the robot to wait while both hold:
   mover coming at the robot is not waited for: the collision monitor deals with it).
 A wait lasts at most `max_wait` seconds; then the robot goes on for as long before it may
 wait again, so that a mover circling nearby cannot hold it for the whole episode.
+
+Where the robot stands is in the mover's path (a walker coming down the corridor's middle,
+which no mover here steps aside for), waiting there only gets it hit. With a
+`refuge_radius` the robot then steps aside first (`refuge`): to the nearest spot within
+that radius that is `wall_margin` off the map's walls, reached by a straight line along
+which no mover comes within `wait_clearance` of it, and safe to wait at; once there it
+waits as above. Found in the validation suite's corridors (suites/validation.yaml).
 """
 
 from __future__ import annotations
@@ -80,12 +87,15 @@ class YieldRule:
     wait_clearance: float = 0.25  # [m] from a mover's edge to where the robot waits
     max_wait: float = 10.0  # [s] the longest wait; then as long without one
     room: float = 0.0  # [m] wait only for a meeting this near a wall (0: anywhere)
+    refuge_radius: float = 0.0  # [m] step aside to a safe spot this near (0: never)
+    wall_margin: float = 0.3  # [m] a refuge's least distance to a wall of the map
     step: float = 0.1  # [s] time resolution of the check
     waiting_since: float | None = None
     free_until: float = -math.inf  # no wait before this sim time [s]
+    refuge: Point | None = None  # where the robot steps aside to, while it does
 
     def reset(self) -> None:
-        self.waiting_since, self.free_until = None, -math.inf
+        self.waiting_since, self.free_until, self.refuge = None, -math.inf, None
 
     def would_meet(
         self, way: list[Point], movers: Sequence[Track], walls: WallDistance | None = None
@@ -112,6 +122,35 @@ class YieldRule:
             for m in movers
         )
 
+    def reachable_safely(self, robot: Point, spot: Point, movers: Sequence[Track]) -> bool:
+        """Driven straight to `spot` at `speed`, the robot keeps `wait_clearance` from every
+        mover's edge on the way."""
+        d = math.dist(robot, spot)
+        t = np.arange(0.0, d / self.speed + self.step, self.step)
+        way = along([robot, spot], self.speed * t)
+        return all(
+            np.hypot(way[:, 0] - (m.x + m.vx * t), way[:, 1] - (m.y + m.vy * t)).min()
+            >= m.radius + self.wait_clearance
+            for m in movers
+        )
+
+    def find_refuge(
+        self, robot: Point, movers: Sequence[Track], walls: WallDistance
+    ) -> Point | None:
+        """The nearest spot within `refuge_radius` to step aside to (see the module's docstring),
+        or None. Candidates: rings 0.1 m apart, 24 bearings each."""
+        for r in np.arange(0.2, self.refuge_radius + 1e-9, 0.1):
+            for a in np.linspace(-math.pi, math.pi, 24, endpoint=False):
+                spot = (robot[0] + r * math.cos(a), robot[1] + r * math.sin(a))
+                line = along([robot, spot], np.arange(0.0, r + 1e-9, 0.05))
+                if (
+                    min(walls(*p) for p in line[1:]) >= self.wall_margin
+                    and self.safe_to_wait(spot, movers)
+                    and self.reachable_safely(robot, spot, movers)
+                ):
+                    return spot
+        return None
+
     def should_wait(
         self,
         now: float,
@@ -121,18 +160,32 @@ class YieldRule:
         movers: Sequence[Track],
         walls: WallDistance | None = None,
     ) -> bool:
-        """Whether the robot should wait at sim time `now` [s] (and keep the wait's clock)."""
+        """Whether the robot should yield at sim time `now` [s] (and keep the wait's clock):
+        wait where it stands, or, while `refuge` is set, go there first."""
         if self.horizon <= 0 or not movers or now < self.free_until:
-            self.waiting_since = None
+            self.waiting_since, self.refuge = None, None
             return False
         way = path_ahead(robot, path, start, self.speed * self.horizon)
-        wait = self.would_meet(way, movers, walls) and self.safe_to_wait(robot, movers)
-        if not wait:
-            self.waiting_since = None
+        if not self.would_meet(way, movers, walls):
+            self.waiting_since, self.refuge = None, None
+            return False
+        if self.safe_to_wait(robot, movers):
+            self.refuge = None  # safe here (on the way to a refuge, too): wait here
+        elif self.refuge_radius > 0 and walls is not None:
+            if self.refuge is None or not (
+                self.safe_to_wait(self.refuge, movers)
+                and self.reachable_safely(robot, self.refuge, movers)
+            ):
+                self.refuge = self.find_refuge(robot, movers, walls)
+            if self.refuge is None:
+                self.waiting_since = None
+                return False
+        else:
+            self.waiting_since, self.refuge = None, None
             return False
         if self.waiting_since is None:
             self.waiting_since = now
         if now - self.waiting_since >= self.max_wait:
-            self.waiting_since, self.free_until = None, now + self.max_wait
+            self.waiting_since, self.free_until, self.refuge = None, now + self.max_wait, None
             return False
         return True
