@@ -145,6 +145,9 @@
     # 0.04 s for rrt, rrtconnect and rrtstar; planning_timeout for prm and astar, whose solvable
     # queries on dynamic_8x8 take 35-80 ms
     replan_timeout: -1.0
+    # a complete planner for a query the first gave up on within its timeout, where free cells
+    # join the query's ends ('none': no fallback), with planning_timeout
+    fallback_algorithm: "astar"
     # inflation applied to /map (a /global_costmap is inflated)
     inflation_radius: 0.35
     # metres between the plan's waypoints

@@ -6,8 +6,10 @@ value >= 99 (obstacle or inflated) are blocked; a /map is inflated here by
 `inflation_radius`. Where the costmap's free cells do not join start and goal but the
 inflated /map's do (what the scan sees fills a corridor), the route is planned on /map
 alone (`hybridnav.planning.planner.plan_route`); where neither does, the answer comes at
-once. A bad request returns an empty plan and logs one line with the reason; the node
-never dies of a request.
+once. A query the planner gives up on where free cells do join its ends goes to
+`fallback_algorithm` (grid A*: complete, and quick where RRT is slow, in narrow passages).
+A bad request returns an empty plan and logs one line with the reason; the node never dies
+of a request.
 """
 
 from __future__ import annotations
@@ -40,6 +42,11 @@ PARAMS: dict[str, tuple] = {
         "plan). Negative: 0.04 s for rrt, rrtconnect and rrtstar; planning_timeout for prm "
         "and astar, whose solvable queries on dynamic_8x8 take 35-80 ms",
     ),
+    "fallback_algorithm": (
+        "astar",
+        "a complete planner for a query the first gave up on within its timeout, where free "
+        "cells join the query's ends ('none': no fallback), with planning_timeout",
+    ),
     "inflation_radius": (0.35, "inflation applied to /map (a /global_costmap is inflated)"),
     "waypoint_spacing": (0.25, "metres between the plan's waypoints"),
     "seed": (
@@ -66,6 +73,11 @@ class PlannerNode(ManagedNode):
         p = self.parameters_now(PARAMS)
         algo = str(p["algorithm"])
         self.planner = make_planner(algo, float(p["waypoint_spacing"]), bool(p["reuse_tree"]))
+        fallback = str(p["fallback_algorithm"])
+        try:
+            self.fallback = None if fallback in ("none", algo) else make_planner(fallback)
+        except ValueError as exc:
+            raise ValueError(f"fallback_algorithm {fallback!r}: {exc} (or 'none')") from exc
         self.timeout = float(p["planning_timeout"])
         self.replan_timeout = float(p["replan_timeout"])
         if self.replan_timeout < 0:
@@ -127,8 +139,10 @@ class PlannerNode(ManagedNode):
             if not replan and self.seed >= 0 and hasattr(self.planner, "reseed"):
                 self.planner.reseed(query_seed(self.seed, start, goal))
             try:
-                out = plan_route(self.planner, self.costmap, start, goal, timeout,
-                                 self.escape, self.hard, self.map_costmap)  # fmt: skip
+                out = plan_route(
+                    self.planner, self.costmap, start, goal, timeout, self.escape,
+                    self.hard, self.map_costmap, self.fallback, self.timeout,
+                )  # fmt: skip
             except Exception as exc:  # a planner bug must not take the service down
                 out = NoPath(f"planner error: {exc!r}")
             self.calls += 1

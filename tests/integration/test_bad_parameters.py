@@ -26,6 +26,7 @@ CASES = [
         "min_linear: expected a value in [-0.5, 0], got 0.3",
     ),
     ("planner_node.py", {"algorithm": "dijkstra"}, "planner algorithm: unknown 'dijkstra'"),
+    ("planner_node.py", {"fallback_algorithm": "bfs"}, "fallback_algorithm 'bfs'"),
     ("foxglove_bridge_node.py", {"port": 70000}, "parameter port: expected 0..65535, got 70000"),
     (
         "td3_controller_node.py",

@@ -95,6 +95,31 @@ def test_a_route_the_scan_cuts_is_planned_on_the_map_alone(name: str) -> None:
     assert path_is_free(marked, near.points)
 
 
+class GivesUp:
+    """A sampling planner out of time: every query fails."""
+
+    name = "gives_up"
+    calls = 0
+
+    def plan(self, costmap: Costmap, start, goal, timeout: float) -> NoPath:
+        self.calls += 1
+        return NoPath("gives_up: no path within the timeout")
+
+
+def test_a_query_the_planner_gives_up_on_goes_to_the_fallback_where_free_cells_join() -> None:
+    cm = wall_grid(gap=True)
+    first = GivesUp()
+    out = plan_route(first, cm, (-1.5, -1.5), (1.5, -1.5), 0.04, 0.3, fallback=make("astar"))
+    assert isinstance(out, Path) and out.info.get("fallback") == 1.0 and first.calls == 1
+    assert path_is_free(cm, out.points)
+    # where nothing joins the ends, neither is asked; without a fallback the failure stands
+    shut = wall_grid(gap=False)
+    cut = plan_route(first, shut, (-1.5, -1.5), (1.5, -1.5), 0.04, 0.3, fallback=make("astar"))
+    assert isinstance(cut, NoPath) and first.calls == 1
+    alone = plan_route(first, cm, (-1.5, -1.5), (1.5, -1.5), 0.04, 0.3)
+    assert isinstance(alone, NoPath) and "gives_up" in alone.reason
+
+
 def test_a_route_the_walls_cut_is_refused_naming_both_ends() -> None:
     out = plan_route(make("rrt"), wall_grid(gap=False), (-1.5, -1.5), (1.5, -1.5), 1.0, 0.3,
                      static=wall_grid(gap=False))  # fmt: skip

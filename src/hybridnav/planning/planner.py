@@ -186,14 +186,21 @@ def plan_route(
     escape: float,
     hard: NDArray[np.bool_] | None = None,
     static: Costmap | None = None,
+    fallback: Planner | None = None,
+    fallback_timeout: float = 1.0,
 ) -> Path | NoPath:
-    """The planner server's query: `plan_with_escape` on `costmap`, unless its free cells do
-    not join start and goal at all. Then no search is run for the timeout: if `static` (the
-    map alone, inflated alike) joins them, what the scan sees cuts the route (a walker
-    filling a corridor, a cart in an aisle) and the route is planned on the map alone, as
-    Nav2's clear-costmap recovery would (at once): the robot keeps a way past the walls,
-    and the yield rule and the collision monitor deal with what stands in it (the path's
-    `info["static_map"]` is 1). Else the walls cut it off and the answer says so."""
+    """The planner server's query: `plan_with_escape` on `costmap`, where its free cells
+    join start and goal; a `fallback` (a complete planner: grid A*) then answers a query the
+    sampling planner gave up on within its timeout (an aisle a box has closed leaves a long
+    detour round the shelves, which RRT does not find in a re-plan's 40 ms and A* finds in
+    about as long; the path's `info["fallback"]` is 1).
+
+    Where the costmap's free cells do not join them, no search is run for the timeout: if
+    `static` (the map alone, inflated alike) joins them, what the scan sees cuts the route
+    (a walker filling a corridor) and the route is planned on the map alone, as Nav2's
+    clear-costmap recovery would (at once): the robot keeps a way past the walls, and the
+    yield rule and the collision monitor deal with what stands in it (`info["static_map"]`
+    is 1). Else the walls cut it off and the answer says so."""
     ends = (start, goal)
     if not all(math.isfinite(v) for v in (*start, *goal)):
         return plan_with_escape(planner, costmap, start, goal, timeout, escape, hard)
@@ -205,10 +212,22 @@ def plan_route(
             return None
         return not cm.joined(s, g)
 
-    if not cut_off(costmap, hard):  # joined, or an end the planner names the reason for
+    def joined_plan(cm: Costmap, hard_cells: NDArray[np.bool_] | None) -> Path | NoPath:
+        out = plan_with_escape(planner, cm, start, goal, timeout, escape, hard_cells)
+        if isinstance(out, NoPath) and fallback is not None:
+            alt = plan_with_escape(fallback, cm, start, goal, fallback_timeout, escape, hard_cells)
+            if isinstance(alt, Path):
+                alt.info["fallback"] = 1.0
+                return alt
+        return out
+
+    cut = cut_off(costmap, hard)
+    if cut is None:  # an end the planner names the reason for
         return plan_with_escape(planner, costmap, start, goal, timeout, escape, hard)
+    if not cut:
+        return joined_plan(costmap, hard)
     if static is not None and static is not costmap and cut_off(static, None) is False:
-        out = plan_with_escape(planner, static, start, goal, timeout, escape)
+        out = joined_plan(static, None)
         if isinstance(out, Path):
             out.info["static_map"] = 1.0
         return out

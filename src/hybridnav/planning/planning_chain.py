@@ -33,6 +33,7 @@ class ChainConfig:
     manager's parameters."""
 
     algorithm: str = "rrt"
+    fallback_algorithm: str = "astar"  # the planner node's: for a query RRT gave up on
     lookahead: float = 1.5  # [m] a preset's `lookahead` (default: 3.0)
     reached_distance: float = 0.3
     max_deviation: float = 0.5
@@ -64,6 +65,8 @@ class PlanningChain:
     def __init__(self, static: Grid, cfg: ChainConfig | None = None) -> None:
         self.cfg = cfg = cfg or ChainConfig()
         self.planner = make_planner(cfg.algorithm, cfg.waypoint_spacing)
+        fallback = cfg.fallback_algorithm
+        self.fallback = None if fallback in ("none", cfg.algorithm) else make_planner(fallback)
         self.replan_timeout = (
             cfg.replan_timeout
             if cfg.replan_timeout >= 0
@@ -142,8 +145,9 @@ class PlanningChain:
         self.planned, self.last_request = True, t
         t0 = time.perf_counter()
         try:
-            out = plan_route(self.planner, self.costmap, robot, goal, timeout,
-                             cfg.escape_distance, static=self.map_costmap)  # fmt: skip
+            out = plan_route(self.planner, self.costmap, robot, goal, timeout, cfg.escape_distance,
+                             static=self.map_costmap, fallback=self.fallback,
+                             fallback_timeout=cfg.planning_timeout)  # fmt: skip
         except Exception as exc:  # as the planner node: a planner bug is a failed query
             out = NoPath(f"planner error: {exc!r}")
         self.stats.planning_time += time.perf_counter() - t0
