@@ -78,6 +78,8 @@ def test_the_wall_distance_is_read_from_the_map() -> None:
     assert walls(0.0, 0.0) == pytest.approx(0.65, abs=0.05)
     assert walls(0.0, 0.69) == pytest.approx(0.0, abs=0.05)
     assert walls(9.0, 0.0) == 0.0  # off the map
+    pts = np.array([[0.0, 0.0], [0.0, 0.69], [9.0, 0.0], [-1.3, 0.31]])
+    np.testing.assert_array_equal(walls.at(pts), [walls(*p) for p in pts])
 
 
 def test_with_a_room_it_waits_for_a_meeting_in_a_corridor_but_not_in_the_open() -> None:

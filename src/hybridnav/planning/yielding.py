@@ -78,6 +78,16 @@ class WallDistance:
         row, col = self.grid.cell_of(x, y)
         return float(self.field[row, col]) if self.grid.contains(row, col) else 0.0
 
+    def at(self, points: np.ndarray) -> np.ndarray:
+        """The distance at each of `points` (N, 2), as `__call__` gives it, in one lookup."""
+        g = self.grid
+        rows = np.floor((points[:, 1] - g.origin[1]) / g.resolution).astype(int)
+        cols = np.floor((points[:, 0] - g.origin[0]) / g.resolution).astype(int)
+        inside = (rows >= 0) & (rows < g.height) & (cols >= 0) & (cols < g.width)
+        out = np.zeros(len(points))
+        out[inside] = self.field[rows[inside], cols[inside]]
+        return out
+
 
 @dataclass
 class YieldRule:
@@ -144,7 +154,7 @@ class YieldRule:
                 spot = (robot[0] + r * math.cos(a), robot[1] + r * math.sin(a))
                 line = along([robot, spot], np.arange(0.0, r + 1e-9, 0.05))
                 if (
-                    min(walls(*p) for p in line[1:]) >= self.wall_margin
+                    walls.at(line[1:]).min() >= self.wall_margin
                     and self.safe_to_wait(spot, movers)
                     and self.reachable_safely(robot, spot, movers)
                 ):
