@@ -49,12 +49,13 @@ def test_a_box_that_appears_on_the_path_triggers_a_replan_around_it(
 def test_a_failed_replan_keeps_the_last_plan_and_the_chain_stepping(
     node_procs: ProcessGroup, ros_node
 ) -> None:
-    """A planner that finds no re-plan at all (no time for one): the box blocks the route, every
-    re-plan fails, the first plan stays in force (never the goal alone) and the chain steps on
-    to the episode's end; the monitor's episode account counts the failures."""
+    """A planner that finds no re-plan at all (no time for one, and no A* fallback, which would
+    find the detour): the box blocks the route, every re-plan fails, the first plan stays in
+    force (never the goal alone) and the chain steps on to the episode's end; the monitor's
+    episode account counts the failures."""
     from hybridnav_ros.waiting import spin_until
 
-    chain = Chain(node_procs, ros_node, {"replan_timeout": 1e-9})
+    chain = Chain(node_procs, ros_node, {"replan_timeout": 1e-9, "fallback_algorithm": "none"})
     client, plans = chain.client, chain.plans
     first_plan, n_plans = points(plans[-1]), len(plans)
     steps = follow_subgoals(ros_node, client, chain.subgoals, 300, 10)
