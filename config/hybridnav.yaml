@@ -53,6 +53,10 @@
     # velocity commands as geometry_msgs/TwistStamped (Jazzy's diff_drive_controller; Nav2's
     # enable_stamped_cmd_vel) instead of Twist
     enable_stamped_cmd_vel: false
+    # [m] a small scan cluster whose points lie this near /map's walls (median) is the map seen
+    # again, never a mover (a piece of wall seen between occlusions seems to slide as the robot
+    # drives by); 0: movers from the scan alone (from 0 to 1)
+    track_map_margin: 0.1
     # only a mover moving away from the robot at least this fast [m/s] may turn back (the one it
     # follows); -1: every mover
     turn_back_min_recede: -1.0
@@ -201,6 +205,10 @@
     scan_qos: "sensor_data"
     # the robot's frame (REP 105), which the scan's frame_id hangs on in TF
     robot_base_frame: "base_footprint"
+    # [m] a small scan cluster whose points lie this near /map's walls (median) is the map seen
+    # again, never a mover (a piece of wall seen between occlusions seems to slide as the robot
+    # drives by); 0: movers from the scan alone (from 0 to 1)
+    track_map_margin: 0.1
     # configure and activate this node as it starts (false: wait for a lifecycle manager, as the
     # launcher is, to drive it through ~/change_state)
     autostart: true
@@ -333,6 +341,10 @@
     scan_qos: "sensor_data"
     # the robot's frame (REP 105), which the scan's frame_id hangs on in TF
     robot_base_frame: "base_footprint"
+    # [m] a small scan cluster whose points lie this near /map's walls (median) is the map seen
+    # again, never a mover (a piece of wall seen between occlusions seems to slide as the robot
+    # drives by); 0: movers from the scan alone (from 0 to 1)
+    track_map_margin: 0.1
     # configure and activate this node as it starts (false: wait for a lifecycle manager, as the
     # launcher is, to drive it through ~/change_state)
     autostart: true

@@ -19,7 +19,10 @@ default), the odometry nearest each scan's stamp within `transform_tolerance`, a
 layout and REP 117 values (`hybridnav.task.laser_scan`: a "no return" is no point). The
 LiDAR's pose on the robot comes from TF (`robot_base_frame` -> the scan's frame_id, on
 `tf_static`); until it is known every command is a stop, and the state says which
-transform is missing. It works in the odometry frame (no map needed).
+transform is missing. It works in the odometry frame (no map needed); with /map and
+`map -> odom` on TF, a scan cluster on the map's walls is never taken for a mover
+(`track_map_margin`: a piece of wall that seems to slide would be rolled out at its
+seeming velocity).
 """
 
 from __future__ import annotations
@@ -32,16 +35,17 @@ from dataclasses import replace
 import numpy as np
 from geometry_msgs.msg import PoseStamped, Twist
 from hybridnav_msgs.msg import EpisodeResult, NavigationEvent, SafetyState, SafetyStats
-from nav_msgs.msg import Odometry
+from nav_msgs.msg import OccupancyGrid, Odometry
 from rclpy.clock import Clock, ClockType
 from rclpy.qos import DurabilityPolicy, QoSProfile
 from sensor_msgs.msg import LaserScan
 
+from hybridnav.planning.wall_distance import WallDistance
 from hybridnav.safety.collision_monitor import Decision, SafetyConfig
 from hybridnav.safety.safety_layer import SafetyLayer
 from hybridnav.task.stamp_history import StampHistory
 from hybridnav_ros.cmd_vel import STAMPED_PARAMS, CmdVelPublisher, subscribe_cmd_vel
-from hybridnav_ros.conversions import quaternion_yaw, scan_ranges, stamp_ns
+from hybridnav_ros.conversions import grid_from_msg, quaternion_yaw, scan_ranges, stamp_ns
 from hybridnav_ros.diagnostics import OK, WARN
 from hybridnav_ros.lifecycle import ManagedNode
 from hybridnav_ros.node_main import run_node
@@ -49,11 +53,13 @@ from hybridnav_ros.parameters import (
     ANY,
     FRAME_PARAMS,
     SENSOR_PARAMS,
+    TRACKER_PARAMS,
     declare_parameters,
     nonnegative,
+    tracker_config,
 )
 from hybridnav_ros.qos import scan_qos, subscribe
-from hybridnav_ros.tf_buffer import TfBuffer
+from hybridnav_ros.tf_buffer import TfBuffer, TransformLookupError
 
 DEFAULTS = SafetyConfig()
 PARAMS: dict[str, tuple] = {
@@ -111,6 +117,7 @@ PARAMS: dict[str, tuple] = {
     **SENSOR_PARAMS,
     **FRAME_PARAMS,
     **STAMPED_PARAMS,
+    **TRACKER_PARAMS,
     "turn_back_min_recede": (
         DEFAULTS.turn_back_min_recede,
         "only a mover moving away from the robot at least this fast [m/s] may turn back (the "
@@ -140,7 +147,10 @@ class CollisionMonitorNode(ManagedNode):
             turn_back_ttc=float(p["turn_back_ttc"]),
             turn_back_min_recede=float(p["turn_back_min_recede"]),
         )
-        self.layer = SafetyLayer(cfg)
+        tracking = tracker_config(p)
+        self.layer = SafetyLayer(cfg, tracking)
+        self.walls: WallDistance | None = None  # /map's, once in: clusters on it are no movers
+        self.map_frame = "map"
         # where the LiDAR is on the robot: base -> the scan's frame
         self.tf = self.own(TfBuffer(self))
         self.base_frame = str(p["robot_base_frame"])
@@ -171,6 +181,8 @@ class CollisionMonitorNode(ManagedNode):
         subscribe_cmd_vel(self, "cmd_vel_nav", stamped, self.on_command)
         self.create_subscription(PoseStamped, "navigation/goal", self.on_goal, latched)
         self.create_subscription(EpisodeResult, "navigation/result", self.on_result, 10)
+        if tracking.map_margin > 0:
+            self.create_subscription(OccupancyGrid, "map", self.on_map, latched)
         self.diag.watch("scan", "odom", "cmd_vel_nav")
         if self.lockstep:
             steady = Clock(clock_type=ClockType.STEADY_TIME)
@@ -209,6 +221,26 @@ class CollisionMonitorNode(ManagedNode):
         self.layer.reset()
         self.compute = []
 
+    def on_map(self, msg: OccupancyGrid) -> None:
+        self.walls = WallDistance(grid_from_msg(msg))
+        self.map_frame = msg.header.frame_id or "map"
+
+    def place_walls(self, odom: Odometry) -> None:
+        """The map's walls in the odometry frame the tracker works in, at the scan's
+        odometry (`map -> odom` from TF); without that transform, movers from the scan alone."""
+        tracker = self.layer.tracker
+        tracker.walls = None
+        frame = odom.header.frame_id.lstrip("/")
+        if self.walls is None or not frame:
+            return
+        try:
+            at = self.tf.lookup(
+                self.map_frame, frame, stamp_ns(odom.header.stamp), self.tolerance_ns * 1e-9
+            )
+        except TransformLookupError:
+            return
+        tracker.walls, tracker.walls_pose = self.walls, (at.x, at.y, at.yaw)
+
     def on_odom(self, msg: Odometry) -> None:
         self.diag.seen("odom")
         self.odom.add(stamp_ns(msg.header.stamp), msg)
@@ -233,6 +265,7 @@ class CollisionMonitorNode(ManagedNode):
         s = self.scan
         if not self.knows_lidar(paired[1].child_frame_id or self.base_frame, s.header.frame_id):
             return
+        self.place_walls(paired[1])
         o = paired[1].pose.pose
         pose = (o.position.x, o.position.y, quaternion_yaw(o.orientation))
         t = stamp_ns(s.header.stamp) * 1e-9

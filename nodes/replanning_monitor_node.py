@@ -49,6 +49,7 @@ from std_msgs.msg import Float64, Header, UInt32
 from hybridnav.planning.costmap import Costmap, CostmapConfig
 from hybridnav.planning.obstacle_tracker import ObstacleTracker
 from hybridnav.planning.subgoals import ReplanTriggers
+from hybridnav.planning.wall_distance import WallDistance
 from hybridnav.task.stamp_history import StampHistory
 from hybridnav.task.transform_tree import Transform2D
 from hybridnav_ros.conversions import (
@@ -62,7 +63,13 @@ from hybridnav_ros.conversions import (
 from hybridnav_ros.diagnostics import OK
 from hybridnav_ros.lifecycle import ManagedNode
 from hybridnav_ros.node_main import run_node
-from hybridnav_ros.parameters import FRAME_PARAMS, SENSOR_PARAMS, declare_parameters
+from hybridnav_ros.parameters import (
+    FRAME_PARAMS,
+    SENSOR_PARAMS,
+    TRACKER_PARAMS,
+    declare_parameters,
+    tracker_config,
+)
 from hybridnav_ros.qos import scan_qos, subscribe
 from hybridnav_ros.tf_buffer import TfBuffer
 
@@ -85,6 +92,7 @@ PARAMS: dict[str, tuple] = {
     ),
     **SENSOR_PARAMS,
     **FRAME_PARAMS,
+    **TRACKER_PARAMS,
 }
 
 
@@ -105,7 +113,7 @@ class ReplanningMonitorNode(ManagedNode):
             interval=float(p["replan_interval"]),
         )
         self.costmap_period = float(p["costmap_period"])
-        self.tracker = ObstacleTracker() if bool(p["track_moving"]) else None
+        self.tracker = ObstacleTracker(tracker_config(p)) if bool(p["track_moving"]) else None
         self.costmap: Costmap | None = None
         self.frame = "map"
         self.odom: Odometry | None = None  # the newest
@@ -162,6 +170,8 @@ class ReplanningMonitorNode(ManagedNode):
     def on_map(self, msg: OccupancyGrid) -> None:
         self.frame = msg.header.frame_id or "map"
         self.costmap = Costmap(grid_from_msg(msg), self.cm_cfg)
+        if self.tracker is not None:  # a cluster on the map's walls is marked, never a mover
+            self.tracker.walls = WallDistance(self.costmap.static)
         self.publish_costmap(msg.header.stamp)
 
     def on_goal(self, msg: PoseStamped) -> None:

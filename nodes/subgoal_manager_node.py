@@ -11,7 +11,8 @@ With `mover_horizon` > 0 it also follows the scan's moving clusters (the same
 `ObstacleTracker` as the re-planning and collision monitors, from /scan alone) and
 passes over a waypoint whose segment crosses a mover's path within that horizon
 (`SubGoalSelector`); each scan is seen from the odometry nearest its stamp within
-`transform_tolerance`. An /odom is answered with the tracks of the scans before it
+`transform_tolerance`; a cluster on /map's walls is never a mover (`track_map_margin`).
+An /odom is answered with the tracks of the scans before it
 (lockstep publishes a step's /odom just before its /scan, and with `wait_for_monitor`
 the answer waits for the monitor's tick of a scan at most `transform_tolerance` older
 than the odometry: the scan of the same step).
@@ -44,7 +45,8 @@ from std_msgs.msg import Header
 from hybridnav.planning.costmap import Costmap, CostmapConfig
 from hybridnav.planning.obstacle_tracker import ObstacleTracker
 from hybridnav.planning.subgoals import SubGoalSelector
-from hybridnav.planning.yielding import WallDistance, YieldRule
+from hybridnav.planning.wall_distance import WallDistance
+from hybridnav.planning.yielding import YieldRule
 from hybridnav.task.observation import relative_target
 from hybridnav.task.stamp_history import StampHistory
 from hybridnav.task.transform_tree import Transform2D
@@ -57,7 +59,13 @@ from hybridnav_ros.conversions import (
 from hybridnav_ros.diagnostics import OK
 from hybridnav_ros.lifecycle import ManagedNode
 from hybridnav_ros.node_main import run_node
-from hybridnav_ros.parameters import FRAME_PARAMS, SENSOR_PARAMS, declare_parameters
+from hybridnav_ros.parameters import (
+    FRAME_PARAMS,
+    SENSOR_PARAMS,
+    TRACKER_PARAMS,
+    declare_parameters,
+    tracker_config,
+)
 from hybridnav_ros.qos import scan_qos, subscribe
 from hybridnav_ros.tf_buffer import TfBuffer
 
@@ -98,6 +106,7 @@ PARAMS: dict[str, tuple] = {
     ),
     **SENSOR_PARAMS,
     **FRAME_PARAMS,
+    **TRACKER_PARAMS,
 }
 
 
@@ -123,9 +132,9 @@ class SubGoalManagerNode(ManagedNode):
             room=float(p["yield_room"]),
             refuge_radius=float(p["yield_refuge"]),
         )
-        self.walls: WallDistance | None = None  # from /map, for `yield_room` and `yield_refuge`
+        self.walls: WallDistance | None = None  # from /map: the yield rule's and the tracker's
         tracked = self.selector.mover_horizon > 0 or self.yielding.horizon > 0
-        self.tracker = ObstacleTracker() if tracked else None
+        self.tracker = ObstacleTracker(tracker_config(p)) if tracked else None
         self.tolerance_ns = int(float(p["transform_tolerance"]) * 1e9)
         self.poses: StampHistory[tuple[float, float, float]] = StampHistory()  # x, y, yaw
         self.tf = self.own(TfBuffer(self))
@@ -179,8 +188,9 @@ class SubGoalManagerNode(ManagedNode):
         self.tracker.update(stamp * 1e-9, (at.x, at.y, at.yaw), ranges, increment)
 
     def on_map(self, msg: OccupancyGrid) -> None:
-        if self.yielding.room > 0 or self.yielding.refuge_radius > 0:
+        if self.tracker is not None:  # the yield rule's `room` and `refuge_radius` too
             self.walls = WallDistance(grid_from_msg(msg))
+            self.tracker.walls = self.walls
         if not self.from_costmap:
             cfg = CostmapConfig(inflation_radius=self.inflation)
             self.costmap = Costmap(grid_from_msg(msg), cfg)

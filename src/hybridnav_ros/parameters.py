@@ -22,6 +22,8 @@ from rcl_interfaces.msg import (
 from rclpy.exceptions import InvalidParameterValueException
 from rclpy.node import Node
 
+from hybridnav.planning.obstacle_tracker import TrackerConfig
+
 ANY = sys.float_info.max  # no bound, in a range: (0.0, ANY) is ">= 0"
 
 
@@ -91,6 +93,23 @@ def declare_parameters(
 
 
 # the parameters of every node that reads scans with odometry (real drivers' conventions)
+# the nodes that track movers from the scans (hybridnav.planning.obstacle_tracker)
+TRACKER_PARAMS: dict[str, tuple] = {
+    "track_map_margin": (
+        0.1,
+        "[m] a small scan cluster whose points lie this near /map's walls (median) is the map "
+        "seen again, never a mover (a piece of wall seen between occlusions seems to slide as "
+        "the robot drives by); 0: movers from the scan alone",
+        (0.0, 1.0),
+    ),
+}
+
+
+def tracker_config(p: dict[str, object]) -> TrackerConfig:
+    """The tracker of a node's TRACKER_PARAMS values."""
+    return TrackerConfig(map_margin=float(p["track_map_margin"]))  # type: ignore[arg-type]
+
+
 # the nodes that place scans in the map by TF (hybridnav_ros.tf_buffer)
 FRAME_PARAMS: dict[str, tuple] = {
     "robot_base_frame": (

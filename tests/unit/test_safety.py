@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from hybridnav.planning.obstacle_tracker import ObstacleTracker, cluster_scan
+from hybridnav.planning.wall_distance import WallDistance
 from hybridnav.safety.collision_monitor import (
     CollisionMonitor,
     Decision,
@@ -17,6 +18,7 @@ from hybridnav.safety.collision_monitor import (
 )
 from hybridnav.safety.safety_layer import SafetyLayer
 from hybridnav.sim.drive import Pose2, integrate_arc
+from hybridnav.world.occupancy import OCCUPIED, Grid
 from hybridnav.world.robot import LIDAR_OFFSET_X
 from hybridnav.world.shapes import ShapeSet, ray_distances, segment_box, signed_distance
 
@@ -83,6 +85,58 @@ def test_a_static_box_seen_from_a_moving_robot_is_not_moving():
         tracker.update(0.1 * k, (*lidar_at(p), p.yaw), scan(shapes, p), INC)
         p = integrate_arc(p, 0.3, 0.8, 0.1)
     assert tracker.moving() == []
+
+
+def map_of(shapes: ShapeSet) -> Grid:
+    """A 6 x 6 m map (0.05 m cells) of the shapes, as the static map would hold them."""
+    grid = Grid(np.zeros((120, 120), np.int8), 0.05, (-3.0, -3.0))
+    xs, ys = grid.cell_centers()
+    inside = signed_distance(shapes, xs.ravel(), ys.ravel()) <= 0.025
+    grid.data[inside.reshape(grid.data.shape)] = OCCUPIED
+    return grid
+
+
+# a corridor (walls 0.55 m either side) with an opening on the right from x = 0.5 to 1.5: the
+# near end of the wall beyond it grows into view as the robot goes by
+CORRIDOR = scene(boxes=[wall((-3, 0.55), (3, 0.55)), wall((-3, -0.55), (0.5, -0.55)),
+                        wall((1.5, -0.55), (3, -0.55))])  # fmt: skip
+
+
+def phantom_steps(tracker: ObstacleTracker) -> int:
+    """Steps a weaving robot (0.4 m/s, turning at +-1 rad/s) sees a mover in CORRIDOR."""
+    p, steps = Pose2(-2.0, 0.2, 0.0), 0
+    for k in range(40):
+        tracker.update(0.1 * k, (*lidar_at(p), p.yaw), scan(CORRIDOR, p), INC)
+        steps += bool(tracker.moving())
+        p = integrate_arc(p, 0.4, 1.0 if k % 10 < 5 else -1.0, 0.1)
+    return steps
+
+
+def test_a_wall_seen_growing_into_view_seems_to_move_unless_the_map_has_it():
+    assert phantom_steps(ObstacleTracker()) >= 5  # the wall's end "moves" at 0.2-0.5 m/s
+    assert phantom_steps(ObstacleTracker(walls=WallDistance(map_of(CORRIDOR)))) == 0
+
+
+def test_with_the_map_a_cylinder_crossing_near_walls_is_still_a_mover():
+    walls = WallDistance(map_of(CORRIDOR))
+    tracker, p = ObstacleTracker(walls=walls), Pose2(-2.0, 0.0, 0.0)
+    for k in range(12):  # a walker 0.3 m off the right wall, coming down the corridor
+        shapes = ShapeSet.concat(CORRIDOR, scene(circles=[(0.5 - 0.4 * 0.1 * k, -0.1, 0.15)]))
+        tracker.update(0.1 * k, (*lidar_at(p), p.yaw), scan(shapes, p), INC)
+        p = integrate_arc(p, 0.2, 0.0, 0.1)
+    (tr,) = tracker.moving()
+    assert tr.vx == pytest.approx(-0.4, abs=0.05) and tr.vy == pytest.approx(0.0, abs=0.05)
+
+
+def test_the_map_is_read_in_the_trackers_own_frame_through_walls_pose():
+    tracker = ObstacleTracker(walls=WallDistance(map_of(CORRIDOR)))
+    on_wall = np.array([[0.0, 0.55], [0.1, 0.55]])  # map frame: on the left wall
+    assert tracker.on_map(on_wall)
+    # a frame at map (1, 0) turned a quarter left: its (px, py) is the map's (1 - py, px)
+    tracker.walls_pose = (1.0, 0.0, math.pi / 2)
+    in_frame = np.array([[0.55, 1.0], [0.55, 0.9]])  # those points, in that frame
+    assert tracker.on_map(in_frame)
+    assert not tracker.on_map(on_wall)
 
 
 # -- the monitor's decisions ----------------------------------------------------------------

@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from hybridnav.planning.obstacle_tracker import Track
-from hybridnav.planning.yielding import WallDistance, YieldRule, along, path_ahead
+from hybridnav.planning.wall_distance import WallDistance
+from hybridnav.planning.yielding import YieldRule, along, path_ahead
 from hybridnav.world.occupancy import OCCUPIED, Grid
 
 DOORWAY = (0.0, -0.7)  # the robot, in a doorway of a corridor along y = 0, going west

@@ -11,6 +11,14 @@ hidden) or lies near the end of the range (the far part of a wall). Centroids of
 visible shapes still wander a little as the view changes; tracks slower than
 `min_speed` count as static. A track's position is the shape's estimated centre, not the
 centroid of its visible points (`shape_centre`).
+
+Given the static map's `walls`, a cluster whose points lie on the map's walls (median
+within `map_margin`) is the map seen again and never tracked: in a corridor, the piece of
+wall seen between two occlusions slides along the wall as the robot drives by, and a late
+or noisy scan makes such pieces seem to move more (scripts/measure_tracker.py: on the
+validation worlds with movers, nearly all phantom movers were pieces of wall).
+`walls_pose` is the tracker's frame in the map's where they differ (the collision monitor
+tracks in the odometry frame).
 """
 
 from __future__ import annotations
@@ -20,6 +28,8 @@ from collections import deque
 from dataclasses import dataclass, field
 
 import numpy as np
+
+from hybridnav.planning.wall_distance import WallDistance
 
 
 @dataclass
@@ -34,6 +44,7 @@ class TrackerConfig:
     # moving robot seem to move up to about 0.2 m/s, 2% of the time above this)
     max_speed: float = 1.0  # [m/s] faster fits are mismatches and count as static
     range_margin: float = 0.3  # [m] clusters with a point this near the range's end: untracked
+    map_margin: float = 0.1  # [m] clusters this near the map's walls (median) are structure
 
 
 @dataclass
@@ -140,9 +151,16 @@ def shape_centre(
 class ObstacleTracker:
     """Tracks of small scan clusters with their velocities (see the module docstring)."""
 
-    def __init__(self, cfg: TrackerConfig | None = None, range_max: float = 3.5) -> None:
+    def __init__(
+        self,
+        cfg: TrackerConfig | None = None,
+        range_max: float = 3.5,
+        walls: WallDistance | None = None,
+    ) -> None:
         self.cfg = cfg or TrackerConfig()
         self.range_max = range_max
+        self.walls = walls  # the static map's; None: every small cluster may be a mover
+        self.walls_pose: tuple[float, float, float] | None = None  # None: the map's frame
         self.tracks: list[Track] = []
         self._next = 0
         self.clusters = Clusters([], np.zeros(0, int))
@@ -165,7 +183,7 @@ class ObstacleTracker:
         for k, pts in enumerate(self.clusters.points):
             size = extent(pts)
             cut = not self.clusters.whole[k] or self.clusters.far[k] > range_end
-            if size > cfg.max_extent or cut:
+            if size > cfg.max_extent or cut or self.on_map(pts):
                 self.cluster_track.append(-1)
                 continue
             cx, cy = shape_centre(pts, origin, size / 2)
@@ -187,6 +205,16 @@ class ObstacleTracker:
             best.history.append((t, best.x, best.y))
             self._fit(best)
             self.cluster_track.append(best.ident)
+
+    def on_map(self, points: np.ndarray) -> bool:
+        """The cluster lies on the static map's walls (the map seen again, not a mover)."""
+        if self.walls is None or self.cfg.map_margin <= 0:
+            return False
+        if self.walls_pose is not None:
+            x, y, yaw = self.walls_pose
+            c, s = math.cos(yaw), math.sin(yaw)
+            points = points @ np.array([[c, s], [-s, c]]) + (x, y)
+        return float(np.median(self.walls.at(points))) <= self.cfg.map_margin
 
     def _fit(self, tr: Track) -> None:
         if len(tr.history) < 3:

@@ -23,6 +23,7 @@ from hybridnav.planning.obstacle_tracker import ObstacleTracker, Track
 from hybridnav.planning.planner import NoPath, Point, plan_route
 from hybridnav.planning.planner_registry import default_replan_timeout, make_planner, query_seed
 from hybridnav.planning.subgoals import ReplanTriggers, SubGoal, SubGoalSelector
+from hybridnav.planning.wall_distance import WallDistance
 from hybridnav.world.occupancy import Grid
 from hybridnav.world.robot import LIDAR_OFFSET_X, lidar_origin
 
@@ -88,7 +89,8 @@ class PlanningChain:
             mover_horizon=cfg.mover_horizon,
             mover_clearance=cfg.mover_clearance,
         )
-        self.tracker = ObstacleTracker() if cfg.mover_horizon > 0 else None
+        walls = WallDistance(static)  # clusters on the map's walls are never movers
+        self.tracker = ObstacleTracker(walls=walls) if cfg.mover_horizon > 0 else None
         self.goal: Point | None = None
         self.reset((0.0, 0.0))
 

@@ -31,12 +31,11 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import ndimage
 
 from hybridnav.planning.obstacle_tracker import Track
 from hybridnav.planning.planner import Point
 from hybridnav.planning.subgoals import distance_to_polyline
-from hybridnav.world.occupancy import OCCUPIED, Grid
+from hybridnav.planning.wall_distance import WallDistance
 
 
 def path_ahead(robot: Point, path: Sequence[Point], start: int, length: float) -> list[Point]:
@@ -65,28 +64,6 @@ def along(way: list[Point], distances: np.ndarray) -> np.ndarray:
     cum = np.concatenate(([0.0], np.cumsum(seg)))
     d = np.clip(distances, 0.0, cum[-1])
     return np.column_stack((np.interp(d, cum, pts[:, 0]), np.interp(d, cum, pts[:, 1])))
-
-
-class WallDistance:
-    """Distance [m] from a point to the nearest occupied cell of a map (0 off the map)."""
-
-    def __init__(self, grid: Grid) -> None:
-        self.grid = grid
-        self.field = ndimage.distance_transform_edt(grid.data != OCCUPIED) * grid.resolution
-
-    def __call__(self, x: float, y: float) -> float:
-        row, col = self.grid.cell_of(x, y)
-        return float(self.field[row, col]) if self.grid.contains(row, col) else 0.0
-
-    def at(self, points: np.ndarray) -> np.ndarray:
-        """The distance at each of `points` (N, 2), as `__call__` gives it, in one lookup."""
-        g = self.grid
-        rows = np.floor((points[:, 1] - g.origin[1]) / g.resolution).astype(int)
-        cols = np.floor((points[:, 0] - g.origin[0]) / g.resolution).astype(int)
-        inside = (rows >= 0) & (rows < g.height) & (cols >= 0) & (cols < g.width)
-        out = np.zeros(len(points))
-        out[inside] = self.field[rows[inside], cols[inside]]
-        return out
 
 
 @dataclass
