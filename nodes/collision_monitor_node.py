@@ -224,6 +224,10 @@ class CollisionMonitorNode(ManagedNode):
     def on_map(self, msg: OccupancyGrid) -> None:
         self.walls = WallDistance(grid_from_msg(msg))
         self.map_frame = msg.header.frame_id or "map"
+        self.get_logger().info(
+            f"map in ('{self.map_frame}'): scan clusters within "
+            f"{self.layer.tracker.cfg.map_margin} m of its walls are no movers"
+        )
 
     def place_walls(self, odom: Odometry) -> None:
         """The map's walls in the odometry frame the tracker works in, at the scan's
@@ -237,7 +241,8 @@ class CollisionMonitorNode(ManagedNode):
             at = self.tf.lookup(
                 self.map_frame, frame, stamp_ns(odom.header.stamp), self.tolerance_ns * 1e-9
             )
-        except TransformLookupError:
+        except TransformLookupError as e:
+            self.get_logger().warning(f"movers from the scan alone: {e}", throttle_duration_sec=5.0)
             return
         tracker.walls, tracker.walls_pose = self.walls, (at.x, at.y, at.yaw)
 
