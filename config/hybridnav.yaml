@@ -330,6 +330,10 @@
     # [m] where the robot's own spot is in the mover's path, step aside to a safe spot this near
     # first (0: never)
     yield_refuge: 0.0
+    # odometry messages a scan may be older than its stamp says (a driver that stamps on arrival):
+    # each scan is placed from the one of these that fits /map's walls best
+    # (hybridnav.planning.scan_age); 0: from the odometry of its stamp (from 0 to 10)
+    scan_max_lag: 0
     # answer an /odom only after the re-planning monitor's tick for it (and the plan it made)
     wait_for_monitor: false
     # [s] a scan pairs with the odometry (and sub-goal) nearest its stamp within this, never by

@@ -21,3 +21,12 @@ def test_nearest_within_tolerance() -> None:
     assert h.newest() == (400, "e") and len(h) == 3
     h.clear()
     assert h.newest() is None and h.nearest(400, 10**9) is None
+
+
+def test_back_from_gives_an_entry_and_the_older_ones_newest_first() -> None:
+    h: StampHistory[str] = StampHistory()
+    for k in range(5):
+        h.add(k * 100, f"v{k}")
+    assert h.back_from(300, 2) == [(300, "v3"), (200, "v2"), (100, "v1")]
+    assert h.back_from(100, 3) == [(100, "v1"), (0, "v0")]  # no more before it
+    assert h.back_from(-5, 2) == []

@@ -46,6 +46,12 @@ class StampHistory(Generic[T]):
                     best = j
         return None if best is None else (self.stamps[best], self.values[best])
 
+    def back_from(self, stamp: int, count: int) -> list[tuple[int, T]]:
+        """The entry at `stamp` (one that `nearest` gave) and up to `count` older ones,
+        newest first."""
+        i = bisect.bisect_right(self.stamps, stamp) - 1  # the entry at (or before) `stamp`
+        return [(self.stamps[j], self.values[j]) for j in range(i, max(i - count, 0) - 1, -1)]
+
     def newest(self) -> tuple[int, T] | None:
         return (self.stamps[-1], self.values[-1]) if self.stamps else None
 

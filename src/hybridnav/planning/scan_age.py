@@ -1,0 +1,57 @@
+"""How late a scan is, read off the map: which odometry pose makes it fit the walls best.
+
+A driver that stamps a scan when it arrives, not when it was measured, makes the scan look
+newer than it is; paired with the odometry of its stamp it is seen from where the robot is
+now, not from where it was, and every obstacle in it is displaced by what the robot drove
+and turned since. Moving obstacles tracked from such scans jump when the robot turns
+(a track 2 m away moves 0.2 m for 1 rad/s of turn and 0.1 s of lag), so the yield rule
+and the collision monitor misjudge them (on the validation corridors, one control
+period of lag took success from 80% and 100% to 40% and 76%).
+
+Each scan is placed from the odometry of its stamp and from each of the `max_lag`
+odometry messages before it; the candidate whose points lie nearest the map's walls
+(their distance clipped at `clip`, so movers and unmapped boxes weigh little), averaged
+over the last scans (`decay`), is the scan's lag. A robot standing still tells nothing
+(every candidate is the same pose), and a lag is changed only for a clearly better fit
+(`margin`), so a still robot keeps the lag it had.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from hybridnav.planning.obstacle_tracker import scan_points
+from hybridnav.planning.wall_distance import WallDistance
+
+
+@dataclass
+class ScanAge:
+    max_lag: int = 3  # odometry messages the scan may be older than its stamp
+    decay: float = 0.9  # weight of the past scans' fit
+    clip: float = 0.3  # [m] a point's wall distance counts up to this
+    margin: float = 0.003  # [m] a lag is changed only for a fit this much better
+    lag: int = 0  # the lag in use
+    fits: np.ndarray = field(default_factory=lambda: np.zeros(0))
+
+    def update(
+        self,
+        origins: list[tuple[float, float, float]],
+        ranges: np.ndarray,
+        angle_increment: float,
+        walls: WallDistance,
+    ) -> int:
+        """The scan's lag, given the LiDAR pose (x, y, yaw in the map) at its stamp's
+        odometry and at each older one (`origins`, newest first)."""
+        if len(self.fits) != self.max_lag + 1:
+            self.fits = np.zeros(self.max_lag + 1)
+        n = min(len(origins), self.max_lag + 1)
+        for k in range(n):
+            pts, _ = scan_points(origins[k], ranges, angle_increment)
+            fit = float(np.minimum(walls.at(pts), self.clip).mean()) if len(pts) else 0.0
+            self.fits[k] = self.decay * self.fits[k] + (1.0 - self.decay) * fit
+        best = int(np.argmin(self.fits[:n]))
+        if self.lag >= n or self.fits[best] < self.fits[self.lag] - self.margin:
+            self.lag = best
+        return min(self.lag, n - 1)
