@@ -57,6 +57,10 @@
     # again, never a mover (a piece of wall seen between occlusions seems to slide as the robot
     # drives by); 0: movers from the scan alone (from 0 to 1)
     track_map_margin: 0.1
+    # odometry messages a scan may be older than its stamp says (a driver that stamps on arrival):
+    # each scan is placed from the one of these that fits /map's walls best
+    # (hybridnav.planning.scan_age); 0: from the odometry of its stamp (from 0 to 10)
+    scan_max_lag: 0
     # only a mover moving away from the robot at least this fast [m/s] may turn back (the one it
     # follows); -1: every mover
     turn_back_min_recede: -1.0
@@ -209,6 +213,10 @@
     # again, never a mover (a piece of wall seen between occlusions seems to slide as the robot
     # drives by); 0: movers from the scan alone (from 0 to 1)
     track_map_margin: 0.1
+    # odometry messages a scan may be older than its stamp says (a driver that stamps on arrival):
+    # each scan is placed from the one of these that fits /map's walls best
+    # (hybridnav.planning.scan_age); 0: from the odometry of its stamp (from 0 to 10)
+    scan_max_lag: 0
     # configure and activate this node as it starts (false: wait for a lifecycle manager, as the
     # launcher is, to drive it through ~/change_state)
     autostart: true
@@ -330,10 +338,6 @@
     # [m] where the robot's own spot is in the mover's path, step aside to a safe spot this near
     # first (0: never)
     yield_refuge: 0.0
-    # odometry messages a scan may be older than its stamp says (a driver that stamps on arrival):
-    # each scan is placed from the one of these that fits /map's walls best
-    # (hybridnav.planning.scan_age); 0: from the odometry of its stamp (from 0 to 10)
-    scan_max_lag: 0
     # answer an /odom only after the re-planning monitor's tick for it (and the plan it made)
     wait_for_monitor: false
     # [s] a scan pairs with the odometry (and sub-goal) nearest its stamp within this, never by
@@ -349,6 +353,10 @@
     # again, never a mover (a piece of wall seen between occlusions seems to slide as the robot
     # drives by); 0: movers from the scan alone (from 0 to 1)
     track_map_margin: 0.1
+    # odometry messages a scan may be older than its stamp says (a driver that stamps on arrival):
+    # each scan is placed from the one of these that fits /map's walls best
+    # (hybridnav.planning.scan_age); 0: from the odometry of its stamp (from 0 to 10)
+    scan_max_lag: 0
     # configure and activate this node as it starts (false: wait for a lifecycle manager, as the
     # launcher is, to drive it through ~/change_state)
     autostart: true

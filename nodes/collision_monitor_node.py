@@ -40,6 +40,7 @@ from rclpy.clock import Clock, ClockType
 from rclpy.qos import DurabilityPolicy, QoSProfile
 from sensor_msgs.msg import LaserScan
 
+from hybridnav.planning.scan_age import ScanAge
 from hybridnav.planning.wall_distance import WallDistance
 from hybridnav.safety.collision_monitor import Decision, SafetyConfig
 from hybridnav.safety.safety_layer import SafetyLayer
@@ -150,6 +151,8 @@ class CollisionMonitorNode(ManagedNode):
         tracking = tracker_config(p)
         self.layer = SafetyLayer(cfg, tracking)
         self.walls: WallDistance | None = None  # /map's, once in: clusters on it are no movers
+        lag = int(p["scan_max_lag"])
+        self.scan_age = ScanAge(max_lag=lag) if lag > 0 else None
         self.map_frame = "map"
         # where the LiDAR is on the robot: base -> the scan's frame
         self.tf = self.own(TfBuffer(self))
@@ -271,10 +274,21 @@ class CollisionMonitorNode(ManagedNode):
         if not self.knows_lidar(paired[1].child_frame_id or self.base_frame, s.header.frame_id):
             return
         self.place_walls(paired[1])
-        o = paired[1].pose.pose
-        pose = (o.position.x, o.position.y, quaternion_yaw(o.orientation))
+        pose = odom_pose(paired[1])
         t = stamp_ns(s.header.stamp) * 1e-9
-        observation = (t, pose, *scan_ranges(s))
+        ranges, increment = scan_ranges(s)
+        seen_from = None
+        tracker = self.layer.tracker
+        if self.scan_age is not None and tracker.walls is not None:
+            older = self.odom.back_from(paired[0], self.scan_age.max_lag)
+            back = [(k, odom_pose(m)) for k, m in older]
+            k, seen_from = self.scan_age.pick(
+                back, self.layer.lidar, ranges, increment, tracker.walls, tracker.walls_pose
+            )
+            t = k * 1e-9
+            if news := self.scan_age.news():
+                self.get_logger().info(news)
+        observation = (t, pose, ranges, increment, seen_from)
         self.layer.observe(*observation)
         self.last_observed = (stamp_ns(s.header.stamp), *observation)
         self.checked_stamp, self.scan = s.header.stamp, None
@@ -375,6 +389,11 @@ class CollisionMonitorNode(ManagedNode):
                     f"(source_timeout {self.source_timeout_ns * 1e-9:g} s)"
                 )
         return ""
+
+
+def odom_pose(msg: Odometry) -> tuple[float, float, float]:
+    o = msg.pose.pose
+    return o.position.x, o.position.y, quaternion_yaw(o.orientation)
 
 
 def main(argv: list[str] | None = None) -> int:

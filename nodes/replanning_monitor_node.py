@@ -48,6 +48,7 @@ from std_msgs.msg import Float64, Header, UInt32
 
 from hybridnav.planning.costmap import Costmap, CostmapConfig
 from hybridnav.planning.obstacle_tracker import ObstacleTracker
+from hybridnav.planning.scan_age import ScanAge
 from hybridnav.planning.subgoals import ReplanTriggers
 from hybridnav.planning.wall_distance import WallDistance
 from hybridnav.task.stamp_history import StampHistory
@@ -114,6 +115,9 @@ class ReplanningMonitorNode(ManagedNode):
         )
         self.costmap_period = float(p["costmap_period"])
         self.tracker = ObstacleTracker(tracker_config(p)) if bool(p["track_moving"]) else None
+        lag = int(p["scan_max_lag"])
+        self.scan_age = ScanAge(max_lag=lag) if lag > 0 else None
+        self.walls: WallDistance | None = None  # /map's: where the scans fit
         self.costmap: Costmap | None = None
         self.frame = "map"
         self.odom: Odometry | None = None  # the newest
@@ -170,8 +174,9 @@ class ReplanningMonitorNode(ManagedNode):
     def on_map(self, msg: OccupancyGrid) -> None:
         self.frame = msg.header.frame_id or "map"
         self.costmap = Costmap(grid_from_msg(msg), self.cm_cfg)
+        self.walls = WallDistance(self.costmap.static)
         if self.tracker is not None:  # a cluster on the map's walls is marked, never a mover
-            self.tracker.walls = WallDistance(self.costmap.static)
+            self.tracker.walls = self.walls
         self.publish_costmap(msg.header.stamp)
 
     def on_goal(self, msg: PoseStamped) -> None:
@@ -265,11 +270,24 @@ class ReplanningMonitorNode(ManagedNode):
         lidar = self.tf.sensor_pose(odom.child_frame_id or self.base_frame, msg.header.frame_id)
         if pose is None or lidar is None:
             return
-        x, y, yaw = pose
         ranges, increment = scan_ranges(msg)
+        t = stamp_ns(msg.header.stamp) * 1e-9
+        x, y, yaw = seen = pose  # where the scan was measured from: marked from there
+        if self.scan_age is not None and self.walls is not None:
+            back = []
+            for k, m in self.odoms.back_from(paired[0], self.scan_age.max_lag):
+                p = self.tf.robot_pose(self.frame, m, self.tolerance)
+                if p is None:
+                    break
+                back.append((k, p))
+            k, seen = self.scan_age.pick(
+                back, (lidar.x, lidar.y, lidar.yaw), ranges, increment, self.walls
+            )
+            x, y, yaw, t = *seen, k * 1e-9
+            if news := self.scan_age.news():
+                self.get_logger().info(news)
         unmarked = None
         if self.tracker is not None:
-            t = stamp_ns(msg.header.stamp) * 1e-9
             at = Transform2D(x, y, yaw).compose(lidar)  # the LiDAR's pose in the map
             self.tracker.update(t, (at.x, at.y, at.yaw), ranges, increment)
             unmarked = np.zeros(len(ranges), bool)
@@ -284,7 +302,7 @@ class ReplanningMonitorNode(ManagedNode):
             self.last_costmap = now
         if self.pending is not None or stamp_ns(odom.header.stamp) < self.goal_stamp:
             return
-        reason = self.reason_to_plan((x, y), now)
+        reason = self.reason_to_plan(pose[:2], now)
         if reason is not None:
             self.request_plan(odom, reason, now, pose)
 

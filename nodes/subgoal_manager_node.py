@@ -101,13 +101,6 @@ PARAMS: dict[str, tuple] = {
         "[m] where the robot's own spot is in the mover's path, step aside to a safe spot "
         "this near first (0: never)",
     ),
-    "scan_max_lag": (
-        0,
-        "odometry messages a scan may be older than its stamp says (a driver that stamps on "
-        "arrival): each scan is placed from the one of these that fits /map's walls best "
-        "(hybridnav.planning.scan_age); 0: from the odometry of its stamp",
-        (0, 10),
-    ),
     "wait_for_monitor": (
         False,
         "answer an /odom only after the re-planning monitor's tick for it (and the plan it made)",
@@ -145,7 +138,6 @@ class SubGoalManagerNode(ManagedNode):
         self.tracker = ObstacleTracker(tracker_config(p)) if tracked else None
         lag = int(p["scan_max_lag"])
         self.scan_age = ScanAge(max_lag=lag) if lag > 0 and self.tracker is not None else None
-        self.lag = 0  # the scans' lag in use, for the log
         self.tolerance_ns = int(float(p["transform_tolerance"]) * 1e9)
         self.poses: StampHistory[tuple[float, float, float]] = StampHistory()  # x, y, yaw
         self.tf = self.own(TfBuffer(self))
@@ -198,13 +190,11 @@ class SubGoalManagerNode(ManagedNode):
         at = Transform2D(*paired[1]).compose(lidar)  # the LiDAR's pose in the map
         if self.scan_age is not None and self.walls is not None:
             back = self.poses.back_from(paired[0], self.scan_age.max_lag)
-            seen_from = [Transform2D(*pose).compose(lidar) for _, pose in back]
-            origins = [(o.x, o.y, o.yaw) for o in seen_from]
-            lag = self.scan_age.update(origins, ranges, increment, self.walls)
-            if lag != self.lag:
-                self.get_logger().info(f"scans fit /map best {lag} odometry message(s) back")
-                self.lag = lag
-            stamp, at = back[lag][0], seen_from[lag]
+            lidar_pose = (lidar.x, lidar.y, lidar.yaw)
+            stamp, pose = self.scan_age.pick(back, lidar_pose, ranges, increment, self.walls)
+            at = Transform2D(*pose).compose(lidar)
+            if news := self.scan_age.news():
+                self.get_logger().info(news)
         self.tracker.update(stamp * 1e-9, (at.x, at.y, at.yaw), ranges, increment)
 
     def on_map(self, msg: OccupancyGrid) -> None:

@@ -139,6 +139,25 @@ def test_the_map_is_read_in_the_trackers_own_frame_through_walls_pose():
     assert not tracker.on_map(on_wall)
 
 
+def test_a_late_scan_is_brought_into_the_robots_frame_of_now():
+    """A scan measured one step ago (the robot has since driven and turned), placed with
+    `seen_from`, lies where the wall is; placed as if measured now, it does not."""
+    shapes = scene(boxes=[wall((1.0, -2), (1.0, 2))])  # its face at x = 0.95
+    old = Pose2(0.0, 0.0, 0.0)
+    new = integrate_arc(old, 0.5, 1.5, 0.1)
+
+    def world_x(layer: SafetyLayer) -> np.ndarray:
+        c, s = math.cos(new.yaw), math.sin(new.yaw)
+        return new.x + c * layer.static[:, 0] - s * layer.static[:, 1]
+
+    late, naive = SafetyLayer(), SafetyLayer()
+    ranges = scan(shapes, old)
+    late.observe(0.1, (new.x, new.y, new.yaw), ranges, INC, seen_from=(old.x, old.y, old.yaw))
+    naive.observe(0.1, (new.x, new.y, new.yaw), ranges, INC)
+    assert np.allclose(world_x(late), 0.95, atol=1e-6)
+    assert np.abs(world_x(naive) - 0.95).max() > 0.04
+
+
 # -- the monitor's decisions ----------------------------------------------------------------
 def verdict(shapes: ShapeSet, p: Pose2, v: float, w: float, moving=()):
     layer = SafetyLayer()

@@ -24,6 +24,9 @@ import numpy as np
 
 from hybridnav.planning.obstacle_tracker import scan_points
 from hybridnav.planning.wall_distance import WallDistance
+from hybridnav.task.transform_tree import Transform2D
+
+Pose = tuple[float, float, float]  # x, y, yaw
 
 
 @dataclass
@@ -34,6 +37,7 @@ class ScanAge:
     margin: float = 0.003  # [m] a lag is changed only for a fit this much better
     lag: int = 0  # the lag in use
     fits: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    told: int = 0  # the lag `news` last told of
 
     def update(
         self,
@@ -55,3 +59,27 @@ class ScanAge:
         if self.lag >= n or self.fits[best] < self.fits[self.lag] - self.margin:
             self.lag = best
         return min(self.lag, n - 1)
+
+    def news(self) -> str | None:
+        """A line for the log when the lag in use has changed since the last one."""
+        if self.lag == self.told:
+            return None
+        self.told = self.lag
+        return f"scans fit the map best {self.lag} odometry message(s) before their stamps"
+
+    def pick(
+        self,
+        poses: list[tuple[int, Pose]],
+        lidar: Pose,
+        ranges: np.ndarray,
+        angle_increment: float,
+        walls: WallDistance,
+        map_from: Pose | None = None,
+    ) -> tuple[int, Pose]:
+        """Of the robot's (stamp, pose) at the scan's stamp and before (newest first), the
+        one the scan was measured from; `lidar` is the LiDAR on the robot, `map_from` the
+        poses' frame in the map's (None: the map's)."""
+        frame = Transform2D(*(map_from or (0.0, 0.0, 0.0)))
+        seen = [frame.compose(Transform2D(*p)).compose(Transform2D(*lidar)) for _, p in poses]
+        lag = self.update([(o.x, o.y, o.yaw) for o in seen], ranges, angle_increment, walls)
+        return poses[lag]

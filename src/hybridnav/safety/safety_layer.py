@@ -25,6 +25,18 @@ from hybridnav.safety.collision_monitor import (
 from hybridnav.world.robot import LIDAR_OFFSET_X
 
 
+def moved_into(
+    points: np.ndarray, old: tuple[float, float, float], new: tuple[float, float, float]
+) -> np.ndarray:
+    """Robot-frame points (N, 2) of the robot at `old` (x, y, yaw) in its frame at `new`."""
+    dyaw = old[2] - new[2]
+    c, s = math.cos(new[2]), math.sin(new[2])
+    dx, dy = old[0] - new[0], old[1] - new[1]
+    shift = (c * dx + s * dy, -s * dx + c * dy)
+    cr, sr = math.cos(dyaw), math.sin(dyaw)
+    return points @ np.array([[cr, sr], [-sr, cr]]) + shift
+
+
 class SafetyLayer:
     def __init__(
         self, cfg: SafetyConfig | None = None, tracking: TrackerConfig | None = None
@@ -49,18 +61,30 @@ class SafetyLayer:
         self.monitor.reset()
 
     def observe(
-        self, t: float, pose: tuple[float, float, float], ranges, angle_increment: float
+        self,
+        t: float,
+        pose: tuple[float, float, float],
+        ranges,
+        angle_increment: float,
+        seen_from: tuple[float, float, float] | None = None,
     ) -> None:
-        """A scan of sim time `t` [s] taken with the robot at `pose` (x, y, yaw; odometry)."""
-        x, y, yaw = pose
-        c, s = math.cos(yaw), math.sin(yaw)
+        """A scan of sim time `t` [s] with the robot at `pose` (x, y, yaw; odometry), measured
+        from `seen_from` where the scan is older than that (`hybridnav.planning.scan_age`):
+        its points are then brought into the robot's frame at `pose`."""
+        yaw = pose[2]
+        sx, sy, syaw = pose if seen_from is None else seen_from
+        c, s = math.cos(syaw), math.sin(syaw)
         lx, ly, lyaw = self.lidar
-        at = (x + c * lx - s * ly, y + s * lx + c * ly, yaw + lyaw)  # the LiDAR, odom frame
+        at = (sx + c * lx - s * ly, sy + s * lx + c * ly, syaw + lyaw)  # the LiDAR, odom frame
         self.tracker.update(t, at, ranges, angle_increment)
         movers = self.tracker.moving_beams()
         self.static, points = split_scan(
             ranges, angle_increment, {tr.ident: beams for tr, beams in movers}, self.lidar
         )
+        if seen_from is not None and seen_from != pose:
+            self.static = moved_into(self.static, seen_from, pose)
+            points = {k: moved_into(v, seen_from, pose) for k, v in points.items()}
+        c, s = math.cos(yaw), math.sin(yaw)
         self.moving = []
         for tr, _ in movers:  # odometry-frame velocity into the robot frame
             vel = (c * tr.vx + s * tr.vy, -s * tr.vx + c * tr.vy)
