@@ -59,8 +59,9 @@
     track_map_margin: 0.1
     # odometry messages a scan may be older than its stamp says (a driver that stamps on arrival):
     # each scan is placed from the one of these that fits /map's walls best
-    # (hybridnav.planning.scan_age); 0: from the odometry of its stamp (from 0 to 10)
-    scan_max_lag: 0
+    # (hybridnav.planning.scan_age; until /map is in, and with 0, from the odometry of its stamp)
+    # (from 0 to 10)
+    scan_max_lag: 3
     # only a mover moving away from the robot at least this fast [m/s] may turn back (the one it
     # follows); -1: every mover
     turn_back_min_recede: -1.0
@@ -215,8 +216,9 @@
     track_map_margin: 0.1
     # odometry messages a scan may be older than its stamp says (a driver that stamps on arrival):
     # each scan is placed from the one of these that fits /map's walls best
-    # (hybridnav.planning.scan_age); 0: from the odometry of its stamp (from 0 to 10)
-    scan_max_lag: 0
+    # (hybridnav.planning.scan_age; until /map is in, and with 0, from the odometry of its stamp)
+    # (from 0 to 10)
+    scan_max_lag: 3
     # configure and activate this node as it starts (false: wait for a lifecycle manager, as the
     # launcher is, to drive it through ~/change_state)
     autostart: true
@@ -355,8 +357,9 @@
     track_map_margin: 0.1
     # odometry messages a scan may be older than its stamp says (a driver that stamps on arrival):
     # each scan is placed from the one of these that fits /map's walls best
-    # (hybridnav.planning.scan_age); 0: from the odometry of its stamp (from 0 to 10)
-    scan_max_lag: 0
+    # (hybridnav.planning.scan_age; until /map is in, and with 0, from the odometry of its stamp)
+    # (from 0 to 10)
+    scan_max_lag: 3
     # configure and activate this node as it starts (false: wait for a lifecycle manager, as the
     # launcher is, to drive it through ~/change_state)
     autostart: true

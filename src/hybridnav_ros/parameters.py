@@ -103,10 +103,11 @@ TRACKER_PARAMS: dict[str, tuple] = {
         (0.0, 1.0),
     ),
     "scan_max_lag": (
-        0,
+        3,
         "odometry messages a scan may be older than its stamp says (a driver that stamps on "
         "arrival): each scan is placed from the one of these that fits /map's walls best "
-        "(hybridnav.planning.scan_age); 0: from the odometry of its stamp",
+        "(hybridnav.planning.scan_age; until /map is in, and with 0, from the odometry of "
+        "its stamp)",
         (0, 10),
     ),
 }
