@@ -5,6 +5,7 @@ from __future__ import annotations
 from hybridnav.planning.scan_age import ScanAge
 from hybridnav.planning.wall_distance import WallDistance
 from hybridnav.sim.drive import Pose2, integrate_arc
+from hybridnav.world.robot import LIDAR_OFFSET_X as LIDAR_X
 from tests.unit.test_safety import CORRIDOR, INC, lidar_at, map_of, scan
 
 
@@ -36,3 +37,23 @@ def test_a_robot_standing_still_keeps_the_lag_it_had() -> None:
     p = Pose2(-1.0, 0.0, 0.3)
     for _ in range(20):
         assert age.update([(*lidar_at(p), p.yaw)] * 3, scan(CORRIDOR, p), INC, walls) == 1
+
+
+def test_the_first_scans_do_not_pull_towards_the_candidates_seen_least() -> None:
+    """Each candidate's average starts from its own first fit: on time, the lag stays 0 from
+    the first scan on, however many older poses come in one by one."""
+    walls, age = WallDistance(map_of(CORRIDOR)), ScanAge(max_lag=3)
+    poses = [Pose2(-2.0, 0.0, 0.0)]
+    for _ in range(8):  # straight on: older poses differ only along the corridor's axis
+        poses.append(integrate_arc(poses[-1], 0.5, 0.0, 0.1))
+        origins = [(*lidar_at(p), p.yaw) for p in reversed(poses[-4:])]
+        assert age.update(origins, scan(CORRIDOR, poses[-1]), INC, walls) == 0
+
+
+def test_poses_before_a_jump_are_no_candidates() -> None:
+    walls, age = WallDistance(map_of(CORRIDOR)), ScanAge(max_lag=3)
+    now = (200, (0.0, 0.0, 0.0))
+    history = [now, (100, (2.0, 0.3, 1.0)), (0, (2.0, 0.3, 1.0))]  # the last episode's end
+    p = Pose2(0.0, 0.0, 0.0)
+    assert age.pick(history, (LIDAR_X, 0.0, 0.0), scan(CORRIDOR, p), INC, walls) == now
+    assert len(age.counts) == 4 and age.counts.tolist() == [1, 0, 0, 0]

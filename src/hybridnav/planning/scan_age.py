@@ -35,8 +35,10 @@ class ScanAge:
     decay: float = 0.9  # weight of the past scans' fit
     clip: float = 0.3  # [m] a point's wall distance counts up to this
     margin: float = 0.003  # [m] a lag is changed only for a fit this much better
+    max_step: float = 0.5  # [m] odometry messages farther apart: a jump, nothing older counts
     lag: int = 0  # the lag in use
     fits: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    counts: np.ndarray = field(default_factory=lambda: np.zeros(0, int))  # fits averaged
     told: int = 0  # the lag `news` last told of
 
     def update(
@@ -50,11 +52,15 @@ class ScanAge:
         odometry and at each older one (`origins`, newest first)."""
         if len(self.fits) != self.max_lag + 1:
             self.fits = np.zeros(self.max_lag + 1)
+            self.counts = np.zeros(self.max_lag + 1, int)
         n = min(len(origins), self.max_lag + 1)
         for k in range(n):
             pts, _ = scan_points(origins[k], ranges, angle_increment)
             fit = float(np.minimum(walls.at(pts), self.clip).mean()) if len(pts) else 0.0
-            self.fits[k] = self.decay * self.fits[k] + (1.0 - self.decay) * fit
+            # a candidate's first fit starts its average (from zero it would look better)
+            w = self.decay if self.counts[k] else 0.0
+            self.fits[k] = w * self.fits[k] + (1.0 - w) * fit
+            self.counts[k] += 1
         best = int(np.argmin(self.fits[:n]))
         if self.lag >= n or self.fits[best] < self.fits[self.lag] - self.margin:
             self.lag = best
@@ -79,6 +85,10 @@ class ScanAge:
         """Of the robot's (stamp, pose) at the scan's stamp and before (newest first), the
         one the scan was measured from; `lidar` is the LiDAR on the robot, `map_from` the
         poses' frame in the map's (None: the map's)."""
+        for k in range(1, len(poses)):  # a jump (a new episode's start): older poses are not
+            if np.hypot(*np.subtract(poses[k][1][:2], poses[k - 1][1][:2])) > self.max_step:
+                poses = poses[:k]
+                break
         frame = Transform2D(*(map_from or (0.0, 0.0, 0.0)))
         seen = [frame.compose(Transform2D(*p)).compose(Transform2D(*lidar)) for _, p in poses]
         lag = self.update([(o.x, o.y, o.yaw) for o in seen], ranges, angle_increment, walls)
