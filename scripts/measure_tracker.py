@@ -76,17 +76,19 @@ def movers_at(world, t: float, dt: float = 0.05) -> list[tuple[float, float, flo
     return out
 
 
-def in_view(engine: EpisodeEngine, pose, mover, t: float) -> bool:
-    """The clean LiDAR returns from the mover's surface: some beam ends within 5 cm of it."""
-    x, y, r = mover[:3]
+def in_view(engine: EpisodeEngine, pose, truth: list, t: float) -> list[bool]:
+    """Per mover: the clean LiDAR returns from its surface (some beam ends within 5 cm of
+    it), within VIEW_RANGE."""
     ox, oy = lidar_origin(pose.x, pose.y, pose.yaw)
-    if math.hypot(x - ox, y - oy) - r > VIEW_RANGE:
-        return False
     ranges = engine.lidar_analytic.true_ranges(engine.shapes_now(t), pose.x, pose.y, pose.yaw)
     a = pose.yaw + np.arange(len(ranges)) * engine.cfg.lidar.angle_increment
     ok = np.isfinite(ranges)
     px, py = ox + ranges[ok] * np.cos(a[ok]), oy + ranges[ok] * np.sin(a[ok])
-    return bool((np.abs(np.hypot(px - x, py - y) - r) < 0.05).any())
+    return [
+        math.hypot(x - ox, y - oy) - r <= VIEW_RANGE
+        and bool((np.abs(np.hypot(px - x, py - y) - r) < 0.05).any())
+        for x, y, r, *_ in truth
+    ]
 
 
 class Tally:
@@ -155,7 +157,7 @@ def run_condition(
                     tally.tracker.update(r.t, origin, r.ranges, inc)
                 if r.step >= 5:
                     truth = movers_at(world, r.t)
-                    seen = [in_view(engine, pose, m, r.t) for m in truth]
+                    seen = in_view(engine, pose, truth, r.t)
                     for tally in here.values():
                         tally.add(truth, seen, match)
                 r = engine.step(*go_to_goal(pose.x, pose.y, pose.yaw, *sg.target))

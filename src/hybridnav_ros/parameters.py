@@ -23,6 +23,7 @@ from rclpy.exceptions import InvalidParameterValueException
 from rclpy.node import Node
 
 from hybridnav.planning.obstacle_tracker import TrackerConfig
+from hybridnav.planning.scan_age import ScanAge
 
 ANY = sys.float_info.max  # no bound, in a range: (0.0, ANY) is ">= 0"
 
@@ -96,14 +97,14 @@ def declare_parameters(
 # the nodes that track movers from the scans (hybridnav.planning.obstacle_tracker)
 TRACKER_PARAMS: dict[str, tuple] = {
     "track_map_margin": (
-        0.1,
+        TrackerConfig.map_margin,
         "[m] a small scan cluster whose points lie this near /map's walls (median) is the map "
         "seen again, never a mover (a piece of wall seen between occlusions seems to slide as "
         "the robot drives by); 0: movers from the scan alone",
         (0.0, 1.0),
     ),
     "scan_max_lag": (
-        3,
+        ScanAge.max_lag,
         "odometry messages a scan may be older than its stamp says (a driver that stamps on "
         "arrival): each scan is placed from the one of these that fits /map's walls best "
         "(hybridnav.planning.scan_age; until /map is in, and with 0, from the odometry of "

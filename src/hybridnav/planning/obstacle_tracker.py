@@ -30,6 +30,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from hybridnav.planning.wall_distance import WallDistance
+from hybridnav.task.transform_tree import Transform2D
 
 
 @dataclass
@@ -211,9 +212,7 @@ class ObstacleTracker:
         if self.walls is None or self.cfg.map_margin <= 0:
             return False
         if self.walls_pose is not None:
-            x, y, yaw = self.walls_pose
-            c, s = math.cos(yaw), math.sin(yaw)
-            points = points @ np.array([[c, s], [-s, c]]) + (x, y)
+            points = Transform2D(*self.walls_pose).apply_all(points)
         return float(np.median(self.walls.at(points))) <= self.cfg.map_margin
 
     def _fit(self, tr: Track) -> None:

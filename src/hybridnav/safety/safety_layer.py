@@ -22,6 +22,7 @@ from hybridnav.safety.collision_monitor import (
     Verdict,
     split_scan,
 )
+from hybridnav.task.transform_tree import Transform2D
 from hybridnav.world.robot import LIDAR_OFFSET_X
 
 
@@ -29,12 +30,7 @@ def moved_into(
     points: np.ndarray, old: tuple[float, float, float], new: tuple[float, float, float]
 ) -> np.ndarray:
     """Robot-frame points (N, 2) of the robot at `old` (x, y, yaw) in its frame at `new`."""
-    dyaw = old[2] - new[2]
-    c, s = math.cos(new[2]), math.sin(new[2])
-    dx, dy = old[0] - new[0], old[1] - new[1]
-    shift = (c * dx + s * dy, -s * dx + c * dy)
-    cr, sr = math.cos(dyaw), math.sin(dyaw)
-    return points @ np.array([[cr, sr], [-sr, cr]]) + shift
+    return Transform2D(*new).inverse().compose(Transform2D(*old)).apply_all(points)
 
 
 class SafetyLayer:

@@ -18,6 +18,8 @@ import bisect
 import math
 from dataclasses import dataclass, field
 
+import numpy as np
+
 NS = 1_000_000_000
 
 
@@ -45,6 +47,11 @@ class Transform2D:
     def apply(self, x: float, y: float) -> tuple[float, float]:
         c, s = math.cos(self.yaw), math.sin(self.yaw)
         return self.x + c * x - s * y, self.y + s * x + c * y
+
+    def apply_all(self, points: np.ndarray) -> np.ndarray:
+        """`apply` to each row of `points` (N, 2) at once."""
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        return points @ np.array([[c, s], [-s, c]]) + (self.x, self.y)
 
 
 def wrap(a: float) -> float:
