@@ -35,6 +35,7 @@ from __future__ import annotations
 import math
 import sys
 import time
+from collections import Counter
 
 import numpy as np
 from geometry_msgs.msg import PoseStamped
@@ -78,6 +79,11 @@ PARAMS: dict[str, tuple] = {
     "max_deviation": (0.5, "re-plan when the robot is farther than this [m] from the plan"),
     "inflation_radius": (0.35, "costmap inflation [m]; must exceed the 0.2 m collision rule"),
     "mark_max_range": (3.0, "scan hits closer than this [m] mark obstacles"),
+    "mark_wall_margin": (
+        CostmapConfig.mark_wall_margin,
+        "scan hits this close [m] to /map's walls are the walls seen again and mark nothing "
+        "(noise or a late scan would otherwise thicken the walls and block narrow aisles)",
+    ),
     "replan_interval": (1.0, "least sim time [s] between two re-plans (a new goal waits not)"),
     "costmap_period": (0.5, "sim time [s] between /global_costmap updates"),
     "plan_call_timeout": (
@@ -105,7 +111,9 @@ class ReplanningMonitorNode(ManagedNode):
     def configure(self) -> None:
         p = self.parameters_now(PARAMS)
         self.cm_cfg = CostmapConfig(
-            inflation_radius=float(p["inflation_radius"]), mark_max_range=float(p["mark_max_range"])
+            inflation_radius=float(p["inflation_radius"]),
+            mark_max_range=float(p["mark_max_range"]),
+            mark_wall_margin=float(p["mark_wall_margin"]),
         )
         # scan marks lie within mark_max_range of the LiDAR: farther path cannot become blocked
         self.triggers = ReplanTriggers(
@@ -140,6 +148,7 @@ class ReplanningMonitorNode(ManagedNode):
         self.last_request = -math.inf  # sim time [s]
         self.last_costmap = -math.inf
         self.replans = 0  # this episode, after its first plan
+        self.reasons: Counter[str] = Counter()  # why this episode's re-plans were asked for
         self.failed = 0  # plan calls of this episode that found no path
         self.call_times: list[float] = []  # wall time of each plan call of this episode
         self.call_stamps: list[float] = []  # sim time of each, from the /odom it planned from
@@ -174,7 +183,7 @@ class ReplanningMonitorNode(ManagedNode):
     def on_map(self, msg: OccupancyGrid) -> None:
         self.frame = msg.header.frame_id or "map"
         self.costmap = Costmap(grid_from_msg(msg), self.cm_cfg)
-        self.walls = WallDistance(self.costmap.static)
+        self.walls = self.costmap.walls()
         if self.tracker is not None:  # a cluster on the map's walls is marked, never a mover
             self.tracker.walls = self.walls
         self.publish_costmap(msg.header.stamp)
@@ -225,6 +234,9 @@ class ReplanningMonitorNode(ManagedNode):
                 call_stamps=self.call_stamps,
             )
         )  # fmt: skip
+        if self.reasons:
+            why = ", ".join(f"{n} {r}" for r, n in self.reasons.most_common())
+            self.get_logger().info(f"episode over: {self.replans} re-plan(s), asked for: {why}")
         self.call_times, self.call_stamps, self.failed_time = [], [], 0.0
         self.forget(stamp_ns(msg.header.stamp))
 
@@ -236,6 +248,7 @@ class ReplanningMonitorNode(ManagedNode):
         if self.costmap is not None:
             self.costmap.clear_marks()
         self.path, self.planned_goal, self.replans, self.failed = [], None, 0, 0
+        self.reasons.clear()
         self.goal, self.ended_at = None, max(self.ended_at, stamp)
 
     # -- the work --------------------------------------------------------------------------
@@ -336,6 +349,9 @@ class ReplanningMonitorNode(ManagedNode):
         first = reason == "new goal"
         if first:
             self.replans = 0
+            self.reasons.clear()
+        else:
+            self.reasons[reason] += 1
         self.planned_goal, self.last_request = (self.goal, self.goal_stamp), now
         t0 = self.pending_since = time.perf_counter()
         self.pending = self.client.call_async(req)
