@@ -190,9 +190,6 @@
     inflation_radius: 0.35
     # scan hits closer than this [m] mark obstacles
     mark_max_range: 3.0
-    # scan hits this close [m] to /map's walls are the walls seen again and mark nothing (noise or
-    # a late scan would otherwise thicken the walls and block narrow aisles)
-    mark_wall_margin: 0.0
     # least sim time [s] between two re-plans (a new goal waits not)
     replan_interval: 1.0
     # sim time [s] between /global_costmap updates

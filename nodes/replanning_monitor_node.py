@@ -79,11 +79,6 @@ PARAMS: dict[str, tuple] = {
     "max_deviation": (0.5, "re-plan when the robot is farther than this [m] from the plan"),
     "inflation_radius": (0.35, "costmap inflation [m]; must exceed the 0.2 m collision rule"),
     "mark_max_range": (3.0, "scan hits closer than this [m] mark obstacles"),
-    "mark_wall_margin": (
-        CostmapConfig.mark_wall_margin,
-        "scan hits this close [m] to /map's walls are the walls seen again and mark nothing "
-        "(noise or a late scan would otherwise thicken the walls and block narrow aisles)",
-    ),
     "replan_interval": (1.0, "least sim time [s] between two re-plans (a new goal waits not)"),
     "costmap_period": (0.5, "sim time [s] between /global_costmap updates"),
     "plan_call_timeout": (
@@ -111,9 +106,7 @@ class ReplanningMonitorNode(ManagedNode):
     def configure(self) -> None:
         p = self.parameters_now(PARAMS)
         self.cm_cfg = CostmapConfig(
-            inflation_radius=float(p["inflation_radius"]),
-            mark_max_range=float(p["mark_max_range"]),
-            mark_wall_margin=float(p["mark_wall_margin"]),
+            inflation_radius=float(p["inflation_radius"]), mark_max_range=float(p["mark_max_range"])
         )
         # scan marks lie within mark_max_range of the LiDAR: farther path cannot become blocked
         self.triggers = ReplanTriggers(
@@ -183,7 +176,7 @@ class ReplanningMonitorNode(ManagedNode):
     def on_map(self, msg: OccupancyGrid) -> None:
         self.frame = msg.header.frame_id or "map"
         self.costmap = Costmap(grid_from_msg(msg), self.cm_cfg)
-        self.walls = self.costmap.walls()
+        self.walls = WallDistance(self.costmap.static)
         if self.tracker is not None:  # a cluster on the map's walls is marked, never a mover
             self.tracker.walls = self.walls
         self.publish_costmap(msg.header.stamp)

@@ -241,26 +241,6 @@ def test_a_beam_with_no_return_neither_marks_nor_clears() -> None:
     assert cm.is_free(1.0, 0.0)  # free to range: cleared
 
 
-def test_hits_on_the_maps_walls_mark_only_off_the_wall_margin() -> None:
-    """A wall seen again (its face, a cell or two off by noise or a late scan) is no new
-    obstacle; a box 0.3 m in front of it is."""
-    data = np.zeros((80, 80), np.int8)
-    data[:, 60:] = OCCUPIED  # a wall whose face is at x = 1.0
-    grid = Grid(data, 0.05, (-2.0, -2.0))
-    ranges = np.full(360, np.inf)
-    ranges[0], ranges[10] = 1.07, 0.7  # a hit 3 cm before the wall's face; a box 0.3 m before
-    counts = {}
-    for margin in (0.0, 0.1):
-        cm = Costmap(grid, CostmapConfig(inflation_radius=0.2, mark_wall_margin=margin))
-        cm.update_from_scan(-0.1, 0.0, 0.0, ranges, 0.0, math.radians(1))
-        rows, cols = np.nonzero(cm.marks)
-        counts[margin] = sorted(zip(rows.tolist(), cols.tolist(), strict=True))
-    assert len(counts[0.0]) == 2  # both marked without a margin
-    box = grid.cell_of(-0.1 + 0.7 * math.cos(math.radians(10)), 0.7 * math.sin(math.radians(10)))
-    assert counts[0.1] == [box]  # the wall's hit is the wall: only the box marks
-    assert not Costmap(grid, CostmapConfig(mark_wall_margin=0.1)).marks.any()
-
-
 def test_beams_of_a_moving_obstacle_clear_but_do_not_mark() -> None:
     cm = Costmap(
         Grid(np.zeros((80, 80), np.int8), 0.05, (-2.0, -2.0)), CostmapConfig(inflation_radius=0.2)

@@ -21,7 +21,6 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy import ndimage
 
-from hybridnav.planning.wall_distance import WallDistance
 from hybridnav.world.occupancy import OCCUPIED, Grid
 
 INFLATED = 99  # within inflation_radius of an obstacle: not plannable
@@ -32,10 +31,6 @@ class CostmapConfig:
     inflation_radius: float = 0.35
     mark_max_range: float = 3.0  # only scan hits closer than this mark obstacles
     clear_max_range: float = 3.5
-    # a hit this close [m] to the map's walls (centre to centre) is the wall seen again, not
-    # a new obstacle: unmarked, so noisy or late scans do not thicken the walls (0: every hit
-    # off the walls' cells marks)
-    mark_wall_margin: float = 0.0
 
 
 class Costmap:
@@ -54,7 +49,6 @@ class Costmap:
         self._lethal: NDArray[np.bool_] | None = None
         self._obstructed: NDArray[np.bool_] | None = None
         self._regions: NDArray[np.int32] | None = None
-        self._walls: WallDistance | None = None
 
     @property
     def resolution(self) -> float:
@@ -68,7 +62,7 @@ class Costmap:
         """Forget every mark (an episode ends); the static grid is read afresh on next use."""
         self.marks[:] = False
         self._cover[:] = 0
-        self._static = self._walls = None
+        self._static = None
         self._invalidate()
 
     def mark(self, x: float, y: float) -> None:
@@ -94,12 +88,6 @@ class Costmap:
             lethal = self.static.data == OCCUPIED
             self._static = (lethal, self._grow(lethal))
         return self._static
-
-    def walls(self) -> WallDistance:
-        """The distance to the static map's walls, computed once per map (on first use)."""
-        if self._walls is None:
-            self._walls = WallDistance(self.static)
-        return self._walls
 
     def _disc_offsets(self) -> NDArray[np.int64]:
         """(row, col) offsets of the cells within inflation_radius of a cell (centre to centre),
@@ -242,11 +230,7 @@ class Costmap:
         cols = np.floor((hx - self.origin[0]) / res).astype(int)
         rows = np.floor((hy - self.origin[1]) / res).astype(int)
         ok = (rows >= 0) & (rows < h) & (cols >= 0) & (cols < w)
-        rows, cols = rows[ok], cols[ok]
-        if self.cfg.mark_wall_margin > 0:
-            off = self.walls().field[rows, cols] > self.cfg.mark_wall_margin
-            rows, cols = rows[off], cols[off]
-        marks[rows, cols] = True
+        marks[rows[ok], cols[ok]] = True
         self.set_marks(marks)
 
     def _clear_along_beams(

@@ -40,7 +40,6 @@ class ChainConfig:
     max_deviation: float = 0.5
     inflation_radius: float = 0.35
     mark_max_range: float = 3.0
-    mark_wall_margin: float = CostmapConfig.mark_wall_margin  # as the re-planning monitor's
     replan_interval: float = 1.0  # [s] of sim time between two re-plans
     planning_timeout: float = 1.0  # [s] a first query for a goal
     replan_timeout: float = -1.0  # [s] a re-plan; negative: the algorithm's default
@@ -75,9 +74,7 @@ class PlanningChain:
             else default_replan_timeout(cfg.algorithm, cfg.planning_timeout)
         )
         cm_cfg = CostmapConfig(
-            inflation_radius=cfg.inflation_radius,
-            mark_max_range=cfg.mark_max_range,
-            mark_wall_margin=cfg.mark_wall_margin,
+            inflation_radius=cfg.inflation_radius, mark_max_range=cfg.mark_max_range
         )
         self.costmap = Costmap(static, cm_cfg)
         self.map_costmap = Costmap(static, cm_cfg)  # never marked: the planner node's /map
