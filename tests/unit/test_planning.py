@@ -145,13 +145,19 @@ def test_paths_on_the_dynamic_world_are_collision_free(name: str) -> None:
     scene = Scene.of(world)
     cm = Costmap(rasterize(world, scene.fixed, 0.05))
     planner = make(name)
+    found = 0
     for k in range(15):
         sc = sample_scenario(world, scene, episode_seed(5, k))
         res = planner.plan(cm, sc.start[:2], sc.goal, 2.0)
         if isinstance(res, NoPath):
-            assert "inflated obstacle" in res.reason  # spawn clearance < inflation: allowed
+            # spawn clearance < inflation is allowed; so is a sampling planner's 2 s of wall
+            # time running out on a loaded host (PRM did once, beside two evaluations)
+            timed_out = name != "astar" and "within the timeout" in res.reason
+            assert "inflated obstacle" in res.reason or timed_out, res.reason
             continue
         assert path_is_free(cm, res.points)
+        found += 1
+    assert found >= 12  # alone every planner finds all 15: the check is of paths
 
 
 def dijkstra(blocked: np.ndarray, s: tuple[int, int], g: tuple[int, int]) -> float:
