@@ -159,6 +159,10 @@
     fallback_algorithm: "astar"
     # inflation applied to /map (a /global_costmap is inflated)
     inflation_radius: 0.35
+    # where /map inflated by inflation_radius leaves no way between start and goal, plan on /map
+    # inflated by this: a door narrower than twice inflation_radius that the robot fits through
+    # (keep it above the robot's collision distance; 0 disables)
+    narrow_inflation_radius: 0.25
     # metres between the plan's waypoints
     waypoint_spacing: 0.25
     # OMPL's random numbers are seeded from this and the query's start and goal at each first

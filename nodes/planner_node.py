@@ -5,8 +5,9 @@ Plans on the newest /global_costmap, or on /map until one arrives. Cells of
 value >= 99 (obstacle or inflated) are blocked; a /map is inflated here by
 `inflation_radius`. Where the costmap's free cells do not join start and goal but the
 inflated /map's do (what the scan sees fills a corridor), the route is planned on /map
-alone (`hybridnav.planning.planner.plan_route`); where neither does, the answer comes at
-once. A query the planner gives up on where free cells do join its ends goes to
+alone (`hybridnav.planning.planner.plan_route`); where neither does, /map inflated by
+`narrow_inflation_radius` may (a door the full inflation shuts); where none does, the answer
+comes at once. A query the planner gives up on where free cells do join its ends goes to
 `fallback_algorithm` (grid A*: complete, and quick where RRT is slow, in narrow passages).
 A bad request returns an empty plan and logs one line with the reason; the node never dies
 of a request.
@@ -24,7 +25,7 @@ from nav_msgs.srv import GetPlan
 from rclpy.qos import DurabilityPolicy, QoSProfile
 
 from hybridnav.planning.costmap import Costmap, CostmapConfig
-from hybridnav.planning.planner import NoPath, plan_route
+from hybridnav.planning.planner import NoPath, narrow_map_costmap, plan_route
 from hybridnav.planning.planner_registry import default_replan_timeout, make_planner, query_seed
 from hybridnav_ros.conversions import costmap_from_msg, grid_from_msg
 from hybridnav_ros.diagnostics import OK, WARN
@@ -48,6 +49,12 @@ PARAMS: dict[str, tuple] = {
         "cells join the query's ends ('none': no fallback), with planning_timeout",
     ),
     "inflation_radius": (0.35, "inflation applied to /map (a /global_costmap is inflated)"),
+    "narrow_inflation_radius": (
+        0.25,
+        "where /map inflated by inflation_radius leaves no way between start and goal, plan on "
+        "/map inflated by this: a door narrower than twice inflation_radius that the robot "
+        "fits through (keep it above the robot's collision distance; 0 disables)",
+    ),
     "waypoint_spacing": (0.25, "metres between the plan's waypoints"),
     "seed": (
         0,
@@ -89,6 +96,8 @@ class PlannerNode(ManagedNode):
         self.hard: np.ndarray | None = None  # obstacle cells (None: the costmap's lethal cells)
         self.costmap: Costmap | None = None
         self.map_costmap: Costmap | None = None  # /map alone, inflated: the fallback
+        self.narrow = float(p["narrow_inflation_radius"])
+        self.narrow_costmap: Costmap | None = None  # /map alone, inflated less: the last try
         self.frame = "map"
         self.from_costmap = False
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
@@ -105,9 +114,9 @@ class PlannerNode(ManagedNode):
         )
 
     def on_map(self, msg: OccupancyGrid) -> None:
-        self.map_costmap = Costmap(
-            grid_from_msg(msg), CostmapConfig(inflation_radius=self.inflation)
-        )
+        grid = grid_from_msg(msg)
+        self.map_costmap = Costmap(grid, CostmapConfig(inflation_radius=self.inflation))
+        self.narrow_costmap = narrow_map_costmap(grid, self.inflation, self.narrow)
         if not self.from_costmap:
             self.frame = msg.header.frame_id or "map"
             self.costmap = self.map_costmap
@@ -141,7 +150,7 @@ class PlannerNode(ManagedNode):
             try:
                 out = plan_route(
                     self.planner, self.costmap, start, goal, timeout, self.escape,
-                    self.hard, self.map_costmap, self.fallback, self.timeout,
+                    self.hard, self.map_costmap, self.fallback, self.timeout, self.narrow_costmap,
                 )  # fmt: skip
             except Exception as exc:  # a planner bug must not take the service down
                 out = NoPath(f"planner error: {exc!r}")

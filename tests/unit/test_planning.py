@@ -15,6 +15,7 @@ from hybridnav.planning.ompl_planners import OmplPlanner
 from hybridnav.planning.planner import (
     NoPath,
     Path,
+    narrow_map_costmap,
     path_is_free,
     plan_route,
     plan_with_escape,
@@ -118,6 +119,53 @@ def test_a_query_the_planner_gives_up_on_goes_to_the_fallback_where_free_cells_j
     assert isinstance(cut, NoPath) and first.calls == 1
     alone = plan_route(first, cm, (-1.5, -1.5), (1.5, -1.5), 0.04, 0.3)
     assert isinstance(alone, NoPath) and "gives_up" in alone.reason
+
+
+def door_grid() -> Grid:
+    """4 x 4 m, a wall across the middle (x = 0) with a 0.6 m door: passable for a robot
+    whose collision distance is 0.2 m, shut at the planner's 0.35 m inflation."""
+    data = np.zeros((80, 80), np.int8)
+    data[:, 38:42] = OCCUPIED
+    data[46:58, 38:42] = 0  # y in [0.3, 0.9)
+    return Grid(data, 0.05, (-2.0, -2.0))
+
+
+@pytest.mark.parametrize("name", ["rrt", "astar"])
+def test_a_door_the_full_inflation_shuts_is_planned_at_the_narrow_one(name: str) -> None:
+    grid = door_grid()
+    full = Costmap(grid, CostmapConfig(inflation_radius=0.35))
+    narrow = narrow_map_costmap(grid, 0.35, 0.25)
+    assert narrow is not None and not full.joined((-1.5, -1.5), (1.5, -1.5))
+    out = plan_route(make(name), full, (-1.5, -1.5), (1.5, -1.5), 1.0, 0.3, static=full,
+                     fallback=make("astar"), narrow=narrow)  # fmt: skip
+    assert isinstance(out, Path), getattr(out, "reason", "")
+    assert out.info.get("narrow") == 1.0 and path_is_free(narrow, out.points)
+    assert all(0.3 <= y < 0.9 for x, y in out.points if abs(x) < 0.1)  # through the door
+    # without it (or switched off: not inside (0, inflation)) the walls cut the route off
+    for off in (None, narrow_map_costmap(grid, 0.35, 0.0), narrow_map_costmap(grid, 0.35, 0.4)):
+        cut = plan_route(make(name), full, (-1.5, -1.5), (1.5, -1.5), 1.0, 0.3, static=full,
+                         narrow=off)  # fmt: skip
+        assert isinstance(cut, NoPath) and "at inflation 0.35 m" in cut.reason
+    # a route the full inflation leaves open never takes the narrow door
+    wide = wall_grid(gap=True)
+    out = plan_route(make(name), wide, (-1.5, -1.5), (1.5, -1.5), 1.0, 0.3, narrow=narrow)
+    assert isinstance(out, Path) and "narrow" not in out.info
+
+
+def test_a_goal_in_an_alcove_the_full_inflation_fills_is_planned_at_the_narrow_one() -> None:
+    """A 0.6 m alcove: at 0.35 m no free cell is within the escape distance of the goal."""
+    data = np.full((80, 80), OCCUPIED, np.int8)
+    data[:, :38] = 0  # open to the west
+    data[46:58, 38:] = 0  # the alcove, y in [0.3, 0.9), to the east
+    grid = Grid(data, 0.05, (-2.0, -2.0))
+    full = Costmap(grid, CostmapConfig(inflation_radius=0.35))
+    goal = (1.5, 0.6)
+    out = plan_route(make("astar"), full, (-1.5, 0.6), goal, 1.0, 0.3, static=full,
+                     narrow=narrow_map_costmap(grid, 0.35, 0.25))  # fmt: skip
+    assert isinstance(out, Path) and out.info.get("narrow") == 1.0, getattr(out, "reason", "")
+    assert out.points[-1] == goal
+    alone = plan_route(make("astar"), full, (-1.5, 0.6), goal, 1.0, 0.3, static=full)
+    assert isinstance(alone, NoPath)
 
 
 def test_a_route_the_walls_cut_is_refused_naming_both_ends() -> None:

@@ -15,7 +15,8 @@ from typing import Protocol
 import numpy as np
 from numpy.typing import NDArray
 
-from hybridnav.planning.costmap import Costmap
+from hybridnav.planning.costmap import Costmap, CostmapConfig
+from hybridnav.world.occupancy import Grid
 
 Point = tuple[float, float]
 
@@ -177,6 +178,14 @@ def plan_with_escape(
     return out
 
 
+def narrow_map_costmap(static: Grid, inflation: float, narrow: float) -> Costmap | None:
+    """The map inflated by `narrow` for `plan_route`'s last try, or None where `narrow` is
+    not in (0, inflation): off."""
+    if not 0 < narrow < inflation:
+        return None
+    return Costmap(static, CostmapConfig(inflation_radius=narrow))
+
+
 def plan_route(
     planner: Planner,
     costmap: Costmap,
@@ -188,6 +197,7 @@ def plan_route(
     static: Costmap | None = None,
     fallback: Planner | None = None,
     fallback_timeout: float = 1.0,
+    narrow: Costmap | None = None,
 ) -> Path | NoPath:
     """The planner server's query: `plan_with_escape` on `costmap`, where its free cells
     join start and goal; a `fallback` (a complete planner: grid A*) then answers a query the
@@ -200,7 +210,11 @@ def plan_route(
     (a walker filling a corridor) and the route is planned on the map alone, as Nav2's
     clear-costmap recovery would (at once): the robot keeps a way past the walls, and the
     yield rule and the collision monitor deal with what stands in it (`info["static_map"]`
-    is 1). Else the walls cut it off and the answer says so."""
+    is 1). Where the inflated map does not join them either, `narrow` (the map inflated
+    less: by more than the collision distance, less than the full inflation) may: a door
+    narrower than twice the inflation that the robot still fits through, which the full
+    inflation would leave the robot no way to (`info["narrow"]` is 1). Else the walls cut
+    it off and the answer says so."""
     ends = (start, goal)
     if not all(math.isfinite(v) for v in (*start, *goal)):
         return plan_with_escape(planner, costmap, start, goal, timeout, escape, hard)
@@ -222,15 +236,22 @@ def plan_route(
         return out
 
     cut = cut_off(costmap, hard)
-    if cut is None:  # an end the planner names the reason for
-        return plan_with_escape(planner, costmap, start, goal, timeout, escape, hard)
-    if not cut:
+    if cut is False:
         return joined_plan(costmap, hard)
-    if static is not None and static is not costmap and cut_off(static, None) is False:
+    on_map = cut if static is None or static is costmap else cut_off(static, None)
+    if cut and on_map is False:
         out = joined_plan(static, None)
         if isinstance(out, Path):
             out.info["static_map"] = 1.0
         return out
+    # the map's own walls cut the ends off (or leave an end, in an alcove, no free cell)
+    if on_map is not False and narrow is not None and cut_off(narrow, None) is False:
+        out = joined_plan(narrow, None)
+        if isinstance(out, Path):
+            out.info["narrow"] = 1.0
+        return out
+    if cut is None:  # an end the planner names the reason for
+        return plan_with_escape(planner, costmap, start, goal, timeout, escape, hard)
     r = costmap.cfg.inflation_radius
     return NoPath(
         f"no free cells join start ({start[0]:.2f}, {start[1]:.2f}) and goal "

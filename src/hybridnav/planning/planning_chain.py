@@ -20,7 +20,7 @@ import numpy as np
 
 from hybridnav.planning.costmap import Costmap, CostmapConfig
 from hybridnav.planning.obstacle_tracker import ObstacleTracker, Track
-from hybridnav.planning.planner import NoPath, Point, plan_route
+from hybridnav.planning.planner import NoPath, Point, narrow_map_costmap, plan_route
 from hybridnav.planning.planner_registry import default_replan_timeout, make_planner, query_seed
 from hybridnav.planning.subgoals import ReplanTriggers, SubGoal, SubGoalSelector
 from hybridnav.planning.wall_distance import WallDistance
@@ -39,6 +39,7 @@ class ChainConfig:
     reached_distance: float = 0.3
     max_deviation: float = 0.5
     inflation_radius: float = 0.35
+    narrow_inflation_radius: float = 0.25  # the planner node's: for a door the full one shuts
     mark_max_range: float = 3.0
     replan_interval: float = 1.0  # [s] of sim time between two re-plans
     planning_timeout: float = 1.0  # [s] a first query for a goal
@@ -78,6 +79,8 @@ class PlanningChain:
         )
         self.costmap = Costmap(static, cm_cfg)
         self.map_costmap = Costmap(static, cm_cfg)  # never marked: the planner node's /map
+        self.narrow_costmap = narrow_map_costmap(static, cfg.inflation_radius,
+                                                 cfg.narrow_inflation_radius)  # fmt: skip
         self.triggers = ReplanTriggers(
             max_deviation=cfg.max_deviation,
             check_radius=cfg.mark_max_range + cfg.inflation_radius + 0.5,
@@ -98,6 +101,8 @@ class PlanningChain:
         """A new episode: forget its marks and plan; the first step plans for `goal`."""
         self.costmap.clear_marks()
         self.map_costmap.clear_marks()  # the static grid is read afresh, as the costmap's
+        if self.narrow_costmap is not None:
+            self.narrow_costmap.clear_marks()
         self.goal = goal
         self.path: list[Point] = []
         self.progress = 0
@@ -149,7 +154,8 @@ class PlanningChain:
         try:
             out = plan_route(self.planner, self.costmap, robot, goal, timeout, cfg.escape_distance,
                              static=self.map_costmap, fallback=self.fallback,
-                             fallback_timeout=cfg.planning_timeout)  # fmt: skip
+                             fallback_timeout=cfg.planning_timeout,
+                             narrow=self.narrow_costmap)  # fmt: skip
         except Exception as exc:  # as the planner node: a planner bug is a failed query
             out = NoPath(f"planner error: {exc!r}")
         self.stats.planning_time += time.perf_counter() - t0
