@@ -341,8 +341,8 @@
     # [m] wait only for a meeting this near a wall of /map, a passage too narrow to share (0:
     # anywhere)
     yield_room: 0.0
-    # [m] where the robot's own spot is in the mover's path, step aside to a safe spot this near
-    # first (0: never)
+    # [m] where the robot's own spot is in the mover's path, step aside first to a safe spot at
+    # most this far along the way there (0: never)
     yield_refuge: 0.0
     # answer an /odom only after the re-planning monitor's tick for it (and the plan it made)
     wait_for_monitor: false

@@ -22,7 +22,8 @@ plan at `yield_speed`, would meet a tracked mover within that horizon and its ow
 clear of it (`hybridnav.planning.yielding.YieldRule`), and with `yield_room` > 0 only for a
 meeting within that distance of a wall or still obstacle of /map: the controller then stops.
 With `yield_refuge` > 0, where the robot's own spot is in the mover's way, the sub-goal is
-first a spot that near to step aside to (no `wait`), then the wait there.
+first the way to a spot at most that far along it to step aside to, round corners and
+through doors (no `wait`), then the wait there.
 The robot's pose in the plan's frame is its odometry brought over by TF (`map -> odom`
 at the odometry's stamp), the LiDAR's on the robot `base_footprint -> <the scan's
 frame_id>` (`hybridnav_ros.tf_buffer`). The first sub-goal of each wait also goes out as
@@ -98,8 +99,8 @@ PARAMS: dict[str, tuple] = {
     ),
     "yield_refuge": (
         YieldRule.refuge_radius,
-        "[m] where the robot's own spot is in the mover's path, step aside to a safe spot "
-        "this near first (0: never)",
+        "[m] where the robot's own spot is in the mover's path, step aside first to a safe "
+        "spot at most this far along the way there (0: never)",
     ),
     "wait_for_monitor": (
         False,

@@ -4,6 +4,8 @@ after `max_wait`, and with a `room` only a meeting near a wall is waited for."""
 
 from __future__ import annotations
 
+import itertools
+import math
 from collections import deque
 
 import numpy as np
@@ -106,7 +108,7 @@ def test_a_robot_in_the_walkers_way_steps_aside_to_a_refuge_then_waits_there() -
     refuge = rule.refuge
     assert refuge is not None and np.hypot(*refuge) <= 1.0 + 1e-9
     assert rule.safe_to_wait(refuge, coming) and walls(*refuge) >= rule.wall_margin
-    assert rule.reachable_safely((0.0, 0.0), refuge, coming)
+    assert rule.way_is_safe([(0.0, 0.0), refuge], coming)
     # on its way there the refuge holds; once there, the robot waits where it stands
     half = (refuge[0] / 2, refuge[1] / 2)
     assert rule.should_wait(10.1, half, MIDDLE_PLAN, 0, coming, walls)
@@ -125,3 +127,61 @@ def test_no_refuge_in_a_corridor_too_narrow_nor_without_a_radius() -> None:
     plain = YieldRule(horizon=6.0, room=1.2)
     assert not plain.should_wait(10.0, (0.0, 0.0), MIDDLE_PLAN, 0, coming, wide)
     assert plain.refuge is None
+
+
+def corridor_with_alcove() -> Grid:
+    """A 1 m corridor along y = 0 (too narrow to step aside in) with a 0.7 m alcove off its
+    south side at x = 0.65 .. 1.35, behind a robot at the origin going west."""
+    grid = Grid(np.full((120, 120), OCCUPIED, np.int8), 0.05, (-3.0, -3.0))
+    xs, ys = grid.cell_centers()
+    grid.data[np.abs(ys) < 0.5] = 0
+    grid.data[(xs > 0.65) & (xs < 1.35) & (ys > -1.55) & (ys < 0.0)] = 0
+    return grid
+
+
+def test_a_refuge_round_a_corner_is_reached_along_the_way_that_bends() -> None:
+    """The walker comes down the corridor at the robot; the only spot off its line is in the
+    alcove behind, which the straight line from the robot would reach through the alcove's
+    corner: the way goes back along the corridor, then in, and the robot heads for the
+    farthest point of it it can drive to straight."""
+    walls = WallDistance(corridor_with_alcove())
+    coming = [walker(-2.5, 0.3)]
+    rule = YieldRule(horizon=6.0, room=1.2, refuge_radius=2.0)
+    assert rule.should_wait(10.0, (0.0, 0.0), MIDDLE_PLAN, 0, coming, walls)
+    assert rule.route is not None and rule.refuge is not None
+    spot = rule.route[-1]
+    assert 0.65 < spot[0] < 1.35 and spot[1] < -0.4  # in the alcove, off the walker's line
+    assert walls(*spot) >= rule.wall_margin and rule.safe_to_wait(spot, coming)
+    assert rule.way_is_safe(rule.route, coming)
+    assert all(walls(*p) >= rule.pass_margin for p in rule.route[1:])
+    length = sum(math.dist(a, b) for a, b in itertools.pairwise(rule.route))
+    assert length <= 2.0 * np.sqrt(2) + 0.1  # within the radius, in wavefront steps
+    # not straight there (it would graze the corner): first east along the corridor
+    assert rule.refuge != spot and abs(rule.refuge[1]) < 0.3 and rule.refuge[0] > 0.3
+    # at the alcove's mouth it heads for the spot; once there it waits where it stands
+    assert rule.should_wait(10.1, (1.0, -0.05), MIDDLE_PLAN, 0, coming, walls)
+    assert rule.refuge == spot
+    assert rule.should_wait(10.2, spot, MIDDLE_PLAN, 0, coming, walls)
+    assert rule.refuge is None and rule.route is None
+    # a radius short of the alcove leaves no refuge (and no wait: the monitor has it)
+    near = YieldRule(horizon=6.0, room=1.2, refuge_radius=0.5)
+    assert not near.should_wait(10.0, (0.0, 0.0), MIDDLE_PLAN, 0, coming, walls)
+    assert near.refuge is None
+
+
+def test_no_refuge_where_the_walker_gets_to_the_way_first() -> None:
+    """The same alcove ahead of the robot, the walker coming from beyond it: the robot gets
+    to the alcove's mouth only after the walker, so there is no refuge; farther off, there is."""
+    walls = WallDistance(corridor_with_alcove())
+    rule = YieldRule(horizon=6.0, room=1.2, refuge_radius=2.0)
+    east = [(0.0, 0.0), (1.0, 0.0), (2.0, 0.0), (3.0, 0.0)]
+    ahead = [walker(1.3, -0.3)]  # east of the robot, coming west past the alcove's mouth
+    assert rule.would_meet(path_ahead((0.0, 0.0), east, 0, 2.4), ahead, walls)
+    assert not rule.should_wait(10.0, (0.0, 0.0), east, 0, ahead, walls)
+    assert rule.refuge is None and rule.route is None
+    # with the walker farther off, the robot gets there first
+    assert rule.should_wait(10.0, (0.0, 0.0), east, 0, [walker(2.8, -0.3)], walls)
+    assert rule.route is not None and 0.65 < rule.route[-1][0] < 1.35
+    # a route whose next point is where the robot stands heads there
+    rule.route = [(0.0, 0.0), (0.0, 0.0)]
+    assert rule.heading_for((0.0, 0.0), walls) == (0.0, 0.0)

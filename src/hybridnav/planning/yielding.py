@@ -18,10 +18,14 @@ wait again, so that a mover circling nearby cannot hold it for the whole episode
 
 Where the robot stands is in the mover's path (a walker coming down the corridor's middle,
 which no mover here steps aside for), waiting there only gets it hit. With a
-`refuge_radius` the robot then steps aside first (`refuge`): to the nearest spot within
-that radius that is `wall_margin` off the map's walls, reached by a straight line along
-which no mover comes within `wait_clearance` of it, and safe to wait at; once there it
-waits as above. Found in the validation suite's corridors (suites/validation.yaml).
+`refuge_radius` the robot then steps aside first (`refuge`): to the nearest spot, within
+that length of way, that is `wall_margin` off the map's walls and safe to wait at, reached
+along a way through cells `pass_margin` off the walls where no mover comes within
+`wait_clearance` of the robot as it goes at `speed` (a wavefront over the map, each cell at
+the time the robot would get there). The way may bend: back down the corridor and through
+a side door, where the straight line to the spot would cross a wall; the sub-goal is the
+farthest point of it the robot can drive to in a straight line. Once there it waits as
+above. Found in the validation suite's corridors (suites/validation.yaml).
 """
 
 from __future__ import annotations
@@ -31,6 +35,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
+from scipy import ndimage
 
 from hybridnav.planning.obstacle_tracker import Track
 from hybridnav.planning.planner import Point
@@ -66,6 +72,18 @@ def along(way: list[Point], distances: np.ndarray) -> np.ndarray:
     return np.column_stack((np.interp(d, cum, pts[:, 0]), np.interp(d, cum, pts[:, 1])))
 
 
+def distance_to_segment(xs: NDArray, ys: NDArray, a: Point, b: Point) -> NDArray:
+    """The distance from each point (xs, ys) to the segment a-b."""
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    len2 = dx * dx + dy * dy
+    t = np.zeros_like(xs) if len2 == 0 else ((xs - a[0]) * dx + (ys - a[1]) * dy) / len2
+    t = np.clip(t, 0.0, 1.0)
+    return np.hypot(xs - (a[0] + t * dx), ys - (a[1] + t * dy))
+
+
+EIGHT = np.ones((3, 3), bool)  # a wavefront step: to any of the 8 neighbouring cells
+
+
 @dataclass
 class YieldRule:
     horizon: float = 0.0  # [s] how far ahead meetings with movers are foreseen (0: never wait)
@@ -76,13 +94,16 @@ class YieldRule:
     room: float = 0.0  # [m] wait only for a meeting this near a wall (0: anywhere)
     refuge_radius: float = 0.0  # [m] step aside to a safe spot this near (0: never)
     wall_margin: float = 0.3  # [m] a refuge's least distance to a wall of the map
+    pass_margin: float = 0.25  # [m] the least distance to a wall on the way to a refuge
     step: float = 0.1  # [s] time resolution of the check
     waiting_since: float | None = None
     free_until: float = -math.inf  # no wait before this sim time [s]
-    refuge: Point | None = None  # where the robot steps aside to, while it does
+    refuge: Point | None = None  # where the robot heads for now, while it steps aside
+    route: list[Point] | None = None  # the way to the refuge's spot (its last point)
 
     def reset(self) -> None:
-        self.waiting_since, self.free_until, self.refuge = None, -math.inf, None
+        self.waiting_since, self.free_until = None, -math.inf
+        self.refuge = self.route = None
 
     def would_meet(
         self, way: list[Point], movers: Sequence[Track], walls: WallDistance | None = None
@@ -109,34 +130,93 @@ class YieldRule:
             for m in movers
         )
 
-    def reachable_safely(self, robot: Point, spot: Point, movers: Sequence[Track]) -> bool:
-        """Driven straight to `spot` at `speed`, the robot keeps `wait_clearance` from every
-        mover's edge on the way."""
-        d = math.dist(robot, spot)
-        t = np.arange(0.0, d / self.speed + self.step, self.step)
-        way = along([robot, spot], self.speed * t)
+    def way_is_safe(self, way: list[Point], movers: Sequence[Track]) -> bool:
+        """Driven along `way` at `speed`, the robot keeps `wait_clearance` from every
+        mover's edge."""
+        pts = np.asarray(way, float)
+        length = float(np.hypot(*np.diff(pts, axis=0).T).sum()) if len(pts) > 1 else 0.0
+        t = np.arange(0.0, length / self.speed + self.step, self.step)
+        at = along(way, self.speed * t)
         return all(
-            np.hypot(way[:, 0] - (m.x + m.vx * t), way[:, 1] - (m.y + m.vy * t)).min()
+            np.hypot(at[:, 0] - (m.x + m.vx * t), at[:, 1] - (m.y + m.vy * t)).min()
             >= m.radius + self.wait_clearance
             for m in movers
         )
 
-    def find_refuge(
+    def find_route(
         self, robot: Point, movers: Sequence[Track], walls: WallDistance
-    ) -> Point | None:
-        """The nearest spot within `refuge_radius` to step aside to (see the module's docstring),
-        or None. Candidates: rings 0.1 m apart, 24 bearings each."""
-        for r in np.arange(0.2, self.refuge_radius + 1e-9, 0.1):
-            for a in np.linspace(-math.pi, math.pi, 24, endpoint=False):
-                spot = (robot[0] + r * math.cos(a), robot[1] + r * math.sin(a))
-                line = along([robot, spot], np.arange(0.0, r + 1e-9, 0.05))
-                if (
-                    walls.at(line[1:]).min() >= self.wall_margin
-                    and self.safe_to_wait(spot, movers)
-                    and self.reachable_safely(robot, spot, movers)
-                ):
-                    return spot
+    ) -> list[Point] | None:
+        """The way (robot first) to the nearest spot to step aside to (see the module's
+        docstring), or None: a wavefront from the robot's cell over the cells `pass_margin`
+        off the walls, within `refuge_radius`, each reached at the time the robot would be
+        there and dropped where a mover would then be within `wait_clearance` of it."""
+        g, res = walls.grid, walls.grid.resolution
+        row, col = g.cell_of(*robot)
+        if not g.contains(row, col):
+            return None
+        k = math.ceil(self.refuge_radius / res)
+        r0, c0 = max(row - k, 0), max(col - k, 0)
+        field = walls.field[r0 : row + k + 1, c0 : col + k + 1]
+        rows, cols = np.mgrid[r0 : r0 + field.shape[0], c0 : c0 + field.shape[1]]
+        xs, ys = g.origin[0] + (cols + 0.5) * res, g.origin[1] + (rows + 0.5) * res
+        passable = field >= self.pass_margin
+        settle = field >= self.wall_margin  # and safe to wait at, over twice the horizon
+        for m in movers:
+            a, b = swept(m, 2 * self.horizon)
+            settle &= distance_to_segment(xs, ys, a, b) >= m.radius + self.wait_clearance
+        reached = np.full(field.shape, -1, np.int32)
+        front = np.zeros(field.shape, bool)
+        front[row - r0, col - c0] = True
+        reached[front] = 0
+        for i in range(1, k + 1):
+            t = i * res / self.speed
+            front = ndimage.binary_dilation(front, EIGHT) & passable & (reached < 0)
+            for m in movers:
+                gap = np.hypot(xs - (m.x + m.vx * t), ys - (m.y + m.vy * t))
+                front &= gap >= m.radius + self.wait_clearance
+            if not front.any():
+                return None
+            reached[front] = i
+            spots = np.argwhere(front & settle)
+            if len(spots):
+                return self._way_back(reached, spots[0], xs, ys, robot)
         return None
+
+    @staticmethod
+    def _way_back(reached: NDArray, cell: NDArray, xs: NDArray, ys: NDArray, robot: Point):
+        """From `cell` back to the wavefront's start, one step down in arrival at a time."""
+        way = []
+        r, c = int(cell[0]), int(cell[1])
+        while reached[r, c] > 0:
+            way.append((float(xs[r, c]), float(ys[r, c])))
+            i = reached[r, c]
+            r, c = next(
+                (r + dr, c + dc)
+                for dr in (-1, 0, 1)
+                for dc in (-1, 0, 1)
+                if 0 <= r + dr < reached.shape[0]
+                and 0 <= c + dc < reached.shape[1]
+                and reached[r + dr, c + dc] == i - 1
+            )
+        return [robot, *reversed(way)]
+
+    def heading_for(self, robot: Point, walls: WallDistance) -> Point | None:
+        """The farthest point of the route the robot reaches in a straight line, keeping
+        `pass_margin` off the walls (or what it has where it stands)."""
+        if not self.route:
+            return None
+        way = self.route
+        near = min(range(len(way)), key=lambda i: math.dist(robot, way[i]))
+        self.route = way = [robot, *way[near + 1 :]] if near < len(way) - 1 else [robot, way[-1]]
+        margin = min(self.pass_margin, walls(*robot))
+        best = way[1]
+        for p in way[1:]:
+            d = math.dist(robot, p)
+            line = along([robot, p], np.arange(0.05, d + 1e-9, 0.05))
+            if len(line) and walls.at(line).min() < margin:
+                break
+            best = p
+        return best
 
     def should_wait(
         self,
@@ -150,29 +230,34 @@ class YieldRule:
         """Whether the robot should yield at sim time `now` [s] (and keep the wait's clock):
         wait where it stands, or, while `refuge` is set, go there first."""
         if self.horizon <= 0 or not movers or now < self.free_until:
-            self.waiting_since, self.refuge = None, None
+            self.waiting_since, self.refuge, self.route = None, None, None
             return False
         way = path_ahead(robot, path, start, self.speed * self.horizon)
         if not self.would_meet(way, movers, walls):
-            self.waiting_since, self.refuge = None, None
+            self.waiting_since, self.refuge, self.route = None, None, None
             return False
         if self.safe_to_wait(robot, movers):
-            self.refuge = None  # safe here (on the way to a refuge, too): wait here
+            self.refuge = self.route = None  # safe here (on the way to a refuge, too): wait
         elif self.refuge_radius > 0 and walls is not None:
-            if self.refuge is None or not (
-                self.safe_to_wait(self.refuge, movers)
-                and self.reachable_safely(robot, self.refuge, movers)
+            if self.route is not None:
+                self.refuge = self.heading_for(robot, walls)
+            if not (
+                self.route
+                and self.safe_to_wait(self.route[-1], movers)
+                and self.way_is_safe(self.route, movers)
             ):
-                self.refuge = self.find_refuge(robot, movers, walls)
+                self.route = self.find_route(robot, movers, walls)
+                self.refuge = self.heading_for(robot, walls)
             if self.refuge is None:
                 self.waiting_since = None
                 return False
         else:
-            self.waiting_since, self.refuge = None, None
+            self.waiting_since, self.refuge, self.route = None, None, None
             return False
         if self.waiting_since is None:
             self.waiting_since = now
         if now - self.waiting_since >= self.max_wait:
-            self.waiting_since, self.free_until, self.refuge = None, now + self.max_wait, None
+            self.waiting_since, self.free_until = None, now + self.max_wait
+            self.refuge = self.route = None
             return False
         return True
