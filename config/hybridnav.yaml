@@ -21,10 +21,15 @@
     moving_margin: 0.05
     # growth [m/s] of that margin along the roll-out (the velocity is an estimate)
     moving_margin_rate: 0.05
-    # stops in a row after which the robot counts as stuck
+    # commands in a row stopped or slowed below stuck_speed after which the robot counts as stuck
     stuck_steps: 10
+    # [m/s] a changed command this slow counts as a stop
+    stuck_speed: 0.05
     # clearance [m] to still points a stuck robot may come within until it moves again
     recovery_distance: 0.205
+    # stuck, for this many commands a stop is sent only where no twist that moves the robot keeps
+    # the margins (0: never)
+    recovery_steps: 10
     # slowest linear speed [m/s] it may send (< 0: reverse)
     min_linear: 0.0
     # > 0: a tracked mover may turn back, and its points moved at minus its velocity must stay

@@ -85,10 +85,20 @@ PARAMS: dict[str, tuple] = {
         DEFAULTS.moving_margin_rate,
         "growth [m/s] of that margin along the roll-out (the velocity is an estimate)",
     ),
-    "stuck_steps": (DEFAULTS.stuck_steps, "stops in a row after which the robot counts as stuck"),
+    "stuck_steps": (
+        DEFAULTS.stuck_steps,
+        "commands in a row stopped or slowed below stuck_speed after which the robot counts as "
+        "stuck",
+    ),
+    "stuck_speed": (DEFAULTS.stuck_speed, "[m/s] a changed command this slow counts as a stop"),
     "recovery_distance": (
         DEFAULTS.recovery_distance,
         "clearance [m] to still points a stuck robot may come within until it moves again",
+    ),
+    "recovery_steps": (
+        DEFAULTS.recovery_steps,
+        "stuck, for this many commands a stop is sent only where no twist that moves the "
+        "robot keeps the margins (0: never)",
     ),
     "min_linear": (DEFAULTS.min_linear, "slowest linear speed [m/s] it may send (< 0: reverse)"),
     "turn_back_ttc": (
@@ -144,7 +154,9 @@ class CollisionMonitorNode(ManagedNode):
             moving_margin_rate=float(p["moving_margin_rate"]),
             min_linear=float(p["min_linear"]),
             stuck_steps=int(p["stuck_steps"]),
+            stuck_speed=float(p["stuck_speed"]),
             recovery_distance=float(p["recovery_distance"]),
+            recovery_steps=int(p["recovery_steps"]),
             turn_back_ttc=float(p["turn_back_ttc"]),
             turn_back_min_recede=float(p["turn_back_min_recede"]),
         )

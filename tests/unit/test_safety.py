@@ -388,3 +388,24 @@ def test_the_lidar_pose_comes_from_where_tf_puts_it() -> None:
 
     path = lidar_paths(np.array([0.0]), np.array([1.0]), np.array([0.0, math.pi / 2]), (0.3, 0))
     assert np.allclose(path[0], [[0.3, 0.0], [0.0, 0.3]])
+
+
+def test_a_robot_stuck_askew_in_a_door_backs_up_to_gain_room() -> None:
+    """As recorded in a validation corridors timeout: the jamb's corner 0.225 m from the
+    LiDAR, front right, and the policy asking again and again for a left arc past it at full
+    speed. Held there (stopped or crawling) for `stuck_steps`, the monitor backs the robot
+    up, the twist that leaves it the most room; with `recovery_steps` 0 it stays put."""
+    lx, ly = lidar_at(Pose2(0, 0, 0))
+    a = math.radians(-30)
+    shapes = scene(circles=[(lx + 0.275 * math.cos(a), ly + 0.275 * math.sin(a), 0.05)])
+    outs = {}
+    for steps in (10, 0):
+        layer = SafetyLayer(SafetyConfig(min_linear=-0.1, recovery_steps=steps))
+        layer.observe(0.0, (0, 0, 0), scan(shapes, Pose2(0, 0, 0)), INC)
+        outs[steps] = [layer.check(0.5, 0.67) for _ in range(14)]
+    held = outs[10][:10]
+    assert all(o.decision != Decision.PASS and abs(o.v) < 0.05 for o in held)
+    assert all(o.v < -0.05 for o in outs[10][10:])  # backing up
+    p = integrate_arc(Pose2(0, 0, 0), outs[10][10].v, outs[10][10].w, 1.0)
+    assert clearance(shapes, p) > clearance(shapes, Pose2(0, 0, 0)) + 0.05
+    assert all(abs(o.v) < 0.05 for o in outs[0])  # no recovery: held for good

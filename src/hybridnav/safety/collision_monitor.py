@@ -22,6 +22,15 @@ Two cases a plain approach check gets wrong (Nav2 collision_monitor issues 3171,
   every twist but a stop is refused while the policy keeps asking for one. After
   `stuck_steps` stops in a row still points may come within `recovery_distance` (just
   outside the 0.2 m rule) until it moves again.
+And one a plain stop gets wrong: a robot stopped in a door it entered askew, its LiDAR a
+centimetre outside the stop distance from the jamb, while the policy asks again and again
+for the twist that would graze it. A stop (or a crawl at a centimetre a second) is always
+admissible and the closest to that command, so the robot would stand there for good (a
+validation corridors world's timeouts); commands sent below `stuck_speed` count as stops.
+Stuck, for the next `recovery_steps` commands the admissible twist that moves the robot
+and leaves it the most room from still points after `min_ttc` is sent (backing up or
+turning away: Nav2's backup recovery in spirit), where there is one; then the policy has
+another angle at the door.
 """
 
 from __future__ import annotations
@@ -55,8 +64,12 @@ class SafetyConfig:
     contact_distance: float = 0.2
     moving_margin: float = 0.05  # [m] more for a moving obstacle's points ...
     moving_margin_rate: float = 0.05  # [m/s] ... growing along the roll-out (velocity error)
-    stuck_steps: int = 10  # commands stopped in a row after which the robot counts as stuck ...
+    # commands in a row it stopped or slowed below `stuck_speed` after which the robot counts
+    # as stuck ...
+    stuck_steps: int = 10
+    stuck_speed: float = 0.05  # [m/s]
     recovery_distance: float = 0.205  # [m] ... and still points may come this close instead
+    recovery_steps: int = 10  # ... and for this many commands a stop is a last resort (0: never)
     # [s] > 0: a mover may also turn back (carts at the end of an aisle): its points moved at
     # minus its velocity must stay clear this long too; 0: off (not measured yet)
     turn_back_ttc: float = 0.0
@@ -128,12 +141,13 @@ class CollisionMonitor:
             np.linspace(cfg.min_linear, cfg.max_linear, cfg.linear_samples), [0.0]
         )
         self.grid_w = np.linspace(-cfg.max_angular, cfg.max_angular, cfg.angular_samples)
-        self.stopped = 0  # commands in a row it stopped
+        self.stopped = 0  # commands in a row it stopped (or all but: below stuck_speed)
+        self.recovering = 0  # commands left for which a stop is a last resort (stuck)
         self.lidar = (LIDAR_OFFSET_X, 0.0)  # where the LiDAR is on the robot (TF says)
 
     def reset(self) -> None:
         """A new episode: not stuck."""
-        self.stopped = 0
+        self.stopped = self.recovering = 0
 
     def time_to_collision(
         self, v: np.ndarray, w: np.ndarray, static: np.ndarray, moving: list[MovingPoints]
@@ -236,7 +250,7 @@ class CollisionMonitor:
         ts, tm, now = self.time_to_collision(np.array([v_cmd]), np.array([w_cmd]), static, moving)
         ttc = float(min(ts[0], tm[0]))
         if self.margin(ts, tm)[0] >= 1.0:
-            self.stopped = 0
+            self.stopped = self.recovering = 0
             return Verdict(v_cmd, w_cmd, Decision.PASS, ttc, ttc, now)
         vs = np.union1d(self.grid_v, [min(max(v_cmd, cfg.min_linear), cfg.max_linear)])
         ws = np.union1d(self.grid_w, [w_cmd])
@@ -246,7 +260,12 @@ class CollisionMonitor:
         margin = self.margin(ts, tm)
         cost = ((gv - v_cmd) / cfg.max_linear) ** 2 + ((gw - w_cmd) / cfg.max_angular) ** 2
         ok = margin >= 1.0
-        if ok.any():
+        going = ok & ((gv != 0.0) | (gw != 0.0))
+        if self.recovering > 0 and going.any():  # stuck: the twist that gains most room
+            at = min(round(cfg.min_ttc / cfg.step), len(self.times) - 1)
+            room = np.where(going, clear[0][:, at], -np.inf)
+            k = int(np.lexsort((cost, -np.round(room, 3)))[0])
+        elif ok.any():
             k = int(np.argmin(np.where(ok, cost, np.inf)))
         else:  # nothing keeps the margins: the longest off contact, the longest clear, the closest
             touch = self.time_to_contact(clear[0], clear[1])
@@ -258,7 +277,12 @@ class CollisionMonitor:
             decision = Decision.SLOWED
         else:
             decision = Decision.STEERED
-        self.stopped = self.stopped + 1 if decision == Decision.STOPPED else 0
+        held = decision == Decision.STOPPED or abs(v) < cfg.stuck_speed  # a crawl, too
+        self.stopped = self.stopped + 1 if held else 0
+        if self.stopped >= cfg.stuck_steps > 0:
+            self.recovering = cfg.recovery_steps
+        elif self.recovering > 0:
+            self.recovering -= 1
         return Verdict(v, w, decision, ttc, float(min(ts[k], tm[k])), now)
 
 
