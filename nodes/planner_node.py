@@ -25,7 +25,7 @@ from nav_msgs.srv import GetPlan
 from rclpy.qos import DurabilityPolicy, QoSProfile
 
 from hybridnav.planning.costmap import Costmap, CostmapConfig
-from hybridnav.planning.planner import NoPath, narrow_map_costmap, plan_route
+from hybridnav.planning.planner import NARROW_INFLATION, NoPath, narrow_map_costmap, plan_route
 from hybridnav.planning.planner_registry import default_replan_timeout, make_planner, query_seed
 from hybridnav_ros.conversions import costmap_from_msg, grid_from_msg
 from hybridnav_ros.diagnostics import OK, WARN
@@ -50,7 +50,7 @@ PARAMS: dict[str, tuple] = {
     ),
     "inflation_radius": (0.35, "inflation applied to /map (a /global_costmap is inflated)"),
     "narrow_inflation_radius": (
-        0.25,
+        NARROW_INFLATION,
         "where /map inflated by inflation_radius leaves no way between start and goal, plan on "
         "/map inflated by this: a door narrower than twice inflation_radius that the robot "
         "fits through (keep it above the robot's collision distance; 0 disables)",

@@ -141,11 +141,11 @@ def test_a_door_the_full_inflation_shuts_is_planned_at_the_narrow_one(name: str)
     assert isinstance(out, Path), getattr(out, "reason", "")
     assert out.info.get("narrow") == 1.0 and path_is_free(narrow, out.points)
     assert all(0.3 <= y < 0.9 for x, y in out.points if abs(x) < 0.1)  # through the door
-    # without it (or switched off: not inside (0, inflation)) the walls cut the route off
-    for off in (None, narrow_map_costmap(grid, 0.35, 0.0), narrow_map_costmap(grid, 0.35, 0.4)):
-        cut = plan_route(make(name), full, (-1.5, -1.5), (1.5, -1.5), 1.0, 0.3, static=full,
-                         narrow=off)  # fmt: skip
-        assert isinstance(cut, NoPath) and "at inflation 0.35 m" in cut.reason
+    # without it the walls cut the route off; a radius not inside (0, inflation) is off
+    cut = plan_route(make(name), full, (-1.5, -1.5), (1.5, -1.5), 1.0, 0.3, static=full)
+    assert isinstance(cut, NoPath) and "at inflation 0.35 m" in cut.reason
+    assert narrow_map_costmap(grid, 0.35, 0.0) is None
+    assert narrow_map_costmap(grid, 0.35, 0.4) is None
     # a route the full inflation leaves open never takes the narrow door
     wide = wall_grid(gap=True)
     out = plan_route(make(name), wide, (-1.5, -1.5), (1.5, -1.5), 1.0, 0.3, narrow=narrow)

@@ -182,6 +182,9 @@ def test_no_refuge_where_the_walker_gets_to_the_way_first() -> None:
     # with the walker farther off, the robot gets there first
     assert rule.should_wait(10.0, (0.0, 0.0), east, 0, [walker(2.8, -0.3)], walls)
     assert rule.route is not None and 0.65 < rule.route[-1][0] < 1.35
-    # a route whose next point is where the robot stands heads there
+
+
+def test_a_route_whose_next_point_is_where_the_robot_stands_heads_there() -> None:
+    rule = YieldRule(horizon=6.0, refuge_radius=2.0)
     rule.route = [(0.0, 0.0), (0.0, 0.0)]
-    assert rule.heading_for((0.0, 0.0), walls) == (0.0, 0.0)
+    assert rule.heading_for((0.0, 0.0), WallDistance(corridor_with_alcove())) == (0.0, 0.0)

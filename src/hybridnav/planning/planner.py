@@ -178,6 +178,9 @@ def plan_with_escape(
     return out
 
 
+NARROW_INFLATION = 0.25  # [m] plan_route's last try: above the 0.2 m collision distance
+
+
 def narrow_map_costmap(static: Grid, inflation: float, narrow: float) -> Costmap | None:
     """The map inflated by `narrow` for `plan_route`'s last try, or None where `narrow` is
     not in (0, inflation): off."""

@@ -20,7 +20,13 @@ import numpy as np
 
 from hybridnav.planning.costmap import Costmap, CostmapConfig
 from hybridnav.planning.obstacle_tracker import ObstacleTracker, Track
-from hybridnav.planning.planner import NoPath, Point, narrow_map_costmap, plan_route
+from hybridnav.planning.planner import (
+    NARROW_INFLATION,
+    NoPath,
+    Point,
+    narrow_map_costmap,
+    plan_route,
+)
 from hybridnav.planning.planner_registry import default_replan_timeout, make_planner, query_seed
 from hybridnav.planning.subgoals import ReplanTriggers, SubGoal, SubGoalSelector
 from hybridnav.planning.wall_distance import WallDistance
@@ -39,7 +45,7 @@ class ChainConfig:
     reached_distance: float = 0.3
     max_deviation: float = 0.5
     inflation_radius: float = 0.35
-    narrow_inflation_radius: float = 0.25  # the planner node's: for a door the full one shuts
+    narrow_inflation_radius: float = NARROW_INFLATION  # the planner node's, for narrow doors
     mark_max_range: float = 3.0
     replan_interval: float = 1.0  # [s] of sim time between two re-plans
     planning_timeout: float = 1.0  # [s] a first query for a goal

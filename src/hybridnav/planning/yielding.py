@@ -40,7 +40,6 @@ from scipy import ndimage
 
 from hybridnav.planning.obstacle_tracker import Track
 from hybridnav.planning.planner import Point
-from hybridnav.planning.subgoals import distance_to_polyline
 from hybridnav.planning.wall_distance import WallDistance
 
 
@@ -124,11 +123,24 @@ class YieldRule:
 
     def safe_to_wait(self, robot: Point, movers: Sequence[Track]) -> bool:
         """No mover's path over twice the horizon comes within `wait_clearance` of the robot."""
-        return all(
-            distance_to_polyline(robot, list(swept(m, 2 * self.horizon)))
-            >= m.radius + self.wait_clearance
-            for m in movers
-        )
+        return bool(self.off_paths(np.array([robot[0]]), np.array([robot[1]]), movers)[0])
+
+    def off_paths(self, xs: NDArray, ys: NDArray, movers: Sequence[Track]) -> NDArray:
+        """Per point (xs, ys): safe to wait at, as `safe_to_wait` says of one."""
+        ok = np.ones(np.shape(xs), bool)
+        for m in movers:
+            a, b = swept(m, 2 * self.horizon)
+            ok &= distance_to_segment(xs, ys, a, b) >= m.radius + self.wait_clearance
+        return ok
+
+    def clear_at(self, xs: NDArray, ys: NDArray, t: NDArray | float, movers: Sequence[Track]):
+        """Per point (xs, ys), reached at time(s) `t` [s]: every mover at its tracked velocity
+        is then at least `wait_clearance` from it."""
+        ok = np.ones(np.shape(xs), bool)
+        for m in movers:
+            gap = np.hypot(xs - (m.x + m.vx * t), ys - (m.y + m.vy * t))
+            ok &= gap >= m.radius + self.wait_clearance
+        return ok
 
     def way_is_safe(self, way: list[Point], movers: Sequence[Track]) -> bool:
         """Driven along `way` at `speed`, the robot keeps `wait_clearance` from every
@@ -137,11 +149,7 @@ class YieldRule:
         length = float(np.hypot(*np.diff(pts, axis=0).T).sum()) if len(pts) > 1 else 0.0
         t = np.arange(0.0, length / self.speed + self.step, self.step)
         at = along(way, self.speed * t)
-        return all(
-            np.hypot(at[:, 0] - (m.x + m.vx * t), at[:, 1] - (m.y + m.vy * t)).min()
-            >= m.radius + self.wait_clearance
-            for m in movers
-        )
+        return bool(self.clear_at(at[:, 0], at[:, 1], t, movers).all())
 
     def find_route(
         self, robot: Point, movers: Sequence[Track], walls: WallDistance
@@ -160,20 +168,14 @@ class YieldRule:
         rows, cols = np.mgrid[r0 : r0 + field.shape[0], c0 : c0 + field.shape[1]]
         xs, ys = g.origin[0] + (cols + 0.5) * res, g.origin[1] + (rows + 0.5) * res
         passable = field >= self.pass_margin
-        settle = field >= self.wall_margin  # and safe to wait at, over twice the horizon
-        for m in movers:
-            a, b = swept(m, 2 * self.horizon)
-            settle &= distance_to_segment(xs, ys, a, b) >= m.radius + self.wait_clearance
+        settle = (field >= self.wall_margin) & self.off_paths(xs, ys, movers)
         reached = np.full(field.shape, -1, np.int32)
         front = np.zeros(field.shape, bool)
         front[row - r0, col - c0] = True
         reached[front] = 0
         for i in range(1, k + 1):
-            t = i * res / self.speed
             front = ndimage.binary_dilation(front, EIGHT) & passable & (reached < 0)
-            for m in movers:
-                gap = np.hypot(xs - (m.x + m.vx * t), ys - (m.y + m.vy * t))
-                front &= gap >= m.radius + self.wait_clearance
+            front &= self.clear_at(xs, ys, i * res / self.speed, movers)
             if not front.any():
                 return None
             reached[front] = i

@@ -141,13 +141,13 @@ class CollisionMonitor:
             np.linspace(cfg.min_linear, cfg.max_linear, cfg.linear_samples), [0.0]
         )
         self.grid_w = np.linspace(-cfg.max_angular, cfg.max_angular, cfg.angular_samples)
-        self.stopped = 0  # commands in a row it stopped (or all but: below stuck_speed)
+        self.held = 0  # commands in a row it stopped (or all but: below stuck_speed)
         self.recovering = 0  # commands left for which a stop is a last resort (stuck)
         self.lidar = (LIDAR_OFFSET_X, 0.0)  # where the LiDAR is on the robot (TF says)
 
     def reset(self) -> None:
         """A new episode: not stuck."""
-        self.stopped = self.recovering = 0
+        self.held = self.recovering = 0
 
     def time_to_collision(
         self, v: np.ndarray, w: np.ndarray, static: np.ndarray, moving: list[MovingPoints]
@@ -194,7 +194,7 @@ class CollisionMonitor:
         """Per roll-out: the first time it breaks the margins for still points and for
         moving ones (inf: never)."""
         cfg = self.cfg
-        stuck = self.stopped >= cfg.stuck_steps
+        stuck = self.held >= cfg.stuck_steps
         need_still = np.full(len(self.times), cfg.recovery_distance if stuck else cfg.stop_distance)
         need_moved = cfg.stop_distance + cfg.moving_margin + cfg.moving_margin_rate * self.times
         ttc_still, ttc_moved, ttc_back = (
@@ -250,7 +250,7 @@ class CollisionMonitor:
         ts, tm, now = self.time_to_collision(np.array([v_cmd]), np.array([w_cmd]), static, moving)
         ttc = float(min(ts[0], tm[0]))
         if self.margin(ts, tm)[0] >= 1.0:
-            self.stopped = self.recovering = 0
+            self.held = self.recovering = 0
             return Verdict(v_cmd, w_cmd, Decision.PASS, ttc, ttc, now)
         vs = np.union1d(self.grid_v, [min(max(v_cmd, cfg.min_linear), cfg.max_linear)])
         ws = np.union1d(self.grid_w, [w_cmd])
@@ -260,8 +260,8 @@ class CollisionMonitor:
         margin = self.margin(ts, tm)
         cost = ((gv - v_cmd) / cfg.max_linear) ** 2 + ((gw - w_cmd) / cfg.max_angular) ** 2
         ok = margin >= 1.0
-        going = ok & ((gv != 0.0) | (gw != 0.0))
-        if self.recovering > 0 and going.any():  # stuck: the twist that gains most room
+        going = ok & ((gv != 0.0) | (gw != 0.0)) if self.recovering > 0 else None
+        if going is not None and going.any():  # stuck: the twist that gains most room
             at = min(round(cfg.min_ttc / cfg.step), len(self.times) - 1)
             room = np.where(going, clear[0][:, at], -np.inf)
             k = int(np.lexsort((cost, -np.round(room, 3)))[0])
@@ -278,8 +278,8 @@ class CollisionMonitor:
         else:
             decision = Decision.STEERED
         held = decision == Decision.STOPPED or abs(v) < cfg.stuck_speed  # a crawl, too
-        self.stopped = self.stopped + 1 if held else 0
-        if self.stopped >= cfg.stuck_steps > 0:
+        self.held = self.held + 1 if held else 0
+        if self.held >= cfg.stuck_steps > 0:
             self.recovering = cfg.recovery_steps
         elif self.recovering > 0:
             self.recovering -= 1
