@@ -103,6 +103,18 @@ TRACKER_PARAMS: dict[str, tuple] = {
         "the robot drives by); 0: movers from the scan alone",
         (0.0, 1.0),
     ),
+    "track_cut_map": (
+        TrackerConfig.cut_map,
+        "true: scan points within track_map_margin of /map's walls are cut out before the scan "
+        "is split into clusters, so a walker beside a wall or a table is a cluster of its own; "
+        "false: a cluster is judged whole, by its median",
+    ),
+    "track_min_speed_with_map": (
+        TrackerConfig.min_speed_with_map,
+        "[m/s] once /map is in, the least speed of a moving track (before: 0.15; still shapes "
+        "seen from a moving robot seem to move, mostly the map's own, which it cuts out)",
+        (0.0, 1.0),
+    ),
     "scan_max_lag": (
         ScanAge.max_lag,
         "odometry messages a scan may be older than its stamp says (a driver that stamps on "
@@ -116,7 +128,11 @@ TRACKER_PARAMS: dict[str, tuple] = {
 
 def tracker_config(p: dict[str, object]) -> TrackerConfig:
     """The tracker of a node's TRACKER_PARAMS values."""
-    return TrackerConfig(map_margin=float(p["track_map_margin"]))  # type: ignore[arg-type]
+    return TrackerConfig(
+        map_margin=float(p["track_map_margin"]),  # type: ignore[arg-type]
+        cut_map=bool(p["track_cut_map"]),
+        min_speed_with_map=float(p["track_min_speed_with_map"]),  # type: ignore[arg-type]
+    )
 
 
 # the nodes that place scans in the map by TF (hybridnav_ros.tf_buffer)

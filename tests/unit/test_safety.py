@@ -3,11 +3,17 @@
 from __future__ import annotations
 
 import math
+from collections import deque
 
 import numpy as np
 import pytest
 
-from hybridnav.planning.obstacle_tracker import ObstacleTracker, cluster_scan
+from hybridnav.planning.obstacle_tracker import (
+    ObstacleTracker,
+    Track,
+    TrackerConfig,
+    cluster_scan,
+)
 from hybridnav.planning.wall_distance import WallDistance
 from hybridnav.safety.collision_monitor import (
     CollisionMonitor,
@@ -126,6 +132,60 @@ def test_with_the_map_a_cylinder_crossing_near_walls_is_still_a_mover():
         p = integrate_arc(p, 0.2, 0.0, 0.1)
     (tr,) = tracker.moving()
     assert tr.vx == pytest.approx(-0.4, abs=0.05) and tr.vy == pytest.approx(0.0, abs=0.05)
+
+
+def steps_tracked(cfg: TrackerConfig, table: ShapeSet, walker_at) -> int:
+    """Of 20 steps, those the tracker (with `table` on its map) has a mover within 0.2 m of a
+    walker (r 0.15) at `walker_at(k)` (x, y), as the robot at the origin looks on."""
+    tracker = ObstacleTracker(cfg, walls=WallDistance(map_of(table)))
+    p, steps = Pose2(0.0, 0.0, 0.0), 0
+    for k in range(20):
+        x, y = walker_at(k)
+        ranges = scan(ShapeSet.concat(table, scene([(x, y, 0.15)])), p)
+        tracker.update(0.1 * k, (*lidar_at(p), 0.0), ranges, INC)
+        steps += any(math.hypot(t.x - x, t.y - y) < 0.2 for t in tracker.moving())
+    return steps
+
+
+TABLE = scene(circles=[(1.0, 0.3, 0.17)])  # a still round table on the map
+
+
+def past_the_table(speed: float):
+    """A walker going away from the robot, 0.02 m off TABLE at the seventh step: side by side
+    at one range, so their points run into each other."""
+    return lambda k: (1.0 + speed * 0.1 * (k - 7), -0.04)
+
+
+def test_with_the_map_cut_out_a_walker_passing_a_table_stays_a_mover():
+    """Whole clusters: beside the table the walker's points join the table's into one cluster
+    too wide to be a mover, and the track is lost; cut out, its own points remain."""
+    whole, cut = (
+        steps_tracked(TrackerConfig(cut_map=c, min_speed_with_map=0.15), TABLE, past_the_table(0.4))
+        for c in (False, True)
+    )
+    assert cut >= 16 and whole <= cut - 4
+
+
+def test_with_the_map_cut_out_a_walker_partly_behind_a_table_is_followed():
+    """A walker crossing 0.4 m behind a table: a cluster beside a nearer beam is partly hidden
+    and not followed, unless that beam is the map's own table."""
+    table = scene(circles=[(1.2, 0.0, 0.2)])
+    whole, cut = (
+        steps_tracked(TrackerConfig(cut_map=c), table, lambda k: (1.8, 0.04 * (k - 10)))
+        for c in (False, True)
+    )
+    assert whole == 0 and cut >= 6
+
+
+def test_with_the_map_a_slow_walker_is_a_mover_from_min_speed_with_map():
+    slow = TrackerConfig(cut_map=True, min_speed_with_map=0.1)
+    assert steps_tracked(slow, TABLE, past_the_table(0.12)) >= 8  # once its velocity is fitted
+    fast_only = TrackerConfig(cut_map=True, min_speed_with_map=0.15)
+    assert steps_tracked(fast_only, TABLE, past_the_table(0.12)) == 0
+    # without the map the floor stays min_speed (still shapes seen from a moving robot drift)
+    track = Track(0, 0.0, 0.0, 0.1, deque(), vx=0.12, hits=5)
+    assert ObstacleTracker(slow, walls=WallDistance(map_of(TABLE))).is_moving(track)
+    assert not ObstacleTracker(slow).is_moving(track)
 
 
 def test_the_map_is_read_in_the_trackers_own_frame_through_walls_pose():

@@ -18,7 +18,12 @@ wall seen between two occlusions slides along the wall as the robot drives by, a
 or noisy scan makes such pieces seem to move more (scripts/measure_tracker.py: on the
 validation worlds with movers, nearly all phantom movers were pieces of wall).
 `walls_pose` is the tracker's frame in the map's where they differ (the collision monitor
-tracks in the odometry frame).
+tracks in the odometry frame). With `cut_map`, each point within `map_margin` of the walls
+is cut out before the scan is clustered: a walker who brushes a table or a shelf on the map
+would otherwise join its points into one cluster too wide to follow, or be partly hidden
+by it and dropped, and be lost just where it comes closest. With the map's shapes gone,
+what still seems to move is mostly a mover, so `min_speed_with_map` may be lower than
+`min_speed` and slow walkers are followed too.
 """
 
 from __future__ import annotations
@@ -46,6 +51,14 @@ class TrackerConfig:
     max_speed: float = 1.0  # [m/s] faster fits are mismatches and count as static
     range_margin: float = 0.3  # [m] clusters with a point this near the range's end: untracked
     map_margin: float = 0.1  # [m] clusters this near the map's walls (median) are structure
+    # True: each point this near the map's walls is cut out before clustering, so a mover
+    # beside a wall or a shelf is a cluster of its own, and one partly behind a table is
+    # still followed (False: whole clusters, as measured first: a walker who brushes a table
+    # joins it and is judged by the median, one it hides in part is not followed)
+    cut_map: bool = False
+    # [m/s] the least speed of a moving track where the map is known: the still shapes that
+    # seem to move are then mostly off the map's walls already
+    min_speed_with_map: float = 0.15
 
 
 @dataclass
@@ -95,8 +108,13 @@ def cluster_scan(
     ranges: np.ndarray,
     angle_increment: float,
     gap: float,
+    skip: np.ndarray | None = None,
 ) -> Clusters:
-    """Split a scan into clusters of consecutive beams (the scan wraps around)."""
+    """Split a scan into clusters of consecutive beams (the scan wraps around). Beams where
+    `skip` (per beam) is True count as no return: they belong to no cluster, split the run
+    they are in, and hide nothing (a cluster beside them is whole)."""
+    if skip is not None:
+        ranges = np.where(skip, np.inf, np.asarray(ranges, float))
     n = len(ranges)
     beam_cluster = np.full(n, -1, int)
     pts, beams = scan_points(origin, ranges, angle_increment)
@@ -176,7 +194,8 @@ class ObstacleTracker:
     ) -> None:
         """Take the scan of sim time `t` from the LiDAR pose `origin`."""
         cfg = self.cfg
-        self.clusters = cluster_scan(origin, ranges, angle_increment, cfg.gap)
+        skip = self.map_beams(origin, ranges, angle_increment) if cfg.cut_map else None
+        self.clusters = cluster_scan(origin, ranges, angle_increment, cfg.gap, skip)
         self.tracks = [tr for tr in self.tracks if t - tr.seen <= cfg.max_age]
         free = {tr.ident: tr for tr in self.tracks}
         self.cluster_track = []
@@ -207,6 +226,19 @@ class ObstacleTracker:
             self._fit(best)
             self.cluster_track.append(best.ident)
 
+    def map_beams(
+        self, origin: tuple[float, float, float], ranges, angle_increment: float
+    ) -> np.ndarray | None:
+        """Per beam: its point lies within `map_margin` of the map's walls (None: no map)."""
+        if self.walls is None or self.cfg.map_margin <= 0:
+            return None
+        pts, beams = scan_points(origin, ranges, angle_increment)
+        if self.walls_pose is not None:
+            pts = Transform2D(*self.walls_pose).apply_all(pts)
+        out = np.zeros(len(ranges), bool)
+        out[beams] = self.walls.at(pts) <= self.cfg.map_margin
+        return out
+
     def on_map(self, points: np.ndarray) -> bool:
         """The cluster lies on the static map's walls (the map seen again, not a mover)."""
         if self.walls is None or self.cfg.map_margin <= 0:
@@ -228,7 +260,8 @@ class ObstacleTracker:
 
     def is_moving(self, tr: Track) -> bool:
         cfg = self.cfg
-        return tr.hits >= cfg.min_hits and cfg.min_speed <= tr.speed <= cfg.max_speed
+        least = cfg.min_speed if self.walls is None else cfg.min_speed_with_map
+        return tr.hits >= cfg.min_hits and least <= tr.speed <= cfg.max_speed
 
     def moving(self) -> list[Track]:
         return [tr for tr in self.tracks if self.is_moving(tr)]
