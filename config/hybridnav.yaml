@@ -120,6 +120,10 @@
     # metres from the final goal within which a go-to-goal law replaces the policy
     # (hybridnav.task.goal_approach); 0 turns it off
     goal_approach: 0.5
+    # commands in a row slower than 0.05 m/s (waits apart) after which the controller counts as
+    # stalled and the goal approach's law drives at the sub-goal for 20 commands
+    # (hybridnav.task.stall_recovery); 0 turns it off (from 0 to 1000)
+    stall_window: 10
     # configure and activate this node as it starts (false: wait for a lifecycle manager, as the
     # launcher is, to drive it through ~/change_state)
     autostart: true
@@ -433,6 +437,10 @@
     # metres from the final goal within which a go-to-goal law replaces the policy
     # (hybridnav.task.goal_approach); 0 turns it off
     goal_approach: 0.5
+    # commands in a row slower than 0.05 m/s (waits apart) after which the controller counts as
+    # stalled and the goal approach's law drives at the sub-goal for 20 commands
+    # (hybridnav.task.stall_recovery); 0 turns it off (from 0 to 1000)
+    stall_window: 10
     # configure and activate this node as it starts (false: wait for a lifecycle manager, as the
     # launcher is, to drive it through ~/change_state)
     autostart: true

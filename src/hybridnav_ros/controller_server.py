@@ -6,7 +6,9 @@ the node is the same, only `controller` differs (td3 | dwa).
 
 Behind the collision monitor (`cmd_topic` /cmd_vel_nav) the monitor sends the /cmd_vel.
 Within `goal_approach` metres of the final goal a go-to-goal law replaces the policy
-(`hybridnav.task.goal_approach`: the trained policies rock in place there). A sub-goal
+(`hybridnav.task.goal_approach`: the trained policies rock in place there), and a
+controller that stalls elsewhere (`stall_window` commands in a row all but stopped) gets
+that law on its sub-goal for a moment (`hybridnav.task.stall_recovery`). A sub-goal
 that says `wait` (the sub-goal manager's yielding to a mover) gets a zero twist instead
 of the policy's, outside that radius.
 
@@ -60,6 +62,7 @@ from hybridnav.task.actions import from_command, to_command
 from hybridnav.task.goal_approach import GoalApproach
 from hybridnav.task.goal_checker import GoalChecker
 from hybridnav.task.observation import ObservationBuilder, relative_target
+from hybridnav.task.stall_recovery import StallRecovery
 from hybridnav.task.stamp_history import StampHistory
 from hybridnav_ros.cmd_vel import STAMPED_PARAMS, CmdVelPublisher
 from hybridnav_ros.conversions import ns_time, scan_ranges, stamp_ns
@@ -113,6 +116,13 @@ PARAMS: dict[str, tuple] = {
         "metres from the final goal within which a go-to-goal law replaces the policy "
         "(hybridnav.task.goal_approach); 0 turns it off",
     ),
+    "stall_window": (
+        StallRecovery.window,
+        "commands in a row slower than 0.05 m/s (waits apart) after which the controller "
+        "counts as stalled and the goal approach's law drives at the sub-goal for 20 "
+        "commands (hybridnav.task.stall_recovery); 0 turns it off",
+        (0, 1000),
+    ),
 }
 
 
@@ -140,6 +150,7 @@ class ControllerNode(ManagedNode):
         self.use_subgoals = bool(p["use_subgoals"])
         self.set_input_timeout(p["input_timeout"])
         self.approach = GoalApproach(radius=float(p["goal_approach"]))
+        self.stall = StallRecovery(window=int(p["stall_window"]))
         self.publish_stop = bool(p["publish_stop"])
         self.checker = GoalChecker(
             float(p["xy_goal_tolerance"]),
@@ -220,6 +231,7 @@ class ControllerNode(ManagedNode):
             if self.dwa is not None:
                 self.dwa.reset()
             self.approach.reset()
+            self.stall.reset()
             self.action = np.zeros(2, np.float32)
             self.try_act()  # the goal may come after the episode's first observation
 
@@ -333,6 +345,7 @@ class ControllerNode(ManagedNode):
         else:
             obs = self.builder.build(ranges, increment, d, a, to_goal, self.action)
             v, w = (0.0, 0.0) if wait else to_command(self.policy.act(obs))
+        v, w = self.stall.command(d, a, v, w, waiting=wait)
         v, w = self.approach.command(*to_goal, v, w)
         if self.checker.within(x, y, goal):
             v, w = 0.0, 0.0  # arrived: stand still for the goal checker
