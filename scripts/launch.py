@@ -33,6 +33,14 @@ GOAL_APPROACH = {
     "help": "within M metres of the final goal a go-to-goal law replaces the policy "
     "(hybridnav.task.goal_approach; default 0.5); 0: the policy alone",
 }
+STALL_WINDOW = {
+    "type": int,
+    "default": 10,
+    "metavar": "N",
+    "help": "a controller all but stopped (below 0.05 m/s, waits apart) for N commands gets "
+    "the goal approach's law on its sub-goal for 20 (hybridnav.task.stall_recovery; "
+    "default 10); 0: the controller alone",
+}
 
 
 def reverse_speed(text: str) -> float:
@@ -532,7 +540,8 @@ def navigation_nodes(
         "policy": str(Path(args.policy).resolve()), "use_subgoals": hybrid,
         "watchdog": bool(realtime), **sim_time,
         "cmd_topic": "cmd_vel_nav" if guarded else "cmd_vel",
-        "goal_approach": args.goal_approach, "publish_stop": bool(realtime),
+        "goal_approach": args.goal_approach, "stall_window": args.stall_window,
+        "publish_stop": bool(realtime),
         **checker, **stamped,
     }))  # fmt: skip
     if guarded:
@@ -985,6 +994,7 @@ def run_settings(args: argparse.Namespace) -> dict:
         "planner": args.planner,
         "safety": args.safety,
         "goal_approach": args.goal_approach,
+        "stall_window": args.stall_window,
         "reverse": args.reverse,
         "yield_horizon": args.yield_horizon,
         "monitor_set": number_params(args.monitor_set),
@@ -1136,6 +1146,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
            "--policy", args.policy, "--controller", args.controller,
            "--planner", args.planner, "--safety", args.safety,
            "--goal-approach", str(args.goal_approach), "--reverse", str(args.reverse),
+           "--stall-window", str(args.stall_window),
            "--yield", str(args.yield_horizon),
            *(f"--monitor-set={kv}" for kv in args.monitor_set),
            *(f"--subgoal-set={kv}" for kv in args.subgoal_set),
@@ -1335,7 +1346,8 @@ def final_evaluation(
     ev_args = argparse.Namespace(
         world=world, policy=str(out / "checkpoint.pt"), planner=planner, scenarios=episodes,
         scenario_seed=scenario_seed, jobs=args.eval_jobs, out=str(ev_dir),
-        safety="off", goal_approach=0.0, reverse=0.0, monitor_set=[],  # the controller alone
+        safety="off", goal_approach=0.0, stall_window=0, reverse=0.0,  # the controller alone
+        monitor_set=[],
         subgoal_set=[], yield_horizon=0.0, controller="td3",  # the trained policy
     )  # fmt: skip
     rc = cmd_evaluate(ev_args)
@@ -1418,6 +1430,7 @@ def add_stack_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--planner", choices=["rrt", "astar", "prm", "none"], default="rrt")
     p.add_argument("--safety", **SAFETY)
     p.add_argument("--goal-approach", **GOAL_APPROACH)
+    p.add_argument("--stall-window", **STALL_WINDOW)
     p.add_argument("--reverse", **REVERSE)
     p.add_argument("--monitor-set", **MONITOR_SET)
     p.add_argument("--yield", **YIELD)

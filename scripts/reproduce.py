@@ -46,7 +46,18 @@ FIG9_COLOURS = {"td3_rrt": "red", "td3": "gold", "sac": "green"}
 # see their cards), evaluated on the campaign's scenarios alone and as `navigate` runs them.
 DEFAULT_POLICIES = ["models/td3_rrt_default.pt", "models/td3_rrt_default_seed1.pt"]
 DEFAULT_FLAGS = {
-    "default_alone": ["--safety", "off", "--goal-approach", "0", "--reverse", "0", "--yield", "0"],
+    "default_alone": [
+        "--safety",
+        "off",
+        "--goal-approach",
+        "0",
+        "--stall-window",
+        "0",
+        "--reverse",
+        "0",
+        "--yield",
+        "0",
+    ],
     # launch.py's defaults: collision monitor, reverse 0.1, approach 0.5, yield 6
     "default_navigate": [],
 }
@@ -163,8 +174,9 @@ def campaign(args: argparse.Namespace, runs: Path) -> list[Job]:
             out = runs / f"table3_{planner}_seed{seed}"
             cmd = [*LAUNCH, "evaluate", "--world", world,
                    "--policy", str(trained / "checkpoint.pt"), "--planner", planner,
-                   "--safety", "off", "--goal-approach", "0", "--reverse", "0", "--yield", "0",
-                   "--scenarios", str(args.scenarios), "--scenario-seed", "1000", "--jobs", "1",
+                   "--safety", "off", "--goal-approach", "0", "--stall-window", "0",
+                   "--reverse", "0", "--yield", "0", "--scenarios", str(args.scenarios),
+                   "--scenario-seed", "1000", "--jobs", "1",
                    "--out", str(out)]  # fmt: skip
             jobs.append(Job(out.name, cmd, out / "summary.json", runs / "logs" / f"{out.name}.log",
                             needs=[trained.name]))  # fmt: skip
@@ -182,8 +194,9 @@ def campaign(args: argparse.Namespace, runs: Path) -> list[Job]:
         bag = runs / "fig9" / f"{name}_bag"
         planner = "rrt" if name == "td3_rrt" else "none"
         cmd = [*LAUNCH, "navigate", "--world", world, "--policy", str(trained / "checkpoint.pt"),
-               "--planner", planner, "--safety", "off", "--goal-approach", "0", "--reverse", "0",
-               "--yield", "0", "--episodes", "1", "--seed", "1000",
+               "--planner", planner, "--safety", "off", "--goal-approach", "0",
+               "--stall-window", "0", "--reverse", "0", "--yield", "0", "--episodes", "1",
+               "--seed", "1000",
                "--first-episode", str(args.fig9_episode), "--record", str(bag),
                "--summary", str(runs / "fig9" / f"{name}.json")]  # fmt: skip
         jobs.append(Job(f"fig9_{name}", cmd, runs / "fig9" / f"{name}.json",
