@@ -65,10 +65,10 @@
     # true: scan points within track_map_margin of /map's walls are cut out before the scan is
     # split into clusters, so a walker beside a wall or a table is a cluster of its own; false: a
     # cluster is judged whole, by its median
-    track_cut_map: false
+    track_cut_map: true
     # [m/s] once /map is in, the least speed of a moving track (before: 0.15; still shapes seen
     # from a moving robot seem to move, mostly the map's own, which it cuts out) (from 0 to 1)
-    track_min_speed_with_map: 0.15
+    track_min_speed_with_map: 0.1
     # odometry messages a scan may be older than its stamp says (a driver that stamps on arrival):
     # each scan is placed from the one of these that fits /map's walls best
     # (hybridnav.planning.scan_age; until /map is in, and with 0, from the odometry of its stamp)
@@ -237,10 +237,10 @@
     # true: scan points within track_map_margin of /map's walls are cut out before the scan is
     # split into clusters, so a walker beside a wall or a table is a cluster of its own; false: a
     # cluster is judged whole, by its median
-    track_cut_map: false
+    track_cut_map: true
     # [m/s] once /map is in, the least speed of a moving track (before: 0.15; still shapes seen
     # from a moving robot seem to move, mostly the map's own, which it cuts out) (from 0 to 1)
-    track_min_speed_with_map: 0.15
+    track_min_speed_with_map: 0.1
     # odometry messages a scan may be older than its stamp says (a driver that stamps on arrival):
     # each scan is placed from the one of these that fits /map's walls best
     # (hybridnav.planning.scan_age; until /map is in, and with 0, from the odometry of its stamp)
@@ -385,10 +385,10 @@
     # true: scan points within track_map_margin of /map's walls are cut out before the scan is
     # split into clusters, so a walker beside a wall or a table is a cluster of its own; false: a
     # cluster is judged whole, by its median
-    track_cut_map: false
+    track_cut_map: true
     # [m/s] once /map is in, the least speed of a moving track (before: 0.15; still shapes seen
     # from a moving robot seem to move, mostly the map's own, which it cuts out) (from 0 to 1)
-    track_min_speed_with_map: 0.15
+    track_min_speed_with_map: 0.1
     # odometry messages a scan may be older than its stamp says (a driver that stamps on arrival):
     # each scan is placed from the one of these that fits /map's walls best
     # (hybridnav.planning.scan_age; until /map is in, and with 0, from the odometry of its stamp)

@@ -55,10 +55,10 @@ class TrackerConfig:
     # beside a wall or a shelf is a cluster of its own, and one partly behind a table is
     # still followed (False: whole clusters, as measured first: a walker who brushes a table
     # joins it and is judged by the median, one it hides in part is not followed)
-    cut_map: bool = False
+    cut_map: bool = True
     # [m/s] the least speed of a moving track where the map is known: the still shapes that
     # seem to move are then mostly off the map's walls already
-    min_speed_with_map: float = 0.15
+    min_speed_with_map: float = 0.10
 
 
 @dataclass
