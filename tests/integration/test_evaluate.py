@@ -1,8 +1,8 @@
 """`launch.py evaluate`: episode k of a scenario seed is the same episode whichever of the
 parallel chains plays it, so two jobs give exactly what one gives (TD3 alone in lockstep is
 deterministic); and the same as before goals went through the navigator's
-`navigate_to_pose` (`recorded/`, from 37419f8), whose goal checker agrees with the
-simulator on every episode."""
+`navigate_to_pose` (`recorded/`, from 37419f8, before the stall recovery: compared with
+`--stall-window 0`), whose goal checker agrees with the simulator on every episode."""
 
 from __future__ import annotations
 
@@ -19,12 +19,14 @@ SAME = ("episode", "seed", "start", "goal", "outcome", "steps", "path_length",
         "cumulative_reward", "smoothness", "min_clearance")  # fmt: skip
 
 
-def evaluate(out: Path, jobs: int) -> dict:
+def evaluate(out: Path, jobs: int, stall_window: int = 0) -> dict:
+    """Scenarios 0-3 of seed 77; without the stall recovery by default, as recorded."""
     cmd = [
         sys.executable, str(REPO / "scripts/launch.py"), "evaluate",
         "--world", str(REPO / "worlds/static_4x4.yaml"), "--policy",
         str(REPO / "models/td3_default.pt"), "--planner", "none", "--scenarios", "4",
         "--scenario-seed", "77", "--jobs", str(jobs), "--out", str(out),
+        "--stall-window", str(stall_window),
     ]  # fmt: skip
     run = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-3000:]
@@ -42,6 +44,14 @@ def test_two_jobs_give_what_one_gives(tmp_path: Path) -> None:
     assert one["summary"]["goal_checker"] == {"episodes": 4, "disagree": []}
     assert one["summary"]["intervals"] == two["summary"]["intervals"]
     assert len(list((tmp_path / "two" / "shards").glob("*.json"))) == 2
+    # with the stall recovery (the default): the recording's timeout (the policy stood 0.2 m
+    # from its start for 60 s) arrives, and its 46 s episode 2 (it stalled on the way) in
+    # under 10 s; episodes 0 and 3 never stalled and are as recorded
+    stall = evaluate(tmp_path / "stall", 2, stall_window=10)["episodes"]
+    assert [e["outcome"] for e in recorded] == ["SUCCESS", "TIMEOUT", "SUCCESS", "SUCCESS"]
+    assert [e["outcome"] for e in stall] == ["SUCCESS"] * 4
+    assert stall[2]["steps"] < 100 < recorded[2]["steps"]
+    assert [{k: stall[i][k] for k in SAME} for i in (0, 3)] == [recorded[0], recorded[3]]
 
 
 def test_a_bad_policy_fails_once_with_its_name(tmp_path: Path) -> None:
@@ -65,7 +75,7 @@ def test_a_suite_writes_every_table_and_runs_a_world_once(tmp_path: Path) -> Non
     }))  # fmt: skip
     cmd = [sys.executable, str(REPO / "scripts/launch.py"), "evaluate", "--suite", str(suite),
            "--policy", str(REPO / "models/td3_default.pt"), "--planner", "none",
-           "--safety", "off", "--goal-approach", "0", "--yield", "0",
+           "--safety", "off", "--goal-approach", "0", "--stall-window", "0", "--yield", "0",
            "--out", str(tmp_path / "ev")]  # fmt: skip
     run = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-3000:]

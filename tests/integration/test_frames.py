@@ -28,6 +28,7 @@ def navigate(tmp: Path, planner: str, policy: str, episodes: int, *sim_set: str)
     cmd = [sys.executable, str(REPO / "scripts/launch.py"), "navigate",
            "--world", str(REPO / "worlds/static_4x4.yaml"), "--policy", str(REPO / policy),
            "--planner", planner, "--episodes", str(episodes), "--seed", "77",
+           "--stall-window", "0",  # the recording's controller
            "--domain-id", str(lease.domain_id), "--summary", str(tmp / "summary.json"),
            *(f"--sim-set={kv}" for kv in sim_set)]  # fmt: skip
     return subprocess.run(cmd, capture_output=True, text=True, timeout=600)

@@ -37,6 +37,7 @@ def test_two_namespaced_stacks_share_a_domain(tmp_path: Path) -> None:
         cmd = [sys.executable, str(REPO / "scripts/launch.py"), "navigate",
                "--world", str(REPO / "worlds/static_4x4.yaml"), "--policy",
                str(REPO / "models/td3_default.pt"), "--planner", "none", "--episodes", "2",
+               "--stall-window", "0",  # the recording's controller
                "--seed", "77", "--domain-id", str(domain), "--namespace", ns,
                "--summary", str(tmp_path / ns / "summary.json"),
                *(["--record", str(tmp_path / "bag_a")] if ns == "robot_a" else [])]  # fmt: skip

@@ -29,7 +29,8 @@ def navigate(tmp: Path, domain: int, episodes: int, *extra: str) -> subprocess.P
     cmd = [sys.executable, str(REPO / "scripts/launch.py"), "navigate",
            "--world", str(REPO / "worlds/static_4x4.yaml"), "--policy",
            str(REPO / "models/td3_default.pt"), "--planner", "none", "--episodes",
-           str(episodes), "--seed", "77", "--domain-id", str(domain),
+           str(episodes), "--stall-window", "0",  # the recording's controller
+           "--seed", "77", "--domain-id", str(domain),
            "--remap", "scan:=scan_driver", "--summary", str(tmp / "summary.json"),
            *extra]  # fmt: skip
     return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
