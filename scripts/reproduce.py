@@ -45,19 +45,11 @@ FIG9_COLOURS = {"td3_rrt": "red", "td3": "gold", "sac": "green"}
 # The extra rows: the shipped `default`-preset TD3+RRT policies (trained outside the campaign,
 # see their cards), evaluated on the campaign's scenarios alone and as `navigate` runs them.
 DEFAULT_POLICIES = ["models/td3_rrt_default.pt", "models/td3_rrt_default_seed1.pt"]
+# the learned controller alone: no monitor, goal approach, stall recovery, reverse or yield
+ALONE = ["--safety", "off", "--goal-approach", "0", "--stall-window", "0", "--reverse", "0",
+         "--yield", "0"]  # fmt: skip
 DEFAULT_FLAGS = {
-    "default_alone": [
-        "--safety",
-        "off",
-        "--goal-approach",
-        "0",
-        "--stall-window",
-        "0",
-        "--reverse",
-        "0",
-        "--yield",
-        "0",
-    ],
+    "default_alone": ALONE,
     # launch.py's defaults: collision monitor, reverse 0.1, approach 0.5, yield 6
     "default_navigate": [],
 }
@@ -174,8 +166,7 @@ def campaign(args: argparse.Namespace, runs: Path) -> list[Job]:
             out = runs / f"table3_{planner}_seed{seed}"
             cmd = [*LAUNCH, "evaluate", "--world", world,
                    "--policy", str(trained / "checkpoint.pt"), "--planner", planner,
-                   "--safety", "off", "--goal-approach", "0", "--stall-window", "0",
-                   "--reverse", "0", "--yield", "0", "--scenarios", str(args.scenarios),
+                   *ALONE, "--scenarios", str(args.scenarios),
                    "--scenario-seed", "1000", "--jobs", "1",
                    "--out", str(out)]  # fmt: skip
             jobs.append(Job(out.name, cmd, out / "summary.json", runs / "logs" / f"{out.name}.log",
@@ -194,9 +185,7 @@ def campaign(args: argparse.Namespace, runs: Path) -> list[Job]:
         bag = runs / "fig9" / f"{name}_bag"
         planner = "rrt" if name == "td3_rrt" else "none"
         cmd = [*LAUNCH, "navigate", "--world", world, "--policy", str(trained / "checkpoint.pt"),
-               "--planner", planner, "--safety", "off", "--goal-approach", "0",
-               "--stall-window", "0", "--reverse", "0", "--yield", "0", "--episodes", "1",
-               "--seed", "1000",
+               "--planner", planner, *ALONE, "--episodes", "1", "--seed", "1000",
                "--first-episode", str(args.fig9_episode), "--record", str(bag),
                "--summary", str(runs / "fig9" / f"{name}.json")]  # fmt: skip
         jobs.append(Job(f"fig9_{name}", cmd, runs / "fig9" / f"{name}.json",

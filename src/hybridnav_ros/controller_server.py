@@ -118,9 +118,10 @@ PARAMS: dict[str, tuple] = {
     ),
     "stall_window": (
         StallRecovery.window,
-        "commands in a row slower than 0.05 m/s (waits apart) after which the controller "
-        "counts as stalled and the goal approach's law drives at the sub-goal for 20 "
-        "commands (hybridnav.task.stall_recovery); 0 turns it off",
+        f"commands in a row slower than {StallRecovery.still_speed} m/s (waits apart) after "
+        "which the controller counts as stalled and the goal approach's law drives at the "
+        f"sub-goal for {StallRecovery.steps} commands (hybridnav.task.stall_recovery); 0 "
+        "turns it off",
         (0, 1000),
     ),
 }

@@ -111,8 +111,9 @@ TRACKER_PARAMS: dict[str, tuple] = {
     ),
     "track_min_speed_with_map": (
         TrackerConfig.min_speed_with_map,
-        "[m/s] once /map is in, the least speed of a moving track (before: 0.15; still shapes "
-        "seen from a moving robot seem to move, mostly the map's own, which it cuts out)",
+        f"[m/s] once /map is in, the least speed of a moving track (before: "
+        f"{TrackerConfig.min_speed}; still shapes seen from a moving robot seem to move, "
+        "mostly the map's own, which it cuts out)",
         (0.0, 1.0),
     ),
     "scan_max_lag": (

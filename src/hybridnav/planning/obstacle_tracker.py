@@ -203,7 +203,9 @@ class ObstacleTracker:
         for k, pts in enumerate(self.clusters.points):
             size = extent(pts)
             cut = not self.clusters.whole[k] or self.clusters.far[k] > range_end
-            if size > cfg.max_extent or cut or self.on_map(pts):
+            # cut out, the map's points are gone: what is left is never on its walls
+            on_map = not cfg.cut_map and self.on_map(pts)
+            if size > cfg.max_extent or cut or on_map:
                 self.cluster_track.append(-1)
                 continue
             cx, cy = shape_centre(pts, origin, size / 2)
@@ -233,19 +235,21 @@ class ObstacleTracker:
         if self.walls is None or self.cfg.map_margin <= 0:
             return None
         pts, beams = scan_points(origin, ranges, angle_increment)
-        if self.walls_pose is not None:
-            pts = Transform2D(*self.walls_pose).apply_all(pts)
         out = np.zeros(len(ranges), bool)
-        out[beams] = self.walls.at(pts) <= self.cfg.map_margin
+        out[beams] = self.wall_distance(pts) <= self.cfg.map_margin
         return out
+
+    def wall_distance(self, points: np.ndarray) -> np.ndarray:
+        """Distance [m] from each of `points` (the tracker's frame) to the map's walls."""
+        if self.walls_pose is not None:
+            points = Transform2D(*self.walls_pose).apply_all(points)
+        return self.walls.at(points)
 
     def on_map(self, points: np.ndarray) -> bool:
         """The cluster lies on the static map's walls (the map seen again, not a mover)."""
         if self.walls is None or self.cfg.map_margin <= 0:
             return False
-        if self.walls_pose is not None:
-            points = Transform2D(*self.walls_pose).apply_all(points)
-        return float(np.median(self.walls.at(points))) <= self.cfg.map_margin
+        return float(np.median(self.wall_distance(points))) <= self.cfg.map_margin
 
     def _fit(self, tr: Track) -> None:
         if len(tr.history) < 3:
