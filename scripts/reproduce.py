@@ -53,6 +53,11 @@ DEFAULT_FLAGS = {
     # launch.py's defaults: collision monitor, reverse 0.1, approach 0.5, yield 6
     "default_navigate": [],
 }
+# A classical baseline the paper did not run (issue 27), in every world: the dynamic window
+# approach (nodes/dwa_controller_node.py) on the RRT's sub-goals and straight to the goal,
+# alone as the learned controllers are; deterministic, so one evaluation each. Run name ->
+# planner.
+DWA_RUNS = {"dwa_rrt": "rrt", "dwa": "none"}
 
 
 @dataclass(frozen=True)
@@ -171,6 +176,12 @@ def campaign(args: argparse.Namespace, runs: Path) -> list[Job]:
                    "--out", str(out)]  # fmt: skip
             jobs.append(Job(out.name, cmd, out / "summary.json", runs / "logs" / f"{out.name}.log",
                             needs=[trained.name]))  # fmt: skip
+    for name, planner in DWA_RUNS.items():
+        out = runs / name
+        cmd = [*LAUNCH, "evaluate", "--world", world, "--controller", "dwa", "--planner", planner,
+               *ALONE, "--scenarios", str(args.scenarios), "--scenario-seed", "1000",
+               "--jobs", "1", "--out", str(out)]  # fmt: skip
+        jobs.append(Job(name, cmd, out / "summary.json", runs / "logs" / f"{name}.log"))
     if not is_default_world(args.world):
         return jobs
     shipped = range(min(args.seeds, len(DEFAULT_POLICIES)))  # one shipped policy per seed
@@ -399,7 +410,7 @@ def trained(run: Path) -> bool:
     return (run / "final_eval" / "summary.json").exists()
 
 
-def load_summaries(runs: Path, seeds: int) -> tuple[dict, dict, dict]:
+def load_summaries(runs: Path, seeds: int) -> tuple[dict, dict, dict, dict]:
     def read(path: Path) -> dict | None:
         return json.loads(path.read_text()) if path.exists() else None
 
@@ -416,7 +427,8 @@ def load_summaries(runs: Path, seeds: int) -> tuple[dict, dict, dict]:
     for name in DEFAULT_FLAGS:
         found = [read(runs / f"{name}_seed{k}" / "summary.json") for k in range(seeds)]
         extra[name] = [s for s in found if s]
-    return table2, table3, extra
+    dwa = {name: [s] for name in DWA_RUNS if (s := read(runs / name / "summary.json"))}
+    return table2, table3, extra, dwa
 
 
 def binned(run: Path, steps: int, bins: int, what: str) -> list[float]:
@@ -557,12 +569,13 @@ def write_outputs(args: argparse.Namespace, runs: Path, out: Path, record: dict)
         table2,
         table3,
         table_default,
+        table_dwa,
         table_outcomes,
     )
     from hybridnav.records.atomic_write import write_json_atomic, write_text_atomic
 
     out.mkdir(parents=True, exist_ok=True)
-    t2, t3, extra = load_summaries(runs, args.seeds)
+    t2, t3, extra, dwa = load_summaries(runs, args.seeds)
     configs = configs_for(args.world)
     dirs = {c.name: [runs / f"{c.name}_seed{k}" for k in range(args.seeds)
                      if trained(runs / f"{c.name}_seed{k}")]
@@ -589,6 +602,16 @@ def write_outputs(args: argparse.Namespace, runs: Path, out: Path, record: dict)
         "",
         table2({k: v for k, v in t2.items() if k != "td3_rrt_scratch"}),
         "",
+        "## A classical baseline the paper did not run: DWA",
+        "",
+        "The dynamic window approach (`launch.py evaluate --controller dwa`), alone as the "
+        "learned controllers above are (no collision monitor, no goal approach, no yielding), "
+        f"on the same {args.scenarios} scenarios: on the RRT's sub-goals as TD3+RRT, and "
+        "straight to the goal as TD3. It has no seed (one evaluation each); its computation "
+        "time is the controller's own, as the learned ones' is theirs.",
+        "",
+        table_dwa({**t2, **dwa}),
+        "",
     ]  # fmt: skip
     default_world_only = [
         "## Table 3: global planner with the same TD3+RRT controller",
@@ -613,7 +636,7 @@ def write_outputs(args: argparse.Namespace, runs: Path, out: Path, record: dict)
         "failure table; stuck: hardly moves, oscillating: turns back and forth, blocked: an "
         "appeared box in the way, wandering: moves about without arriving).",
         "",
-        table_outcomes(t2),
+        table_outcomes({**t2, **dwa}),
         "",
         "## What the campaign cost",
         "",

@@ -32,7 +32,7 @@ def test_tiny_campaign_writes_every_table_and_figure_and_resumes(tmp_path: Path)
            "--runs", str(tmp_path / "runs"), "--out", str(tmp_path / "out")]  # fmt: skip
     first = subprocess.run(cmd, capture_output=True, text=True, timeout=1200)
     assert first.returncode == 0, first.stderr[-3000:]
-    assert "12 jobs, 0 finished before, 12 to run" in first.stdout
+    assert "14 jobs, 0 finished before, 14 to run" in first.stdout
     for name in FILES:
         assert (tmp_path / "out" / name).stat().st_size > 1000 or name.endswith(".json"), name
     tables = (tmp_path / "out" / "tables.md").read_text()
@@ -43,8 +43,9 @@ def test_tiny_campaign_writes_every_table_and_figure_and_resumes(tmp_path: Path)
         assert len({r.count(" | ") for r in rows}) <= 1, block
     t1 = tables.split("## Table 1")[1].split("## Table 2")[0]
     assert row_names(t1, "| algorithm") == ["TD3+RRT", "TD3", "DDPG", "SAC"]
-    t2 = tables.split("## Table 2")[1].split("## Table 3")[0]
+    t2, dwa = tables.split("## Table 2")[1].split("## Table 3")[0].split("## A classical")
     assert "| metric | TD3+RRT | TD3 | DDPG | SAC |" in t2
+    assert_dwa_rows(dwa)
     assert re.search(r"\| success rate \(%\) \| \d+ \(1 seed\)", t2)
     assert "| paper: success rate (%) | 92 ± 3 | 81 ± 5 | 68 ± 4 | 49 ± 6 | 0.008 |" in t2
     t3 = tables.split("## Table 3")[1].split("## Extra rows")[0]
@@ -52,7 +53,7 @@ def test_tiny_campaign_writes_every_table_and_figure_and_resumes(tmp_path: Path)
     extra, rest = tables.split("## Extra rows")[1].split("## How the episodes ended")
     outcomes, cost = rest.split("## What the campaign cost")
     assert row_names(outcomes, "| configuration") == [
-        "TD3+RRT", "TD3", "DDPG", "SAC", "TD3+RRT, no transfer"]  # fmt: skip
+        "TD3+RRT", "TD3", "DDPG", "SAC", "TD3+RRT, no transfer", "DWA+RRT", "DWA"]  # fmt: skip
     for row in [r for r in outcomes.splitlines() if r.startswith("| ")][2:]:
         assert sum(float(c) for c in row.split("|")[3:-1]) == 100.0, row  # every episode once
     trained = ["ddpg_seed0", "sac_seed0", "td3_rrt_scratch_seed0", "td3_rrt_seed0", "td3_seed0"]
@@ -63,12 +64,12 @@ def test_tiny_campaign_writes_every_table_and_figure_and_resumes(tmp_path: Path)
         row = next(r for r in extra.splitlines() if r.startswith(f"| {name} |"))
         assert re.match(rf"\| {re.escape(name)} \| 1 \| \d+ \(1 seed\)", row), row
     record = json.loads((tmp_path / "out" / "campaign.json").read_text())
-    assert all(j["exit_code"] == 0 for j in record["jobs"].values()) and len(record["jobs"]) == 12
+    assert all(j["exit_code"] == 0 for j in record["jobs"].values()) and len(record["jobs"]) == 14
     checkpoint = tmp_path / "runs" / "td3_seed0" / "checkpoint.pt"
     before = checkpoint.stat().st_mtime_ns
     again = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     assert again.returncode == 0, again.stderr[-3000:]
-    assert "12 jobs, 12 finished before, 0 to run" in again.stdout
+    assert "14 jobs, 14 finished before, 0 to run" in again.stdout
     assert checkpoint.stat().st_mtime_ns == before  # nothing retrained
 
     def results(text: str) -> str:  # the tables; the cost section counts this command's calls
@@ -78,9 +79,19 @@ def test_tiny_campaign_writes_every_table_and_figure_and_resumes(tmp_path: Path)
     report = [*cmd[:-1], str(tmp_path / "report"), "--report"]  # runs nothing, writes the same
     third = subprocess.run(report, capture_output=True, text=True, timeout=600)
     assert third.returncode == 0, third.stderr[-3000:]
-    assert "12 jobs, 12 finished; tables from those" in third.stdout
+    assert "14 jobs, 14 finished; tables from those" in third.stdout
     again_tables = (tmp_path / "report" / "tables.md").read_text()
     assert results(again_tables) == results(tables)
+
+
+def assert_dwa_rows(table: str) -> None:
+    """The DWA table: the campaign's TD3+RRT and TD3 beside DWA on sub-goals and alone, each
+    with its one evaluation (DWA has no seed)."""
+    names = row_names(table, "| configuration")
+    assert [n.split(":")[0].split(",")[0].split(" (")[0] for n in names] == [
+        "TD3+RRT", "DWA+RRT", "TD3 alone", "DWA alone"]  # fmt: skip
+    for row in [r for r in table.splitlines() if r.startswith("| ")][2:]:
+        assert re.search(r" \| 1 \| \d+ \(1 seed\) \|", row), row
 
 
 def tiny_jobs(mod, where: Path) -> list:
@@ -289,7 +300,7 @@ def test_another_world_runs_table_2s_four_configurations_and_writes_their_tables
            "--runs", str(tmp_path / "runs"), "--out", str(tmp_path / "out")]  # fmt: skip
     run = subprocess.run(cmd, capture_output=True, text=True, timeout=1200)
     assert run.returncode == 0, run.stderr[-3000:]
-    assert "4 jobs, 0 finished before, 4 to run" in run.stdout
+    assert "6 jobs, 0 finished before, 6 to run" in run.stdout
     out = tmp_path / "out"
     assert sorted(p.name for p in out.iterdir()) == sorted(
         ["tables.md", "fig5_reward.png", "fig6_collision.png", "fig7_value.png", "campaign.json"]
@@ -297,12 +308,16 @@ def test_another_world_runs_table_2s_four_configurations_and_writes_their_tables
     tables = (out / "tables.md").read_text()
     assert "400 paper_8x8 steps" in tables and "fixed scenarios of paper_8x8" in tables
     assert "## Table 3" not in tables and "## Extra rows" not in tables
-    t2 = tables.split("## Table 2")[1].split("## How the episodes ended")[0]
+    t2, dwa = tables.split("## Table 2")[1].split("## How the episodes ended")[0].split("## A cl")
     assert "| metric | TD3+RRT | TD3 | DDPG | SAC |" in t2
+    assert_dwa_rows(dwa)
     assert re.search(r"\| success rate \(%\) \| \d+ \(1 seed\)", t2)
     outcomes = tables.split("## How the episodes ended")[1].split("## What the campaign cost")[0]
-    assert row_names(outcomes, "| configuration") == ["TD3+RRT", "TD3", "DDPG", "SAC"]
+    assert row_names(outcomes, "| configuration") == ["TD3+RRT", "TD3", "DDPG", "SAC", "DWA+RRT",
+                                                      "DWA"]  # fmt: skip
     summary = json.loads((tmp_path / "runs/td3_seed0/final_eval/summary.json").read_text())
     assert summary["world"].endswith("paper_8x8.yaml")
     record = json.loads((out / "campaign.json").read_text())
-    assert record["world"] == "worlds/paper_8x8.yaml" and len(record["jobs"]) == 4
+    assert record["world"] == "worlds/paper_8x8.yaml" and len(record["jobs"]) == 6
+    dwa_run = json.loads((tmp_path / "runs/dwa/summary.json").read_text())
+    assert dwa_run["world"].endswith("paper_8x8.yaml")

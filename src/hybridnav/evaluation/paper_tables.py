@@ -52,6 +52,7 @@ PAPER_TABLE3 = {  # path length m, planning time s, success %, smoothness
 NAMES = {
     "td3_rrt": "TD3+RRT", "td3": "TD3", "ddpg": "DDPG", "sac": "SAC",
     "td3_rrt_scratch": "TD3+RRT, no transfer", "astar": "A*", "rrt": "RRT", "prm": "PRM",
+    "dwa_rrt": "DWA+RRT", "dwa": "DWA",
 }  # fmt: skip
 
 
@@ -225,22 +226,44 @@ DEFAULT_ROWS = {  # extra rows: the project's recommendation beside the paper's 
 }
 
 
+ROW_METRICS = [*TABLE2_METRICS[:2], ("timeout", "timeout rate (%)", ".0f", 100.0),
+               *TABLE2_METRICS[2:]]  # fmt: skip
+
+
+def table_rows(evals: dict[str, list[dict]], rows: dict[str, str]) -> list[str]:
+    """One row per configuration (`rows`: name -> label) of Table 2's metrics and the timeout
+    rate across its seeds' evaluate summaries (`evals`: name -> summaries), with a header."""
+    lines = ["| configuration | seeds | " + " | ".join(m[1] for m in ROW_METRICS) + " |",
+             "| --- | --- |" + " --- |" * len(ROW_METRICS)]  # fmt: skip
+    for name, label in rows.items():
+        runs = evals.get(name, [])
+        cells = [seed_stats(per_seed(runs, k)).text(fmt, scale) for k, _, fmt, scale in ROW_METRICS]
+        lines.append(f"| {label} | {len(runs)} | " + " | ".join(cells) + " |")
+    return lines
+
+
 def table_default(evals: dict[str, list[dict]]) -> str:
     """`evals`: row name (DEFAULT_ROWS) -> its seeds' evaluate summaries."""
-    metrics = [*TABLE2_METRICS[:2], ("timeout", "timeout rate (%)", ".0f", 100.0),
-               *TABLE2_METRICS[2:]]  # fmt: skip
-    lines = ["| configuration | seeds | " + " | ".join(m[1] for m in metrics) + " |",
-             "| --- | --- |" + " --- |" * len(metrics)]  # fmt: skip
-    for name, label in DEFAULT_ROWS.items():
-        runs = evals.get(name, [])
-        cells = [seed_stats(per_seed(runs, key)).text(fmt, scale) for key, _, fmt, scale in metrics]
-        lines.append(f"| {label} | {len(runs)} | " + " | ".join(cells) + " |")
+    lines = table_rows(evals, DEFAULT_ROWS)
     success, path, time = PAPER_TABLE2["td3_rrt"]
     # the paper: 5 seeds, collisions "near 8%" (section 5.2), reward "about 1850 ± 50" (5.1);
     # its path length under ours of the successful episodes, as in Table 2
     paper = ["paper: TD3+RRT", "5", success, "8", "n/a", "n/a", path, time, "1850 ± 50"]
     lines.append("| " + " | ".join(paper) + " |")
     return "\n".join(lines)
+
+
+DWA_ROWS = {  # a classical baseline the paper did not run, beside the campaign's TD3 runs
+    "td3_rrt": "TD3+RRT, `paper` preset (this campaign's runs)",
+    "dwa_rrt": "DWA+RRT: the dynamic window approach on the same RRT sub-goals",
+    "td3": "TD3 alone (this campaign's runs)",
+    "dwa": "DWA alone: straight to the goal, no planner",
+}
+
+
+def table_dwa(evals: dict[str, list[dict]]) -> str:
+    """`evals`: DWA_ROWS name -> evaluate summaries (DWA is deterministic: one each)."""
+    return "\n".join(table_rows(evals, DWA_ROWS))
 
 
 HITS = (ARENA_WALL, INTERIOR_WALL, STATIC, MOVING, BOX)
