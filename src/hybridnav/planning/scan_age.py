@@ -14,10 +14,21 @@ odometry messages before it; the candidate whose points lie nearest the map's wa
 over the last scans (`decay`), is the scan's lag. A robot standing still tells nothing
 (every candidate is the same pose), and a lag is changed only for a clearly better fit
 (`margin`), so a still robot keeps the lag it had.
+
+Only a scan the robot turned for (by `min_turn` or more since the odometry before its
+stamp's) counts. Driving straight, the candidates are a few centimetres apart along the
+way, within the map's cells, and the fit is biased: a point pushed into a shelf or a thick
+wall lies on an occupied cell (distance 0), nearer than one on its face. In the warehouse
+such scans tipped the lag to 1 with none there; the next turn then placed every scan 0.2
+rad off, marked walls that are not there in the re-planning monitor's costmap, and the
+route, blocked by them, was planned round the other aisles (a validation world's
+"wandering" timeouts). A scan taken while turning is where a wrong lag costs most, and
+where the fit tells the candidates apart clearly.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -36,6 +47,8 @@ class ScanAge:
     clip: float = 0.3  # [m] a point's wall distance counts up to this
     margin: float = 0.003  # [m] a lag is changed only for a fit this much better
     max_step: float = 0.5  # [m] odometry messages farther apart: a jump, nothing older counts
+    min_turn: float = 0.05  # [rad] between the scan's odometry and the one before, or it counts
+    # for nothing (0: every scan counts, as first measured)
     lag: int = 0  # the lag in use
     fits: np.ndarray = field(default_factory=lambda: np.zeros(0))
     counts: np.ndarray = field(default_factory=lambda: np.zeros(0, int))  # fits averaged
@@ -54,6 +67,8 @@ class ScanAge:
             self.fits = np.zeros(self.max_lag + 1)
             self.counts = np.zeros(self.max_lag + 1, int)
         n = min(len(origins), self.max_lag + 1)
+        if n > 1 and abs(math.remainder(origins[0][2] - origins[1][2], math.tau)) < self.min_turn:
+            return min(self.lag, n - 1)  # not turning: the candidates are too alike to tell
         for k in range(n):
             pts, _ = scan_points(origins[k], ranges, angle_increment)
             fit = float(np.minimum(walls.at(pts), self.clip).mean()) if len(pts) else 0.0
