@@ -210,6 +210,9 @@
     inflation_radius: 0.35
     # scan hits closer than this [m] mark obstacles
     mark_max_range: 3.0
+    # scan hits this near /map's obstacles [m] are the map seen again and mark nothing (a shelf's
+    # face marked a hair outside it blocked plans along the aisle); 0: they mark
+    static_margin: 0.1
     # least sim time [s] between two re-plans (a new goal waits not)
     replan_interval: 1.0
     # sim time [s] between /global_costmap updates

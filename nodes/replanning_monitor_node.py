@@ -79,6 +79,11 @@ PARAMS: dict[str, tuple] = {
     "max_deviation": (0.5, "re-plan when the robot is farther than this [m] from the plan"),
     "inflation_radius": (0.35, "costmap inflation [m]; must exceed the 0.2 m collision rule"),
     "mark_max_range": (3.0, "scan hits closer than this [m] mark obstacles"),
+    "static_margin": (
+        CostmapConfig.static_margin,
+        "scan hits this near /map's obstacles [m] are the map seen again and mark nothing (a "
+        "shelf's face marked a hair outside it blocked plans along the aisle); 0: they mark",
+    ),
     "replan_interval": (1.0, "least sim time [s] between two re-plans (a new goal waits not)"),
     "costmap_period": (0.5, "sim time [s] between /global_costmap updates"),
     "plan_call_timeout": (
@@ -106,7 +111,9 @@ class ReplanningMonitorNode(ManagedNode):
     def configure(self) -> None:
         p = self.parameters_now(PARAMS)
         self.cm_cfg = CostmapConfig(
-            inflation_radius=float(p["inflation_radius"]), mark_max_range=float(p["mark_max_range"])
+            inflation_radius=float(p["inflation_radius"]),
+            mark_max_range=float(p["mark_max_range"]),
+            static_margin=float(p["static_margin"]),
         )
         # scan marks lie within mark_max_range of the LiDAR: farther path cannot become blocked
         self.triggers = ReplanTriggers(

@@ -23,6 +23,7 @@ from hybridnav.planning.planner import (
     shortcut,
 )
 from hybridnav.world.occupancy import OCCUPIED, Grid, rasterize
+from hybridnav.world.robot import LIDAR_OFFSET_X as LIDAR_X
 from hybridnav.world.scenario import episode_seed, sample_scenario
 from hybridnav.world.scene import Scene
 from hybridnav.world.world_file import load_world
@@ -355,6 +356,26 @@ def test_clearing_only_near_the_marks_equals_sampling_every_beam() -> None:
     assert cleared >= 40  # the comparison is not of nothing cleared
 
 
+def test_hits_on_the_maps_obstacles_mark_nothing_a_box_beside_them_does() -> None:
+    """A wall's face is hit a hair outside its cells; marked, it would inflate one cell past
+    the map's own inflation, onto a plan along it. Hits within `static_margin` of the map's
+    obstacles mark nothing; a box 0.3 m from the wall is marked."""
+    static = Grid(np.zeros((40, 40), np.int8), 0.05, (0.0, 0.0))
+    static.data[:, 30:] = OCCUPIED  # a wall from x = 1.5 m on
+    beams = np.full(360, np.inf)
+    beams[0] = 1.5 - 0.5 - 0.004  # from the LiDAR at (0.5, 1.0), looking at the face
+    for margin, marked in ((0.1, False), (0.0, True)):
+        cm = Costmap(static, CostmapConfig(inflation_radius=0.35, static_margin=margin))
+        cm.update_from_scan(0.5 - LIDAR_X, 1.0, 0.0, beams, 0.0, math.radians(1), (LIDAR_X, 0.0))
+        assert cm.marks.any() == marked
+        assert cm.is_free(1.17, 1.0) != marked  # just outside the map's inflation
+    box = beams.copy()
+    box[0] = 1.2 - 0.5  # something 0.3 m before the wall
+    cm = Costmap(static, CostmapConfig(inflation_radius=0.35))
+    cm.update_from_scan(0.5 - LIDAR_X, 1.0, 0.0, box, 0.0, math.radians(1), (LIDAR_X, 0.0))
+    assert cm.marks.sum() == 1 and not cm.is_free(1.0, 1.0)
+
+
 def test_static_cells_are_never_cleared() -> None:
     world = load_world("worlds/static_4x4.yaml")
     cm = Costmap(rasterize(world, Scene.of(world).fixed, 0.05))
@@ -438,13 +459,17 @@ def test_incremental_inflation_equals_the_distance_transform_scan_after_scan() -
 
     world = load_world("worlds/dynamic_8x8.yaml")
     engine = EpisodeEngine(world)
-    cm = Costmap(rasterize(world, engine.scene.fixed, 0.05), CostmapConfig(inflation_radius=0.35))
+    # every hit marks (static_margin 0): the walls' faces as well as the movers
+    cfg = CostmapConfig(inflation_radius=0.35, static_margin=0.0)
+    cm = Costmap(rasterize(world, engine.scene.fixed, 0.05), cfg)
     r = engine.reset(episode_seed(3, 0))
     angle = 2 * math.pi / len(r.ranges)
+    marked = 0  # steps with marks: the comparison is not of an empty layer
     for step in range(120):  # noqa: B007 - the count is asserted below
         cm.update_from_scan(
             r.pose.x, r.pose.y, r.pose.yaw, r.ranges, 0.0, angle, (LIDAR_OFFSET_X, 0.0)
         )
+        marked += bool(cm.marks.any())
         radius = 0.35 / 0.05
         lethal = (cm.static.data == OCCUPIED) | cm.marks
         assert np.array_equal(cm.blocked(), ndimage.distance_transform_edt(~lethal) <= radius)
@@ -453,7 +478,7 @@ def test_incremental_inflation_equals_the_distance_transform_scan_after_scan() -
         if r.done:
             break
         r = engine.step(*go_to_goal(r.pose.x, r.pose.y, r.pose.yaw, *engine.scenario.goal))
-    assert step > 20 and cm.marks.any()
+    assert step > 20 and marked > 10
     cm.clear_marks()
     assert np.array_equal(
         cm.blocked(), ndimage.distance_transform_edt(~(cm.static.data == OCCUPIED)) <= radius

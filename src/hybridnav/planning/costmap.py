@@ -7,6 +7,13 @@ occupied cell by `inflation_radius`, which must exceed the 0.2 m collision
 distance with a margin: a robot that tracks the plan exactly never collides
 with a static obstacle.
 
+A scan hit within `static_margin` of the static map's obstacles is the map seen again and
+marks nothing: the face of a shelf is hit a hair outside its cells on the map, and its
+mark, inflated, reached one cell past the map's own inflation, where a plan along an
+aisle runs (the planners keep exactly outside it). Each such mark "blocked" the plan, and
+the re-plans, one a second up an aisle, sent the robot round other aisles (a validation
+warehouse's "wandering" timeouts).
+
 The work per scan is incremental: the static map's inflation is computed once, and
 the marks' inflation is a count per cell of the marks whose disc covers it, changed
 only around the cells whose mark a scan set or cleared.
@@ -31,6 +38,7 @@ class CostmapConfig:
     inflation_radius: float = 0.35
     mark_max_range: float = 3.0  # only scan hits closer than this mark obstacles
     clear_max_range: float = 3.5
+    static_margin: float = 0.1  # [m] hits this near a static obstacle mark nothing (0: they do)
 
 
 class Costmap:
@@ -43,6 +51,7 @@ class Costmap:
         self.static = static
         self.marks = np.zeros(static.data.shape, bool)
         self._static: tuple[NDArray[np.bool_], NDArray[np.bool_]] | None = None
+        self._near_static: NDArray[np.bool_] | None = None  # within static_margin
         self._disc = self._disc_offsets()
         self._cover = np.zeros(static.data.shape, np.int32)  # marks whose disc covers a cell
         self._inflated: NDArray[np.bool_] | None = None
@@ -62,8 +71,18 @@ class Costmap:
         """Forget every mark (an episode ends); the static grid is read afresh on next use."""
         self.marks[:] = False
         self._cover[:] = 0
-        self._static = None
+        self._static = self._near_static = None
         self._invalidate()
+
+    def near_static(self) -> NDArray[np.bool_]:
+        """Cells within `static_margin` of a static obstacle (centre to centre)."""
+        if self._near_static is None:
+            lethal = self._static_layers()[0]
+            r = self.cfg.static_margin / self.resolution
+            self._near_static = (
+                ndimage.distance_transform_edt(~lethal) <= r if lethal.any() else lethal.copy()
+            )
+        return self._near_static
 
     def mark(self, x: float, y: float) -> None:
         """Mark the cell under (x, y) as an obstacle seen by a sensor."""
@@ -202,8 +221,9 @@ class Costmap:
         sensor_offset: tuple[float, float] = (0.0, 0.0),
         unmarked: NDArray[np.bool_] | None = None,
     ) -> None:
-        """Clear along each beam, then mark each hit (static cells are never cleared);
-        beams flagged in `unmarked` (a moving obstacle's) clear but mark nothing. REP 117:
+        """Clear along each beam, then mark each hit (static cells are never cleared) but
+        those within `static_margin` of them; beams flagged in `unmarked` (a moving
+        obstacle's) clear but mark nothing. REP 117:
         +inf clears as far as `clear_max_range`; -inf (too close) and NaN (no return) clear
         nothing and mark nothing."""
         c, s = math.cos(yaw), math.sin(yaw)
@@ -230,7 +250,11 @@ class Costmap:
         cols = np.floor((hx - self.origin[0]) / res).astype(int)
         rows = np.floor((hy - self.origin[1]) / res).astype(int)
         ok = (rows >= 0) & (rows < h) & (cols >= 0) & (cols < w)
-        marks[rows[ok], cols[ok]] = True
+        rows, cols = rows[ok], cols[ok]
+        if self.cfg.static_margin > 0:  # the map seen again
+            seen_again = self.near_static()[rows, cols]
+            rows, cols = rows[~seen_again], cols[~seen_again]
+        marks[rows, cols] = True
         self.set_marks(marks)
 
     def _clear_along_beams(

@@ -47,6 +47,7 @@ class ChainConfig:
     inflation_radius: float = 0.35
     narrow_inflation_radius: float = NARROW_INFLATION  # the planner node's, for narrow doors
     mark_max_range: float = 3.0
+    static_margin: float = 0.1  # scan hits this near the map's obstacles mark nothing
     replan_interval: float = 1.0  # [s] of sim time between two re-plans
     planning_timeout: float = 1.0  # [s] a first query for a goal
     replan_timeout: float = -1.0  # [s] a re-plan; negative: the algorithm's default
@@ -81,7 +82,9 @@ class PlanningChain:
             else default_replan_timeout(cfg.algorithm, cfg.planning_timeout)
         )
         cm_cfg = CostmapConfig(
-            inflation_radius=cfg.inflation_radius, mark_max_range=cfg.mark_max_range
+            inflation_radius=cfg.inflation_radius,
+            mark_max_range=cfg.mark_max_range,
+            static_margin=cfg.static_margin,
         )
         self.costmap = Costmap(static, cm_cfg)
         self.map_costmap = Costmap(static, cm_cfg)  # never marked: the planner node's /map
