@@ -28,6 +28,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy import ndimage
 
+from hybridnav.planning.wall_distance import WallDistance
 from hybridnav.world.occupancy import OCCUPIED, Grid
 
 INFLATED = 99  # within inflation_radius of an obstacle: not plannable
@@ -78,10 +79,8 @@ class Costmap:
         """Cells within `static_margin` of a static obstacle (centre to centre)."""
         if self._near_static is None:
             lethal = self._static_layers()[0]
-            r = self.cfg.static_margin / self.resolution
-            self._near_static = (
-                ndimage.distance_transform_edt(~lethal) <= r if lethal.any() else lethal.copy()
-            )
+            near = WallDistance(self.static).field <= self.cfg.static_margin
+            self._near_static = near if lethal.any() else lethal.copy()
         return self._near_static
 
     def mark(self, x: float, y: float) -> None:
