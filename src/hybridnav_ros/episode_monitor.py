@@ -33,6 +33,11 @@ OUTCOME_NAMES = {o.value: o.name for o in Outcome}
 GOAL_STATUS = {GoalStatus.STATUS_SUCCEEDED: "SUCCEEDED", GoalStatus.STATUS_ABORTED: "ABORTED",
                GoalStatus.STATUS_CANCELED: "CANCELED"}  # fmt: skip
 STATS_WAIT = 2.0  # [s] wall time to wait for the nodes' per-episode accounts after a result
+# [s] wall time after the navigator ended a goal with the simulator's episode still on (its
+# goal checker, on drifting odometry, saw the robot arrive where it is not): in lockstep
+# nothing steps the simulator any more, so the launcher sends it zero twists (the robot
+# stands where the stack stopped it) until the episode ends as the simulator judges it
+GOAL_ENDED_WAIT = 0.5
 
 
 @dataclass
@@ -203,6 +208,7 @@ class EpisodeMonitor:
             first = self.client.stamp()
             self.send_goal(res.goal.x, res.goal.y, stamp_ns(res.stamp))
             last_progress = (first, t0)
+            ended, stood = math.inf, 0  # when the navigator ended the goal; the stamp stood at
             while len(self.client.results) <= n_results:
                 alive()
                 self.client.executor.spin_once(timeout_sec=0.05)
@@ -210,6 +216,11 @@ class EpisodeMonitor:
                 stamp = self.client.stamp()
                 if stamp != last_progress[0]:
                     last_progress = (stamp, now)
+                if self.goal_result is not None and self.goal_result.done():
+                    ended = min(ended, now)
+                    if now - ended > GOAL_ENDED_WAIT and stamp != stood:
+                        self.client.cmd_vel.publish(0.0, 0.0)  # the robot stands: time goes on
+                        stood = stamp
                 if now - t0 > timeout:
                     raise TimeoutError(f"episode {index} (seed {seed}) not over after {timeout} s")
                 if stamp == first and now - last_progress[1] > stall:
