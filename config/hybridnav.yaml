@@ -138,6 +138,45 @@
     # enable_stamped_cmd_vel) instead of Twist
     enable_stamped_cmd_vel: false
 
+/**/localizer:
+  ros__parameters:
+    # [x m, y m, yaw rad] map -> odom at the start (the simulator's odom_origin), and again
+    # whenever the odometry jumps (a new episode)
+    initial_map_to_odom: [0.0, 0.0, 0.0]
+    # [s] > 0: map -> odom is also published this far after each odometry's stamp (AMCL's
+    # transform_tolerance), for nodes that look it up at 'now'; 0: at the stamp only (a post-dated
+    # one would carry an episode's correction into the next's first step) (from 0 to 2)
+    post_date: 0.0
+    # share of the way map -> odom moves to each scan's fit (from 0 to 1)
+    gain: 0.3
+    # [m] scan points farther than this from /map's walls (movers, boxes) are left out (from 0.01
+    # to 2)
+    clip: 0.2
+    # the predicted pose's prior, in scan points' worth: it holds the fit where the walls tell
+    # nothing (along a corridor) (from 0 to 1000)
+    stiffness: 2.0
+    # scan points on the walls a fit needs (from 3 to 10000)
+    min_inliers: 30
+    # [m, rad] a fit that moves the pose farther than this is refused (from 0 to 10)
+    max_jump: 0.3
+    # [rad/s] no fit while the odometry turns faster (a late scan is then seen turned) (from 0 to
+    # 100)
+    max_turn_rate: 1.0
+    # [m] odometry that jumps farther between two messages is a new start (from 0 to 100)
+    max_odom_step: 0.5
+    # [s] a scan pairs with the odometry (and sub-goal) nearest its stamp within this, never by
+    # equal stamps; at most half a control period (in lockstep a step's scan must not pair with
+    # the step before's odometry) (from 0 to 1)
+    transform_tolerance: 0.05
+    # QoS of the scan subscription: sensor_data (best effort, depth 5, as LiDAR drivers publish
+    # and Nav2 subscribes) or reliable (depth 10)
+    scan_qos: "sensor_data"
+    # the robot's frame (REP 105), which the scan's frame_id hangs on in TF
+    robot_base_frame: "base_footprint"
+    # configure and activate this node as it starts (false: wait for a lifecycle manager, as the
+    # launcher is, to drive it through ~/change_state)
+    autostart: true
+
 /**/navigator:
   ros__parameters:
     # [m] a goal nearer than this to an occupied map cell is refused (from 0)

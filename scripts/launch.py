@@ -62,6 +62,7 @@ REVERSE = {
 # the controller's goal checker in `navigate` and `evaluate`: the simulator's 0.2 m, any speed
 EXPERIMENT_CHECKER = {"xy_goal_tolerance": 0.2, "trans_stopped_velocity": 1e9,
                       "rot_stopped_velocity": 1e9}  # fmt: skip
+LOCALIZED_GOAL_TOLERANCE = 0.1  # [m] the same with --localizer (see navigation_nodes)
 YIELD_ROOM = 0.8  # [m] a meeting this near a wall is waited for (the sub-goal manager's yield_room)
 YIELD_REFUGE = 1.0  # [m] a robot in a mover's way steps aside this far at most (yield_refuge)
 YIELD = {
@@ -238,12 +239,19 @@ def print_summary(records: list[dict]) -> dict:
 def goal_checker_agreement(records: list[dict]) -> dict:
     """Do the goal checker (the controller's, whose verdict the navigator reports) and the
     simulator's ground truth agree? An episode agrees when both say arrived (SUCCESS and
-    SUCCEEDED) or neither does."""
-    disagree = [r["episode"] for r in records
-                if (r["outcome"] == "SUCCESS") != (r.get("navigator") == "SUCCEEDED")]  # fmt: skip
+    SUCCEEDED) or neither does. With --localizer the goal checker aims inside the
+    simulator's 0.2 m, so an arriving episode is mostly ended by the simulator first (the
+    navigator then aborts with its SUCCESS): those are counted apart, as `first`."""
+    first = [r["episode"] for r in records if r["outcome"] == "SUCCESS"
+             and r.get("navigator_message", "").endswith("ended the episode: SUCCESS")]  # fmt: skip
+    disagree = [r["episode"] for r in records if r["episode"] not in first
+                and (r["outcome"] == "SUCCESS") != (r.get("navigator") == "SUCCEEDED")]  # fmt: skip
+    ahead = f"; the simulator ended {len(first)} arriving first" if first else ""
+    apart = f"; not episodes {disagree}" if disagree else ""
     print(f"goal checker and simulator: {len(records) - len(disagree)} of {len(records)} "
-          f"episodes agree" + (f"; not episodes {disagree}" if disagree else ""))  # fmt: skip
-    return {"episodes": len(records), "disagree": disagree}
+          f"episodes agree{ahead}{apart}")  # fmt: skip
+    out: dict = {"episodes": len(records), "disagree": disagree}
+    return {**out, "simulator_first": first} if first else out
 
 
 def safety_account(records: list[dict]) -> dict | None:
@@ -379,7 +387,7 @@ def recorded_names(node, args: argparse.Namespace) -> set[str]:
 
 # the managed nodes in the order they are brought up: a node is activated after those it
 # asks (the planner before the monitor, the navigator, which accepts goals, last)
-MANAGED_ORDER = ("planner", "replanning_monitor", "subgoal_manager", "td3_controller",
+MANAGED_ORDER = ("localizer", "planner", "replanning_monitor", "subgoal_manager", "td3_controller",
                  "dwa_controller", "collision_monitor", "navigator")  # fmt: skip
 
 
@@ -445,6 +453,8 @@ def stack_graph(args: argparse.Namespace, policy, bringup: bool = False) -> list
     else:
         sim.update(frame_ids(namespace(args)))
     sim.update(sim_params(getattr(args, "sim_set", [])))
+    if getattr(args, "localizer", False):
+        sim["publish_map_to_odom"] = False  # the localiser owns it
     graph = [] if external_robot(args) else [
         NodeSpec("simulator", NODES / "simulator_node.py", sim, every)]  # fmt: skip
     for robot in robots:
@@ -520,6 +530,10 @@ def navigation_nodes(
     sim_time = {"use_sim_time": clock}
     base = {"robot_base_frame": frames["robot_base_frame"]} if frames else {}
     nodes: list[tuple[str, dict]] = []
+    if getattr(args, "localizer", False):
+        origin = sim_params(getattr(args, "sim_set", []))
+        initial = [float(origin.get(f"odom_origin_{k}", 0.0)) for k in ("x", "y", "yaw")]  # type: ignore[arg-type]
+        nodes.append(("localizer", {"initial_map_to_odom": initial, **sim_time, **base}))
     if hybrid:
         nodes.append(("planner", {"algorithm": args.planner, **sim_time}))
         nodes.append(("subgoal_manager", {
@@ -536,6 +550,10 @@ def navigation_nodes(
     guarded = args.safety == "monitor"
     # the experiments' goal checker judges as the simulator does: 0.2 m, at any speed
     checker = {"xy_goal_tolerance": args.xy_goal_tolerance} if bringup else EXPERIMENT_CHECKER
+    if getattr(args, "localizer", False) and not bringup:
+        # its map pose is a few cm off the truth the simulator judges by: the stack aims
+        # inside the 0.2 m, or it would stop short of it about every other time
+        checker = {**checker, "xy_goal_tolerance": LOCALIZED_GOAL_TOLERANCE}
     nodes.append((f"{args.controller}_controller", {  # td3 or dwa
         "policy": str(Path(args.policy).resolve()), "use_subgoals": hybrid,
         "watchdog": bool(realtime), **sim_time,
@@ -1001,6 +1019,7 @@ def run_settings(args: argparse.Namespace) -> dict:
         "subgoal_set": number_params(args.subgoal_set, "--subgoal-set"),
         "sim_set": sim_params(getattr(args, "sim_set", [])),
         "stamped_cmd_vel": bool(getattr(args, "stamped_cmd_vel", False)),
+        "localizer": bool(getattr(args, "localizer", False)),
         "remap": list(getattr(args, "remap", [])),
         "namespace": namespace(args),
     }
@@ -1152,6 +1171,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
            *(f"--subgoal-set={kv}" for kv in args.subgoal_set),
            *(f"--sim-set={kv}" for kv in getattr(args, "sim_set", [])),
            *(["--stamped-cmd-vel"] if getattr(args, "stamped_cmd_vel", False) else []),
+           *(["--localizer"] if getattr(args, "localizer", False) else []),
            *(f"--remap={kv}" for kv in getattr(args, "remap", [])),
            *(f"--params-file={Path(f).resolve()}" for f in getattr(args, "params_file", [])),
            *([f"--log-level={args.log_level}"] if getattr(args, "log_level", None) else []),
@@ -1436,6 +1456,12 @@ def add_stack_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--yield", **YIELD)
     p.add_argument("--subgoal-set", **SUBGOAL_SET)
     p.add_argument("--sim-set", **SIM_SET)
+    p.add_argument(
+        "--localizer", action="store_true",
+        help="nodes/localizer_node.py owns map -> odom, fitting each scan to /map (AMCL's "
+        "place; for odometry that drifts: --sim-set odom_drift=0.05, wheel_slip=0.1, or a "
+        "real robot); the simulator then publishes no map -> odom",
+    )  # fmt: skip
     p.add_argument(
         "--stamped-cmd-vel", action="store_true",
         help="velocity commands as geometry_msgs/TwistStamped (Jazzy's diff_drive_controller; "

@@ -50,9 +50,13 @@ def planar(t: TransformStamped) -> Transform2D:
 class TfBuffer:
     """The node's view of the frames; `lookup` as tf2's `lookup_transform`, planar."""
 
-    def __init__(self, node: Node, cache_s: float = 10.0, idle_s: float = 5.0) -> None:
+    def __init__(
+        self, node: Node, cache_s: float = 10.0, idle_s: float = 5.0, wait_s: float = 0.2
+    ) -> None:
         self.node, self.logger = node, node.get_logger()
         self.idle_s = idle_s
+        self.wait_s = wait_s  # [s] wall time a lookup on `tf` waits for a transform to come
+        self.first_wait_s = 2.0  # [s] the same for the lookup that subscribes `tf`
         self.needed = 0.0  # monotonic time a lookup last needed `tf`
         self.tree = TransformTree(cache_s)
         node.create_subscription(TFMessage, "/tf_static", self.on_static, STATIC_QOS)
@@ -79,14 +83,24 @@ class TfBuffer:
     ) -> Transform2D:
         """`source`'s pose in `target` at `stamp` [ns] (0: the newest); TransformLookupError
         names the frames and the reason."""
-        if not self.tree.is_static(target, source):
-            self.needed = time.monotonic()
-            self.update()
-        elif self.dynamic is not None and time.monotonic() - self.needed > self.idle_s:
-            self.dynamic.destroy()
-            self.dynamic = None
-            self.logger.info("let /tf go: every lookup is static")
-        return self.tree.lookup(target, source, stamp, tolerance)
+        if self.tree.is_static(target, source):
+            if self.dynamic is not None and time.monotonic() - self.needed > self.idle_s:
+                self.dynamic.destroy()
+                self.dynamic = None
+                self.logger.info("let /tf go: every lookup is static")
+            return self.tree.lookup(target, source, stamp, tolerance)
+        self.needed = time.monotonic()
+        # a new subscription matches its publishers first: a localiser's next message (it
+        # repeats its newest) comes after that
+        end = self.needed + (self.wait_s if self.dynamic is not None else self.first_wait_s)
+        while True:  # as tf2's lookup_transform with a timeout: a localiser's transform for
+            self.update()  # this stamp may be on its way (it acts on the same /odom)
+            try:
+                return self.tree.lookup(target, source, stamp, tolerance)
+            except TransformLookupError:
+                if time.monotonic() >= end:
+                    raise
+            time.sleep(0.001)
 
     def pose_in(
         self, target: str, odom: Odometry, tolerance: float = 0.0
