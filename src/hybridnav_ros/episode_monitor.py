@@ -127,6 +127,8 @@ class EpisodeMonitor:
         self.navigator = ActionClient(node, NavigateToPose, "navigate_to_pose")
         self.goal_result = None  # the navigator's answer for the running episode's goal
         self.goal_handle = None
+        self.goal_ended_at = math.inf  # monotonic time the navigator ended the goal
+        self.stood_at = -1  # the stamp of the last zero twist `stand_if_ended` sent
         self.planning_stats: dict[int, PlanningStats] = {}
         self.control_stats: dict[int, ControlStats] = {}
         node.create_subscription(PlanningStats, "navigation/planning_stats", self._on_plan, 10)
@@ -208,7 +210,6 @@ class EpisodeMonitor:
             first = self.client.stamp()
             self.send_goal(res.goal.x, res.goal.y, stamp_ns(res.stamp))
             last_progress = (first, t0)
-            ended, stood = math.inf, 0  # when the navigator ended the goal; the stamp stood at
             while len(self.client.results) <= n_results:
                 alive()
                 self.client.executor.spin_once(timeout_sec=0.05)
@@ -216,11 +217,7 @@ class EpisodeMonitor:
                 stamp = self.client.stamp()
                 if stamp != last_progress[0]:
                     last_progress = (stamp, now)
-                if self.goal_result is not None and self.goal_result.done():
-                    ended = min(ended, now)
-                    if now - ended > GOAL_ENDED_WAIT and stamp != stood:
-                        self.client.cmd_vel.publish(0.0, 0.0)  # the robot stands: time goes on
-                        stood = stamp
+                self.stand_if_ended(now, stamp)
                 if now - t0 > timeout:
                     raise TimeoutError(f"episode {index} (seed {seed}) not over after {timeout} s")
                 if stamp == first and now - last_progress[1] > stall:
@@ -233,6 +230,17 @@ class EpisodeMonitor:
             )
             self.cancel_goal()
         raise TimeoutError(f"episode {index} (seed {seed}) never started moving")
+
+    def stand_if_ended(self, now: float, stamp: int) -> None:
+        """Once the navigator has ended the goal (`GOAL_ENDED_WAIT` ago) and the episode goes
+        on, one zero twist per step: the robot stands and the simulator's time goes on."""
+        if self.goal_result is None or not self.goal_result.done():
+            self.goal_ended_at = math.inf
+            return
+        self.goal_ended_at = min(self.goal_ended_at, now)
+        if now - self.goal_ended_at > GOAL_ENDED_WAIT and stamp != self.stood_at:
+            self.client.cmd_vel.publish(0.0, 0.0)
+            self.stood_at = stamp
 
     def reset_seen_by_all(self, seed: int, alive: Callable[[], None], timeout: float = 30.0):
         """Reset to `seed` until every /scan and /odom reader the graph shows had matched the
@@ -333,6 +341,9 @@ def run_together(
     while any(len(m.client.results) <= n for m, n in zip(monitors, before, strict=True)):
         alive()
         lead.client.executor.spin_once(timeout_sec=0.05)
+        for m, n in zip(monitors, before, strict=True):
+            if len(m.client.results) <= n:  # its episode goes on
+                m.stand_if_ended(time.monotonic(), m.client.stamp())
         if time.monotonic() - t0 > timeout:
             raise TimeoutError(f"episode {index} (seed {seed}) not over after {timeout} s")
     wall = time.monotonic() - t0
