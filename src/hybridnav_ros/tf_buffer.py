@@ -51,12 +51,13 @@ class TfBuffer:
     """The node's view of the frames; `lookup` as tf2's `lookup_transform`, planar."""
 
     def __init__(
-        self, node: Node, cache_s: float = 10.0, idle_s: float = 5.0, wait_s: float = 0.2
+        self, node: Node, cache_s: float = 10.0, idle_s: float = 5.0, wait_s: float = 0.1
     ) -> None:
         self.node, self.logger = node, node.get_logger()
         self.idle_s = idle_s
         self.wait_s = wait_s  # [s] wall time a lookup on `tf` waits for a transform to come
         self.first_wait_s = 2.0  # [s] the same for the lookup that subscribes `tf`
+        self.flow_s = 0.5  # [s] waited for only when the newest is at most this much older
         self.needed = 0.0  # monotonic time a lookup last needed `tf`
         self.tree = TransformTree(cache_s)
         node.create_subscription(TFMessage, "/tf_static", self.on_static, STATIC_QOS)
@@ -90,17 +91,30 @@ class TfBuffer:
                 self.logger.info("let /tf go: every lookup is static")
             return self.tree.lookup(target, source, stamp, tolerance)
         self.needed = time.monotonic()
-        # a new subscription matches its publishers first: a localiser's next message (it
-        # repeats its newest) comes after that
-        end = self.needed + (self.wait_s if self.dynamic is not None else self.first_wait_s)
-        while True:  # as tf2's lookup_transform with a timeout: a localiser's transform for
-            self.update()  # this stamp may be on its way (it acts on the same /odom)
+        first = self.dynamic is None
+        self.update()
+        try:
+            return self.tree.lookup(target, source, stamp, tolerance)
+        except TransformLookupError:
+            # as tf2's lookup_transform with a timeout, but only where the answer is on its
+            # way: the chain's transforms flow and end just before `stamp` (a localiser acts
+            # on the same /odom as this node), or /tf was just subscribed (matching comes
+            # first; a localiser repeats its newest). A missing or stale transform fails at
+            # once: the node keeps answering (its lifecycle services, a bring-up's other
+            # messages) while no localiser is up.
+            newest = self.tree.newest_dynamic(target, source)
+            flowing = newest is not None and 0 <= stamp - newest <= int(self.flow_s * 1e9)
+            if not (flowing or first):
+                raise
+        end = self.needed + (self.first_wait_s if first else self.wait_s)
+        while True:
+            time.sleep(0.001)
+            self.update()
             try:
                 return self.tree.lookup(target, source, stamp, tolerance)
             except TransformLookupError:
                 if time.monotonic() >= end:
                     raise
-            time.sleep(0.001)
 
     def pose_in(
         self, target: str, odom: Odometry, tolerance: float = 0.0

@@ -75,3 +75,14 @@ def test_is_static_only_when_every_edge_between_is() -> None:
     assert t.is_static("map", "odom") and t.is_static("base_scan", "base_footprint")
     assert not t.is_static("map", "base_footprint")
     assert not t.is_static("map", "nowhere")
+
+
+def test_newest_dynamic_says_up_to_when_a_chain_can_be_answered() -> None:
+    tree = TransformTree()
+    tree.set("base_footprint", "base_scan", 0, Transform2D(-0.03, 0.0, 0.0), static=True)
+    assert tree.newest_dynamic("base_footprint", "base_scan") is None  # every edge static
+    assert tree.newest_dynamic("map", "base_scan") is None  # not connected
+    tree.set("map", "odom", 2 * NS, Transform2D(), static=False)
+    tree.set("map", "odom", 3 * NS, Transform2D(), static=False)
+    tree.set("odom", "base_footprint", 5 * NS, Transform2D(), static=False)
+    assert tree.newest_dynamic("map", "base_scan") == 3 * NS  # the oldest edge's newest

@@ -186,6 +186,16 @@ class TransformTree:
             return False
         return all(self.edges[f].static is not None for f in up_t + up_s)
 
+    def newest_dynamic(self, target: str, source: str) -> int | None:
+        """The oldest of the newest stamps [ns] of the dynamic edges between the frames: up
+        to when a lookup can be answered (None: not connected, or every edge static)."""
+        try:
+            up_t, up_s = self.path(target, source)
+        except TransformLookupError:
+            return None
+        stamps = [self.edges[f].stamps for f in up_t + up_s if self.edges[f].static is None]
+        return min((st[-1] if st else -1) for st in stamps) if stamps else None
+
     def lookup(
         self, target: str, source: str, stamp: int = 0, tolerance: float = 0.0
     ) -> Transform2D:
