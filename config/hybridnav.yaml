@@ -218,6 +218,10 @@
     # inflated by this: a door narrower than twice inflation_radius that the robot fits through
     # (keep it above the robot's collision distance; 0 disables)
     narrow_inflation_radius: 0.25
+    # where /global_costmap's inflation leaves no way, first plan on what the scan sees on /map
+    # inflated by narrow_inflation_radius (a gap beside a box in a corridor), before planning on
+    # /map alone, through it (not measured on the suites yet: off)
+    narrow_seen: false
     # metres between the plan's waypoints
     waypoint_spacing: 0.25
     # OMPL's random numbers are seeded from this and the query's start and goal at each first

@@ -27,6 +27,7 @@ from rclpy.qos import DurabilityPolicy, QoSProfile
 from hybridnav.planning.costmap import Costmap, CostmapConfig
 from hybridnav.planning.planner import NARROW_INFLATION, NoPath, narrow_map_costmap, plan_route
 from hybridnav.planning.planner_registry import default_replan_timeout, make_planner, query_seed
+from hybridnav.world.occupancy import OCCUPIED, Grid
 from hybridnav_ros.conversions import costmap_from_msg, grid_from_msg
 from hybridnav_ros.diagnostics import OK, WARN
 from hybridnav_ros.lifecycle import ManagedNode
@@ -54,6 +55,12 @@ PARAMS: dict[str, tuple] = {
         "where /map inflated by inflation_radius leaves no way between start and goal, plan on "
         "/map inflated by this: a door narrower than twice inflation_radius that the robot "
         "fits through (keep it above the robot's collision distance; 0 disables)",
+    ),
+    "narrow_seen": (
+        False,
+        "where /global_costmap's inflation leaves no way, first plan on what the scan sees on "
+        "/map inflated by narrow_inflation_radius (a gap beside a box in a corridor), before "
+        "planning on /map alone, through it (not measured on the suites yet: off)",
     ),
     "waypoint_spacing": (0.25, "metres between the plan's waypoints"),
     "seed": (
@@ -98,6 +105,8 @@ class PlannerNode(ManagedNode):
         self.map_costmap: Costmap | None = None  # /map alone, inflated: the fallback
         self.narrow = float(p["narrow_inflation_radius"])
         self.narrow_costmap: Costmap | None = None  # /map alone, inflated less: the last try
+        self.use_narrow_seen = bool(p["narrow_seen"])
+        self.seen_narrow: Costmap | None = None  # the costmap's obstacles inflated less
         self.frame = "map"
         self.from_costmap = False
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
@@ -123,8 +132,18 @@ class PlannerNode(ManagedNode):
 
     def on_costmap(self, msg: OccupancyGrid) -> None:
         self.costmap, self.hard = costmap_from_msg(msg)
+        self.seen_narrow = None  # built again when a query needs it
         self.frame = msg.header.frame_id or "map"
         self.from_costmap = True
+
+    def narrow_seen(self) -> Costmap | None:
+        """The costmap's obstacle cells (the map's and what the scan sees) inflated by the
+        narrow radius, built once per /global_costmap."""
+        if self.seen_narrow is None and self.hard is not None and self.costmap is not None:
+            g = self.costmap.static
+            grid = Grid(np.where(self.hard, OCCUPIED, 0).astype(np.int8), g.resolution, g.origin)
+            self.seen_narrow = narrow_map_costmap(grid, self.inflation, self.narrow)
+        return self.seen_narrow
 
     def on_plan(self, req: GetPlan.Request, res: GetPlan.Response) -> GetPlan.Response:
         res.plan.header.frame_id = self.frame
@@ -151,6 +170,7 @@ class PlannerNode(ManagedNode):
                 out = plan_route(
                     self.planner, self.costmap, start, goal, timeout, self.escape,
                     self.hard, self.map_costmap, self.fallback, self.timeout, self.narrow_costmap,
+                    self.narrow_seen if self.use_narrow_seen and self.from_costmap else None,
                 )  # fmt: skip
             except Exception as exc:  # a planner bug must not take the service down
                 out = NoPath(f"planner error: {exc!r}")

@@ -97,6 +97,34 @@ def test_a_route_the_scan_cuts_is_planned_on_the_map_alone(name: str) -> None:
     assert path_is_free(marked, near.points)
 
 
+@pytest.mark.parametrize("name", ["rrt", "astar"])
+def test_a_gap_beside_a_box_the_inflation_shuts_is_planned_on_the_seen_obstacles(name) -> None:
+    """A 0.4 m box in the middle of a 1.6 m corridor leaves 0.6 m on each side: the 0.35 m
+    inflation shuts both, the map alone plans through the box, and the seen obstacles at the
+    narrow inflation (0.25 m) plan round it (the school's dropped bag)."""
+    data = np.zeros((40, 120), np.int8)
+    data[:4], data[-4:] = OCCUPIED, OCCUPIED  # free y in [-0.8, 0.8)
+    grid = Grid(data, 0.05, (-3.0, -1.0))
+    alone = Costmap(grid, CostmapConfig(inflation_radius=0.35))
+    seen = Costmap(grid, CostmapConfig(inflation_radius=0.35))
+    marks = np.zeros(data.shape, bool)
+    marks[16:24, 56:64] = True  # the box: x and y in [-0.2, 0.2)
+    seen.set_marks(marks)
+    hard = seen.lethal()
+    narrow = narrow_map_costmap(Grid(np.where(hard, OCCUPIED, 0).astype(np.int8), 0.05,
+                                     (-3.0, -1.0)), 0.35, 0.25)  # fmt: skip
+    assert narrow is not None
+    ends = (-2.5, 0.0), (2.5, 0.0)
+    assert not seen.joined(*ends) and alone.joined(*ends) and narrow.joined(*ends)
+    out = plan_route(make(name), seen, *ends, 1.0, 0.3, hard, static=alone,
+                     fallback=make("astar"), narrow_seen=lambda: narrow)  # fmt: skip
+    assert isinstance(out, Path), getattr(out, "reason", "")
+    assert out.info.get("narrow_seen") == 1.0 and path_is_free(narrow, out.points)
+    assert all(abs(y) > 0.3 for x, y in out.points if abs(x) < 0.1)  # beside the box
+    through = plan_route(make(name), seen, *ends, 1.0, 0.3, hard, static=alone)
+    assert isinstance(through, Path) and through.info.get("static_map") == 1.0
+
+
 class GivesUp:
     """A sampling planner out of time: every query fails."""
 

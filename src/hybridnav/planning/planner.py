@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import itertools
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Protocol
 
@@ -201,6 +202,7 @@ def plan_route(
     fallback: Planner | None = None,
     fallback_timeout: float = 1.0,
     narrow: Costmap | None = None,
+    narrow_seen: Callable[[], Costmap | None] | None = None,
 ) -> Path | NoPath:
     """The planner server's query: `plan_with_escape` on `costmap`, where its free cells
     join start and goal; a `fallback` (a complete planner: grid A*) then answers a query the
@@ -217,7 +219,12 @@ def plan_route(
     less: by more than the collision distance, less than the full inflation) may: a door
     narrower than twice the inflation that the robot still fits through, which the full
     inflation would leave the robot no way to (`info["narrow"]` is 1). Else the walls cut
-    it off and the answer says so."""
+    it off and the answer says so.
+
+    With `narrow_seen` (what the scan sees on the map, inflated by the narrow radius; built
+    only when asked for), a route the costmap's inflation cuts is first looked for on it: a
+    gap beside a box in a corridor the robot fits through (a bag dropped in a school's
+    corridor), which the map alone would plan straight through (`info["narrow_seen"]`)."""
     ends = (start, goal)
     if not all(math.isfinite(v) for v in (*start, *goal)):
         return plan_with_escape(planner, costmap, start, goal, timeout, escape, hard)
@@ -241,6 +248,13 @@ def plan_route(
     cut = cut_off(costmap, hard)
     if cut is False:
         return joined_plan(costmap, hard)
+    if cut and narrow_seen is not None:
+        seen = narrow_seen()
+        if seen is not None and cut_off(seen, hard) is False:
+            out = joined_plan(seen, hard)
+            if isinstance(out, Path):
+                out.info["narrow_seen"] = 1.0
+                return out
     on_map = cut if static is None or static is costmap else cut_off(static, None)
     if cut and on_map is False:
         out = joined_plan(static, None)
