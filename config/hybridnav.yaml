@@ -220,7 +220,9 @@
     narrow_inflation_radius: 0.25
     # where /global_costmap's inflation leaves no way, first plan on what the scan sees on /map
     # inflated by narrow_inflation_radius (a gap beside a box in a corridor), before planning on
-    # /map alone, through it (not measured on the suites yet: off)
+    # /map alone, through it. Off: on the school floor it turns the two 'blocked' timeouts into
+    # arrivals but plans beside walkers too (86% -> 76%, collisions 10% -> 20%; NOTES.md,
+    # 2026-12-24)
     narrow_seen: false
     # metres between the plan's waypoints
     waypoint_spacing: 0.25
