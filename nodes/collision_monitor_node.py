@@ -46,7 +46,7 @@ from hybridnav.safety.collision_monitor import Decision, SafetyConfig
 from hybridnav.safety.safety_layer import SafetyLayer
 from hybridnav.task.stamp_history import StampHistory
 from hybridnav_ros.cmd_vel import STAMPED_PARAMS, CmdVelPublisher, subscribe_cmd_vel
-from hybridnav_ros.conversions import grid_from_msg, quaternion_yaw, scan_ranges, stamp_ns
+from hybridnav_ros.conversions import grid_from_msg, odom_pose, scan_ranges, stamp_ns
 from hybridnav_ros.diagnostics import OK, WARN
 from hybridnav_ros.lifecycle import ManagedNode
 from hybridnav_ros.node_main import run_node
@@ -401,11 +401,6 @@ class CollisionMonitorNode(ManagedNode):
                     f"(source_timeout {self.source_timeout_ns * 1e-9:g} s)"
                 )
         return ""
-
-
-def odom_pose(msg: Odometry) -> tuple[float, float, float]:
-    o = msg.pose.pose
-    return o.position.x, o.position.y, quaternion_yaw(o.orientation)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -33,6 +33,7 @@ from hybridnav.task.stamp_history import StampHistory
 from hybridnav_ros.conversions import (
     grid_from_msg,
     ns_time,
+    odom_pose,
     quaternion_yaw,
     scan_ranges,
     stamp_ns,
@@ -184,8 +185,7 @@ class LocalizerNode(ManagedNode):
         if lidar is None:
             return
         self.localizer.lidar = lidar
-        o = odom.pose.pose
-        pose = (o.position.x, o.position.y, quaternion_yaw(o.orientation))
+        pose = odom_pose(odom)
         ranges, increment = scan_ranges(msg)
         restarts = self.localizer.restarts
         fit = self.localizer.update(pose, ranges, increment, odom.twist.twist.angular.z)
@@ -208,9 +208,7 @@ class LocalizerNode(ManagedNode):
             return
         p = msg.pose.pose
         at = (p.position.x, p.position.y, quaternion_yaw(p.orientation))
-        o = self.odom.pose.pose
-        odom = (o.position.x, o.position.y, quaternion_yaw(o.orientation))
-        self.localizer.set_pose(at, odom)
+        self.localizer.set_pose(at, odom_pose(self.odom))
         self.get_logger().info(f"initial pose ({at[0]:.2f}, {at[1]:.2f}, {at[2]:.2f})")
         self.publish(self.odom)
 

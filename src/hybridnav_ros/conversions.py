@@ -41,6 +41,12 @@ def quaternion_yaw(q: Quaternion) -> float:
     return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
 
 
+def odom_pose(msg) -> tuple[float, float, float]:
+    """(x, y, yaw) of a nav_msgs/Odometry's pose, in its own frame."""
+    o = msg.pose.pose
+    return o.position.x, o.position.y, quaternion_yaw(o.orientation)
+
+
 def transform(
     parent: str, child: str, x: float, y: float, z: float, yaw: float, stamp: Time
 ) -> TransformStamped:

@@ -174,8 +174,7 @@ class MapLocalizer:
         prior = cfg.stiffness * np.eye(3)
         n = 0
         for _ in range(cfg.iterations):
-            c, s = math.cos(x[2]), math.sin(x[2])
-            pts = local @ np.array([[c, s], [-s, c]]) + x[:2]
+            pts = Transform2D(*x).apply_all(local)
             r, grad = self.field.values_and_gradients(pts)
             use = self.usable(r, grad, pts, x)
             n = int(use.sum())
@@ -193,8 +192,7 @@ class MapLocalizer:
         jump = max(
             math.dist(x[:2], predicted[:2]), abs(math.remainder(x[2] - predicted[2], math.tau))
         )
-        c, s = math.cos(x[2]), math.sin(x[2])
-        pts = local @ np.array([[c, s], [-s, c]]) + x[:2]
+        pts = Transform2D(*x).apply_all(local)
         r, grad = self.field.values_and_gradients(pts)
         use = self.usable(r, grad, pts, x)
         rms = float(np.sqrt(np.mean(r[use] ** 2))) if use.any() else math.nan
