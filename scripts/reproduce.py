@@ -84,6 +84,12 @@ def is_default_world(world: Path) -> bool:
     return world.resolve() == DEFAULT_WORLD.resolve()
 
 
+def display(path: Path) -> str:
+    """A path as the repository names it (absolute outside it)."""
+    path = path.resolve()
+    return str(path.relative_to(REPO)) if path.is_relative_to(REPO) else str(path)
+
+
 def configs_for(world: Path) -> list[Config]:
     return CONFIGS if is_default_world(world) else TABLE2_CONFIGS
 
@@ -564,9 +570,11 @@ def cost_table(runs: Path, record: dict) -> str:
 
 def write_outputs(args: argparse.Namespace, runs: Path, out: Path, record: dict) -> None:
     from hybridnav.evaluation.paper_tables import (
+        NAMES,
         steps_text,
         table1,
         table2,
+        table2_worlds,
         table3,
         table_default,
         table_dwa,
@@ -628,6 +636,28 @@ def write_outputs(args: argparse.Namespace, runs: Path, out: Path, record: dict)
         table_default(extra),
         "",
     ]  # fmt: skip
+    full = is_default_world(args.world)
+    both = []
+    if not full and (args.compare_runs / "campaign.json").exists():
+        c2, _, _, c_dwa = load_summaries(args.compare_runs, args.seeds)
+        there = json.loads((args.compare_runs / "campaign.json").read_text())
+        seeds = ", ".join(f"{NAMES[c.name]} {len(c2.get(c.name, []))} / {len(t2.get(c.name, []))}"
+                          for c in TABLE2_CONFIGS)  # fmt: skip
+        both = [
+            "## Table 2 in both worlds",
+            "",
+            f"This campaign's final evaluations beside those of the {DEFAULT_WORLD.stem} "
+            f"campaign in `{display(args.compare_runs)}` (preset `{there.get('preset')}`, "
+            f"{there.get('steps')} steps, "
+            f"TD3+RRT after {there.get('transfer_steps')} static_4x4 steps, "
+            f"{there.get('scenarios')} scenarios), "
+            f"and the paper's; Welch's p-value between the two worlds, seed against seed "
+            f"(seeds in {DEFAULT_WORLD.stem} / {world}: {seeds}; DWA has one evaluation a "
+            "world). The paper gives collisions only for TD3+RRT (\"near 8%\", section 5.2).",
+            "",
+            table2_worlds({**c2, **c_dwa}, {**t2, **dwa}, DEFAULT_WORLD.stem, world),
+            "",
+        ]  # fmt: skip
     tail = [
         "## How the episodes ended",
         "",
@@ -643,8 +673,7 @@ def write_outputs(args: argparse.Namespace, runs: Path, out: Path, record: dict)
         cost_table(runs, record),
         "",
     ]  # fmt: skip
-    full = is_default_world(args.world)
-    text = "\n".join([*head, *(default_world_only if full else []), *tail])
+    text = "\n".join([*head, *(default_world_only if full else []), *both, *tail])
     write_text_atomic(out / "tables.md", text)
     four = [c.name for c in TABLE2_CONFIGS]
     curve = {"runs": runs, "seeds": args.seeds, "steps": args.steps, "world": world}
@@ -697,6 +726,11 @@ def main(argv: list[str] | None = None) -> int:
         "--report", action="store_true",
         help="run nothing: write the tables and figures from the runs finished so far",
     )  # fmt: skip
+    ap.add_argument(
+        "--compare-runs", type=Path, default=REPO / "models/in_training/paper",
+        help="with another --world: dynamic_8x8's runs, whose final evaluations Table 2 in "
+        "both worlds sets beside this world's (default: the committed campaign's)",
+    )  # fmt: skip
     ap.add_argument("--ray", metavar="ADDRESS", help="run the jobs on Ray: an address or local")
     ap.add_argument("--cpus-per-job", type=int, default=2, help="CPUs each Ray task claims")
     ap.add_argument("--runs", help="where the runs go (runs/paper, runs/paper_WORLD for another "
@@ -731,8 +765,7 @@ def main(argv: list[str] | None = None) -> int:
         write_outputs(args, runs, out, record)
         print(f"reproduce: tables and figures in {out}")
         return 0
-    record.update({"context": measurement_context(), "world": str(args.world.relative_to(REPO))
-                   if args.world.is_relative_to(REPO) else str(args.world),
+    record.update({"context": measurement_context(), "world": display(args.world),
                    "seeds": args.seeds, "steps": args.steps,
                    "transfer_steps": args.transfer_steps, "scenarios": args.scenarios,
                    "preset": args.preset, "jobs_side_by_side": args.jobs,

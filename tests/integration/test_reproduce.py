@@ -315,6 +315,16 @@ def test_another_world_runs_table_2s_four_configurations_and_writes_their_tables
     outcomes = tables.split("## How the episodes ended")[1].split("## What the campaign cost")[0]
     assert row_names(outcomes, "| configuration") == ["TD3+RRT", "TD3", "DDPG", "SAC", "DWA+RRT",
                                                       "DWA"]  # fmt: skip
+    # beside the committed dynamic_8x8 campaign's seed 0 (the default --compare-runs)
+    both = tables.split("## Table 2 in both worlds")[1].split("## How the episodes ended")[0]
+    assert "models/in_training/paper" in both and "TD3+RRT 1 / 1" in both
+    assert "| configuration | metric | dynamic_8x8 (ours) | paper_8x8 (ours) | paper |" in both
+    assert re.search(
+        r"\| TD3 \| success \(%\) \| 3 \(1 seed\) \| \d+ \(1 seed\) \| 81 ± 5 \|", both
+    )
+    assert row_names(both, "| configuration") == [
+        n for n in ("TD3+RRT", "TD3", "DDPG", "SAC", "DWA+RRT", "DWA") for _ in range(4)
+    ]
     summary = json.loads((tmp_path / "runs/td3_seed0/final_eval/summary.json").read_text())
     assert summary["world"].endswith("paper_8x8.yaml")
     record = json.loads((out / "campaign.json").read_text())

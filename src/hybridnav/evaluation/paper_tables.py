@@ -88,7 +88,8 @@ def seed_stats(values: list[float]) -> SeedStats:
 
 
 def welch_p(a: list[float], b: list[float]) -> float:
-    """Welch's two-sided t-test p-value (nan with fewer than 2 values a side or no spread)."""
+    """Welch's two-sided t-test p-value (nan with fewer than 2 finite values a side)."""
+    a, b = ([x for x in v if x is not None and math.isfinite(x)] for v in (a, b))
     if len(a) < 2 or len(b) < 2:
         return math.nan
     if np.std(a) == 0 and np.std(b) == 0:
@@ -288,4 +289,34 @@ def table_outcomes(evals: dict[str, list[dict]]) -> str:
             shares.append([100.0 * v / n for v in (ok, *hits, *outs, other)])
         cells = [f"{v:.0f}" for v in np.mean(shares, axis=0)] if shares else ["n/a"] * len(head)
         lines.append(f"| {NAMES[name]} | {len(runs)} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+WORLDS_ROWS = ("td3_rrt", "td3", "ddpg", "sac", "dwa_rrt", "dwa")
+WORLDS_METRICS = [  # key, label, format, scale, the paper's number per configuration
+    ("success", "success (%)", ".0f", 100.0, {n: v[0] for n, v in PAPER_TABLE2.items()}),
+    ("collision", "collisions (%)", ".0f", 100.0, {"td3_rrt": "8"}),  # "near 8%" (5.2)
+    ("timeout", "timeouts (%)", ".0f", 100.0, {}),
+    ("path_length_success", "path length, successful episodes (m)", ".2f", 1.0,
+     {n: v[1] for n, v in PAPER_TABLE2.items()}),
+]  # fmt: skip
+
+
+def table2_worlds(
+    a: dict[str, list[dict]], b: dict[str, list[dict]], world_a: str, world_b: str
+) -> str:
+    """Table 2's rates and route lengths of one configuration in two worlds (`a`, `b`: name ->
+    its seeds' evaluate summaries) beside the paper's, with Welch's p-value between the two
+    worlds: whether a world, not the method, made a number (issue 27)."""
+    lines = [f"| configuration | metric | {world_a} (ours) | {world_b} (ours) | paper | "
+             f"p ({world_a} vs {world_b}, Welch) |",
+             "| --- | --- | --- | --- | --- | --- |"]  # fmt: skip
+    for name in WORLDS_ROWS:
+        if not a.get(name) and not b.get(name):
+            continue
+        for key, label, fmt, scale, paper in WORLDS_METRICS:
+            va, vb = per_seed(a.get(name, []), key), per_seed(b.get(name, []), key)
+            cells = [seed_stats(v).text(fmt, scale) for v in (va, vb)]
+            lines.append(f"| {NAMES[name]} | {label} | {cells[0]} | {cells[1]} | "
+                         f"{paper.get(name, 'n/a')} | {p_text(welch_p(va, vb))} |")  # fmt: skip
     return "\n".join(lines)
