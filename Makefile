@@ -24,7 +24,7 @@ $(MSGS_STAMP): $(DEPS_STAMP) $(MSG_SOURCES) scripts/build_msgs.sh
 	@touch $@
 
 test: setup
-	$(VPY) -m pytest tests
+	$(VPY) -m pytest tests --durations=25
 
 unit: setup
 	$(VPY) -m pytest tests/unit
