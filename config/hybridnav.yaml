@@ -224,6 +224,10 @@
     # arrivals but plans beside walkers too (86% -> 76%, collisions 10% -> 20%; NOTES.md,
     # 2026-12-24)
     narrow_seen: false
+    # with narrow_seen: only what the scan has seen in place this long [s] (sim time) takes part
+    # (a box that stays, not a walker, whose marks move on); the map's own obstacles always do. 0:
+    # every mark
+    narrow_seen_min_age: 0.0
     # metres between the plan's waypoints
     waypoint_spacing: 0.25
     # OMPL's random numbers are seeded from this and the query's start and goal at each first

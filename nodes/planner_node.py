@@ -25,6 +25,7 @@ from nav_msgs.srv import GetPlan
 from rclpy.qos import DurabilityPolicy, QoSProfile
 
 from hybridnav.planning.costmap import Costmap, CostmapConfig
+from hybridnav.planning.mark_age import MarkAge
 from hybridnav.planning.planner import NARROW_INFLATION, NoPath, narrow_map_costmap, plan_route
 from hybridnav.planning.planner_registry import default_replan_timeout, make_planner, query_seed
 from hybridnav.world.occupancy import OCCUPIED, Grid
@@ -63,6 +64,12 @@ PARAMS: dict[str, tuple] = {
         "planning on /map alone, through it. Off: on the school floor it turns the two "
         "'blocked' timeouts into arrivals but plans beside walkers too (86% -> 76%, "
         "collisions 10% -> 20%; NOTES.md, 2026-12-24)",
+    ),
+    "narrow_seen_min_age": (
+        0.0,
+        "with narrow_seen: only what the scan has seen in place this long [s] (sim time) takes "
+        "part (a box that stays, not a walker, whose marks move on); the map's own obstacles "
+        "always do. 0: every mark",
     ),
     "waypoint_spacing": (0.25, "metres between the plan's waypoints"),
     "seed": (
@@ -109,6 +116,8 @@ class PlannerNode(ManagedNode):
         self.narrow_costmap: Costmap | None = None  # /map alone, inflated less: the last try
         self.use_narrow_seen = bool(p["narrow_seen"])
         self.seen_narrow: Costmap | None = None  # the costmap's obstacles inflated less
+        self.min_age = float(p["narrow_seen_min_age"])
+        self.mark_age = MarkAge()
         self.frame = "map"
         self.from_costmap = False
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
@@ -134,16 +143,24 @@ class PlannerNode(ManagedNode):
 
     def on_costmap(self, msg: OccupancyGrid) -> None:
         self.costmap, self.hard = costmap_from_msg(msg)
+        if self.use_narrow_seen and self.min_age > 0:
+            stamp = msg.header.stamp
+            self.mark_age.update(self.hard, stamp.sec + stamp.nanosec * 1e-9)
         self.seen_narrow = None  # built again when a query needs it
         self.frame = msg.header.frame_id or "map"
         self.from_costmap = True
 
     def narrow_seen(self) -> Costmap | None:
-        """The costmap's obstacle cells (the map's and what the scan sees) inflated by the
-        narrow radius, built once per /global_costmap."""
+        """The costmap's obstacle cells (the map's and what the scan sees, or with
+        `narrow_seen_min_age` what it has seen that long) inflated by the narrow radius,
+        built once per /global_costmap."""
         if self.seen_narrow is None and self.hard is not None and self.costmap is not None:
             g = self.costmap.static
-            grid = Grid(np.where(self.hard, OCCUPIED, 0).astype(np.int8), g.resolution, g.origin)
+            cells = self.hard
+            on_map = self.map_costmap.static.data == OCCUPIED if self.map_costmap else None
+            if self.min_age > 0 and on_map is not None and on_map.shape == cells.shape:
+                cells = on_map | (self.hard & self.mark_age.older_than(self.min_age))
+            grid = Grid(np.where(cells, OCCUPIED, 0).astype(np.int8), g.resolution, g.origin)
             self.seen_narrow = narrow_map_costmap(grid, self.inflation, self.narrow)
         return self.seen_narrow
 
