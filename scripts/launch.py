@@ -991,18 +991,10 @@ def wait_robot_topics(node, args: argparse.Namespace, executor, timeout: float =
                          "until it does\n")  # fmt: skip
 
 
-def repo_relative(path: str) -> str:
-    """A file inside this checkout by its path in the repository, so that a committed summary
-    names the same world and policy in every clone (and a suite resumes from it); any other
-    file as given."""
-    try:
-        return str(Path(path).resolve().relative_to(REPO))
-    except ValueError:
-        return path
-
-
 def run_settings(args: argparse.Namespace) -> dict:
     """What `navigate` and `evaluate` ran with, for their summary JSON."""
+    from hybridnav.records.provenance import repo_relative
+
     return {
         "command": sys.argv,
         "versions": versions(),

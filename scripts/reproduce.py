@@ -84,12 +84,6 @@ def is_default_world(world: Path) -> bool:
     return world.resolve() == DEFAULT_WORLD.resolve()
 
 
-def display(path: Path) -> str:
-    """A path as the repository names it (absolute outside it)."""
-    path = path.resolve()
-    return str(path.relative_to(REPO)) if path.is_relative_to(REPO) else str(path)
-
-
 def configs_for(world: Path) -> list[Config]:
     return CONFIGS if is_default_world(world) else TABLE2_CONFIGS
 
@@ -581,6 +575,7 @@ def write_outputs(args: argparse.Namespace, runs: Path, out: Path, record: dict)
         table_outcomes,
     )
     from hybridnav.records.atomic_write import write_json_atomic, write_text_atomic
+    from hybridnav.records.provenance import repo_relative
 
     out.mkdir(parents=True, exist_ok=True)
     t2, t3, extra, dwa = load_summaries(runs, args.seeds)
@@ -647,7 +642,7 @@ def write_outputs(args: argparse.Namespace, runs: Path, out: Path, record: dict)
             "## Table 2 in both worlds",
             "",
             f"This campaign's final evaluations beside those of the {DEFAULT_WORLD.stem} "
-            f"campaign in `{display(args.compare_runs)}` (preset `{there.get('preset')}`, "
+            f"campaign in `{repo_relative(args.compare_runs)}` (preset `{there.get('preset')}`, "
             f"{there.get('steps')} steps, "
             f"TD3+RRT after {there.get('transfer_steps')} static_4x4 steps, "
             f"{there.get('scenarios')} scenarios), "
@@ -754,7 +749,7 @@ def main(argv: list[str] | None = None) -> int:
     runs.mkdir(parents=True, exist_ok=True)
 
     from hybridnav.records.atomic_write import write_json_atomic
-    from hybridnav.records.provenance import measurement_context
+    from hybridnav.records.provenance import measurement_context, repo_relative
 
     jobs = campaign(args, runs)
     record_path = runs / "campaign.json"
@@ -765,7 +760,7 @@ def main(argv: list[str] | None = None) -> int:
         write_outputs(args, runs, out, record)
         print(f"reproduce: tables and figures in {out}")
         return 0
-    record.update({"context": measurement_context(), "world": display(args.world),
+    record.update({"context": measurement_context(), "world": repo_relative(args.world),
                    "seeds": args.seeds, "steps": args.steps,
                    "transfer_steps": args.transfer_steps, "scenarios": args.scenarios,
                    "preset": args.preset, "jobs_side_by_side": args.jobs,

@@ -27,7 +27,7 @@ from hybridnav.learning.training import Step
 from hybridnav.task.actions import from_command, to_command
 from hybridnav.task.observation import ObservationBuilder, ObservationSpec, relative_target
 from hybridnav.task.reward import Outcome, RewardConfig, ends_at_intervention, step_reward
-from hybridnav_ros.conversions import quaternion_yaw, scan_ranges, stamp_ns
+from hybridnav_ros.conversions import odom_pose, scan_ranges, stamp_ns
 from hybridnav_ros.lockstep import LockstepClient
 from hybridnav_ros.waiting import spin_until
 
@@ -89,8 +89,7 @@ class RosNavigationEnv:
             )
 
     def _pose(self) -> tuple[float, float, float]:
-        o = self.client.odom.pose.pose
-        return o.position.x, o.position.y, quaternion_yaw(o.orientation)
+        return odom_pose(self.client.odom)
 
     def _wait_subgoal(self, stamp: int, timeout: float) -> SubGoal | None:
         try:

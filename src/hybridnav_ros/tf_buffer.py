@@ -26,7 +26,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 from tf2_msgs.msg import TFMessage
 
 from hybridnav.task.transform_tree import Transform2D, TransformLookupError, TransformTree
-from hybridnav_ros.conversions import quaternion_yaw, stamp_ns
+from hybridnav_ros.conversions import odom_pose, quaternion_yaw, stamp_ns
 from hybridnav_ros.latest_sample import OnDemandSubscription
 
 STATIC_QOS = QoSProfile(
@@ -121,8 +121,7 @@ class TfBuffer:
     ) -> tuple[float, float, float]:
         """The robot's (x, y, yaw) in `target` from an odometry message: its pose in the
         odometry's frame, brought over by TF at its stamp (`map -> odom`)."""
-        o = odom.pose.pose
-        pose = Transform2D(o.position.x, o.position.y, quaternion_yaw(o.orientation))
+        pose = Transform2D(*odom_pose(odom))
         frame = odom.header.frame_id.lstrip("/") or target
         if frame == target:
             return pose.x, pose.y, pose.yaw

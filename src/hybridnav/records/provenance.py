@@ -22,6 +22,15 @@ def git_commit() -> str:
     return out.stdout.strip()
 
 
+def repo_relative(path: str | Path) -> str:
+    """A file inside this checkout by its path in the repository, so that a committed summary
+    names the same world, policy or runs in every clone; any other file as given."""
+    try:
+        return str(Path(path).resolve().relative_to(REPO))
+    except ValueError:
+        return str(path)
+
+
 def measurement_context(load_before: tuple[float, float, float] | None = None) -> dict:
     """What every benchmark JSON records beside its numbers: when, at which commit, on how
     many CPUs, and whether other jobs ran beside it (judged by the load average before the
