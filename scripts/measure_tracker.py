@@ -35,7 +35,7 @@ from hybridnav.planning.obstacle_tracker import ObstacleTracker
 from hybridnav.planning.planning_chain import ChainConfig, PlanningChain
 from hybridnav.planning.wall_distance import WallDistance
 from hybridnav.records.atomic_write import write_json_atomic
-from hybridnav.records.provenance import measurement_context
+from hybridnav.records.provenance import measurement_context, repo_relative
 from hybridnav.sim.episode import EpisodeEngine, SimConfig
 from hybridnav.sim.go_to_goal import go_to_goal
 from hybridnav.world.occupancy import rasterize
@@ -191,7 +191,7 @@ def main() -> int:
     suite = yaml.safe_load((REPO / "suites" / "validation.yaml").read_text())
     worlds = [REPO / w["world"] for w in suite["worlds"]]
     worlds = [w for w in worlds if load_world(w).moving_obstacles]
-    out = {**measurement_context(), "worlds": [str(w.relative_to(REPO)) for w in worlds],
+    out = {**measurement_context(), "worlds": [repo_relative(w) for w in worlds],
            "episodes_per_world": args.episodes, "scenario_seed": args.scenario_seed,
            "match": args.match, "conditions": {}}  # fmt: skip
     for name, faults in CONDITIONS.items():

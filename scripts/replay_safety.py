@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 import time
 from collections import Counter
@@ -34,6 +33,7 @@ def main(argv: list[str] | None = None) -> int:
     from hybridnav.safety.collision_monitor import Decision
     from hybridnav.safety.safety_layer import SafetyLayer
     from hybridnav_ros.bag import typestore
+    from hybridnav_ros.conversions import odom_pose
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("bag", type=Path)
@@ -66,10 +66,8 @@ def main(argv: list[str] | None = None) -> int:
         o, cmd = odom.get(k), sent.get(k)
         if o is None or cmd is None:
             continue
-        q, p = o.pose.pose.orientation, o.pose.pose.position
-        yaw = math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
         t0 = time.perf_counter()
-        layer.observe(k * 1e-9, (p.x, p.y, yaw), np.asarray(msg.ranges, float), msg.angle_increment)
+        layer.observe(k * 1e-9, odom_pose(o), np.asarray(msg.ranges, float), msg.angle_increment)
         t1 = time.perf_counter()
         v = layer.check(cmd.v_in, cmd.w_in)
         t_check.append(time.perf_counter() - t1)

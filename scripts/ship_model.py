@@ -31,6 +31,7 @@ sys.path.insert(0, str(REPO / "src"))
 
 from hybridnav.learning.training import rates  # noqa: E402
 from hybridnav.records.atomic_write import write_json_atomic  # noqa: E402
+from hybridnav.records.provenance import repo_relative  # noqa: E402
 
 DETOUR_RATIO = 1.3
 
@@ -124,7 +125,7 @@ def main(argv: list[str] | None = None) -> int:
         "algorithm": meta["algorithm"],
         "planner": meta["planner"],
         "preset": meta["preset"]["name"],
-        "world": str(Path(world).relative_to(REPO)) if Path(world).is_absolute() else world,
+        "world": repo_relative(world),
         "steps": int(ckpt["extra"]["global_step"]),
         "transfer_source_steps": (
             json.loads((source / "progress.json").read_text())["global_step"]
