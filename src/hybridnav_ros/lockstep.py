@@ -20,6 +20,8 @@ from hybridnav_ros.cmd_vel import CmdVelPublisher
 from hybridnav_ros.conversions import stamp_ns
 from hybridnav_ros.waiting import SpinExecutor, call_service, make_executor
 
+RESET_TRIES = 3  # resets of one seed until its first observation arrives
+
 
 class EpisodeEndedError(RuntimeError):
     """The episode of the current observation has ended; /sim/reset before the next step."""
@@ -134,12 +136,23 @@ class LockstepClient:
             req.use_start, req.start = True, Pose2D(x=start[0], y=start[1], theta=start[2])
         if goal is not None:
             req.use_goal, req.goal = True, Pose2D(x=goal[0], y=goal[1], theta=0.0)
-        res = call_service(
-            self.node, self.reset_client, req, timeout, self.executor, resend_after=timeout / 3
-        )  # a reset with its seed may be served twice: the same episode
-        if res.success:  # the episode's first observation (not an older one still in flight)
-            self.wait_newer(stamp_ns(res.stamp) - 1, timeout, after_reset=True)
-        return res
+        for _ in range(RESET_TRIES):
+            res = call_service(
+                self.node, self.reset_client, req, timeout, self.executor, resend_after=timeout / 3
+            )  # a reset with its seed may be served twice: the same episode
+            if not res.success:
+                return res
+            try:  # the episode's first observation (not an older one still in flight)
+                self.wait_newer(stamp_ns(res.stamp) - 1, timeout / RESET_TRIES, after_reset=True)
+                return res
+            except TimeoutError:
+                # the simulator publishes it before it answers: a reader it had not matched
+                # yet never gets it (CI once timed out here); the same seed again is the same
+                # episode, published to the readers it has matched since
+                continue
+        raise TimeoutError(
+            f"no /scan and /odom of episode seed {seed} after {RESET_TRIES} resets in {timeout} s"
+        )
 
     def send(self, v: float, w: float) -> int:
         """Send one command; returns the stamp it answers (pass it to `wait_newer`).
