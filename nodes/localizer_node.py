@@ -34,7 +34,6 @@ from hybridnav_ros.conversions import (
     grid_from_msg,
     ns_time,
     odom_pose,
-    quaternion_yaw,
     scan_ranges,
     stamp_ns,
     transform,
@@ -206,8 +205,7 @@ class LocalizerNode(ManagedNode):
                 f"'{self.map_frame}' is known"
             )
             return
-        p = msg.pose.pose
-        at = (p.position.x, p.position.y, quaternion_yaw(p.orientation))
+        at = odom_pose(msg)
         self.localizer.set_pose(at, odom_pose(self.odom))
         self.get_logger().info(f"initial pose ({at[0]:.2f}, {at[1]:.2f}, {at[2]:.2f})")
         self.publish(self.odom)

@@ -42,7 +42,8 @@ def quaternion_yaw(q: Quaternion) -> float:
 
 
 def odom_pose(msg) -> tuple[float, float, float]:
-    """(x, y, yaw) of a nav_msgs/Odometry's pose, in its own frame."""
+    """(x, y, yaw) of a nav_msgs/Odometry's pose (or a PoseWithCovarianceStamped's), in its
+    own frame."""
     o = msg.pose.pose
     return o.position.x, o.position.y, quaternion_yaw(o.orientation)
 
