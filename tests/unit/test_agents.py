@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import copy
 import csv
+import os
+import signal
 from pathlib import Path
 
 import numpy as np
@@ -234,6 +236,47 @@ def test_a_budget_that_ends_mid_episode_still_gets_its_last_evaluation(tmp_path:
     Trainer(TD3(2, 2, seed=0), TimesOut(), cfg, tmp_path).run()
     rows = (tmp_path / "eval.csv").read_text().split()[1:]
     assert [int(r.split(",")[0]) for r in rows] == [125]
+
+
+class CtrlC(PointGoal):
+    """PointGoal where a Ctrl-C comes after the 120th command."""
+
+    sent = 0
+
+    def send(self, action: np.ndarray) -> None:
+        super().send(action)
+        self.sent += 1
+        if self.sent == 120:
+            os.kill(os.getpid(), signal.SIGINT)
+
+
+def test_a_second_ctrl_c_while_the_run_saves_waits_for_the_save(tmp_path: Path) -> None:
+    """A campaign passes a terminal's Ctrl-C on to its run, which has it already: the second
+    signal comes while the run saves, and the run still stops with its buffer and checkpoint
+    of the step it stopped at (before, the save broke off and the steps since the last
+    periodic checkpoint were lost)."""
+    cfg = RunConfig(
+        total_steps=300, learning_starts=10**9, buffer_size=1000, eval_every=10**9,
+        checkpoint_every=10**9, eval_episodes=0, progress=False, seed=2,
+    )  # fmt: skip
+    trainer = Trainer(TD3(2, 2, seed=0), CtrlC(), cfg, tmp_path)
+    save = trainer.buffer.save
+
+    def hit_again(path: Path) -> None:
+        os.kill(os.getpid(), signal.SIGINT)
+        save(path)
+
+    trainer.buffer.save = hit_again  # type: ignore[method-assign]
+    try:
+        summary = trainer.run()
+    except KeyboardInterrupt:
+        pytest.fail("the second Ctrl-C broke the save off")
+    assert summary["interrupted"] and 100 < summary["global_step"] < 300
+    _, extra = TD3.load(tmp_path / "checkpoint.pt")
+    assert extra["global_step"] == summary["global_step"]
+    again = ReplayBuffer(2, 2, 1000)
+    again.load(tmp_path / "buffer.npz")
+    assert len(again) == summary["global_step"]
 
 
 def test_a_run_resumed_without_its_buffer_refills_it_before_it_learns(tmp_path: Path) -> None:

@@ -12,6 +12,7 @@ continues exactly where the saved one stood. Ctrl-C saves and exits.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import math
 import time
@@ -27,6 +28,7 @@ import torch
 from hybridnav.learning.agents.checkpoint import OffPolicyAgent
 from hybridnav.learning.agents.replay_buffer import ReplayBuffer
 from hybridnav.records.atomic_write import write_json_atomic
+from hybridnav.records.stop_signals import stop_signals_deferred
 from hybridnav.world.scenario import episode_seed
 
 EPISODE_FIELDS = [
@@ -158,6 +160,7 @@ class Trainer:
         self.global_step, self.episode = 0, 0
         self.recent: deque[str] = deque(maxlen=100)
         self.action_rng = np.random.default_rng([cfg.seed, 7])  # warm-up actions
+        self.saved_step = -1  # the step of the checkpoint on disk
         self.resumed = self.try_resume()
         self.tb = None
 
@@ -177,6 +180,7 @@ class Trainer:
             )
         self.agent = agent
         self.global_step, self.episode = int(extra["global_step"]), int(extra["episode"])
+        self.saved_step = self.global_step
         self.recent.extend(extra.get("recent", []))
         self.action_rng.bit_generator.state = extra["action_rng"]
         buf = self.out / "buffer.npz"
@@ -185,17 +189,20 @@ class Trainer:
         return True
 
     def save(self) -> None:
-        self.buffer.save(self.out / "buffer.npz")
-        self.agent.save(
-            self.checkpoint_path,
-            {
-                "global_step": self.global_step,
-                "episode": self.episode,
-                "recent": list(self.recent),
-                "action_rng": self.action_rng.bit_generator.state,
-                "meta": self.meta,
-            },
-        )
+        """Buffer and checkpoint of this step; a Ctrl-C meanwhile waits for both."""
+        with stop_signals_deferred():
+            self.buffer.save(self.out / "buffer.npz")
+            self.agent.save(
+                self.checkpoint_path,
+                {
+                    "global_step": self.global_step,
+                    "episode": self.episode,
+                    "recent": list(self.recent),
+                    "action_rng": self.action_rng.bit_generator.state,
+                    "meta": self.meta,
+                },
+            )
+            self.saved_step = self.global_step
 
     # -- the loop --------------------------------------------------------------------------
     def _evaluate(self, logs: dict[str, CsvLog], bar: Any) -> None:
@@ -313,8 +320,10 @@ class Trainer:
                     self.save()
         except KeyboardInterrupt:
             interrupted = True
-            bar.write(f"interrupted at step {self.global_step}: saving a checkpoint")
-            self.save()
+            if self.saved_step != self.global_step:  # not one that a periodic save just wrote
+                bar.write(f"interrupted at step {self.global_step}: saving a checkpoint")
+                with contextlib.suppress(KeyboardInterrupt):  # a second signal: stopping anyway
+                    self.save()
         finally:
             bar.close()
             for log in logs.values():
