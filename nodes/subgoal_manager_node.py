@@ -39,6 +39,7 @@ import sys
 from geometry_msgs.msg import PoseStamped
 from hybridnav_msgs.msg import EpisodeResult, NavigationEvent, SubGoal
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
+from rclpy.clock import Clock, ClockType
 from rclpy.qos import DurabilityPolicy, QoSProfile
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import Header
@@ -152,6 +153,13 @@ class SubGoalManagerNode(ManagedNode):
         self.goal: tuple[float, float] | None = None
         self.plan_end: tuple[float, float] | None = None
         self.held: Odometry | None = None  # the newest /odom not answered yet
+        # the newest /odom whose `map -> odom` had not come (a localiser behind on a loaded
+        # machine, a /tf message lost): tried again every 50 ms of wall time until it comes
+        # or a newer /odom replaces it, so that a lockstep chain, which steps only once this
+        # step is answered, never waits for an answer that nothing will ask for again
+        self.unposed: Odometry | None = None
+        steady = Clock(clock_type=ClockType.STEADY_TIME)
+        self.create_timer(0.05, self.retry_unposed, clock=steady)
         self.costmap: Costmap | None = None  # line of sight for sub-goals
         self.from_costmap = False
         self.ended_at: int | None = None  # stamp [ns] of the last episode result
@@ -266,11 +274,17 @@ class SubGoalManagerNode(ManagedNode):
         if self.held is not None and self.plan_is_current():
             self.on_odom(self.held)
 
+    def retry_unposed(self) -> None:
+        if self.unposed is not None:
+            self.on_odom(self.unposed)
+
     def on_odom(self, msg: Odometry) -> None:
         self.diag.seen("odom")
         pose = self.tf.robot_pose(self.frame, msg, self.transform_tolerance)
         if pose is None:
+            self.unposed = msg
             return
+        self.unposed = None
         x, y, yaw = pose
         stamp = stamp_ns(msg.header.stamp)
         self.poses.add(stamp, pose)

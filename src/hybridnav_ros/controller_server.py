@@ -271,8 +271,9 @@ class ControllerNode(ManagedNode):
     # -- the goal checker ------------------------------------------------------------------
     def map_pose(self, msg: Odometry) -> tuple[float, float, float] | None:
         """The robot's pose in the goal's frame at this odometry (the last one's remembered:
-        the goal checker and the policy ask for the same)."""
-        if self.last_pose[0] is not msg:
+        the goal checker and the policy ask for the same; a failed lookup is not, so the
+        next input of the step asks TF again, where a late `map -> odom` may have come)."""
+        if self.last_pose[0] is not msg or self.last_pose[1] is None:
             self.last_pose = (msg, self.tf.robot_pose(self.goal_frame, msg, self.tolerance))
         return self.last_pose[1]
 

@@ -279,6 +279,34 @@ def test_a_second_ctrl_c_while_the_run_saves_waits_for_the_save(tmp_path: Path) 
     assert len(again) == summary["global_step"]
 
 
+def test_a_second_ctrl_c_as_the_run_says_it_saves_waits_for_the_save(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The second signal comes while the run writes "interrupted at step N" (before its
+    save starts; seen in the paper-world campaign, where ddpg_seed2 lost its 8k steps)."""
+    from tqdm import tqdm
+
+    cfg = RunConfig(
+        total_steps=300, learning_starts=10**9, buffer_size=1000, eval_every=10**9,
+        checkpoint_every=10**9, eval_episodes=0, progress=False, seed=2,
+    )  # fmt: skip
+    write = tqdm.write
+
+    def hit_again(cls: type, s: str, *args, **kwargs) -> None:
+        if s.startswith("interrupted"):
+            os.kill(os.getpid(), signal.SIGINT)
+        write(s, *args, **kwargs)
+
+    monkeypatch.setattr(tqdm, "write", classmethod(hit_again))
+    try:
+        summary = Trainer(TD3(2, 2, seed=0), CtrlC(), cfg, tmp_path).run()
+    except KeyboardInterrupt:
+        pytest.fail("the second Ctrl-C stopped the run before it saved")
+    assert summary["interrupted"] and 100 < summary["global_step"] < 300
+    _, extra = TD3.load(tmp_path / "checkpoint.pt")
+    assert extra["global_step"] == summary["global_step"]
+
+
 def test_a_run_resumed_without_its_buffer_refills_it_before_it_learns(tmp_path: Path) -> None:
     """A committed checkpoint goes on on a new machine without buffer.npz (not committed):
     no update samples an empty buffer; learning starts again after learning_starts steps."""

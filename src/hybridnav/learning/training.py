@@ -321,8 +321,10 @@ class Trainer:
         except KeyboardInterrupt:
             interrupted = True
             if self.saved_step != self.global_step:  # not one that a periodic save just wrote
-                bar.write(f"interrupted at step {self.global_step}: saving a checkpoint")
-                with contextlib.suppress(KeyboardInterrupt):  # a second signal: stopping anyway
+                # a second signal (a campaign passes its own on) waits for the save, also one
+                # that comes while the line is written (it once broke the save off there)
+                with contextlib.suppress(KeyboardInterrupt), stop_signals_deferred():
+                    bar.write(f"interrupted at step {self.global_step}: saving a checkpoint")
                     self.save()
         finally:
             bar.close()
