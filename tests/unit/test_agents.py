@@ -6,6 +6,7 @@ import copy
 import csv
 import os
 import signal
+import threading
 from pathlib import Path
 
 import numpy as np
@@ -302,6 +303,51 @@ def test_a_second_ctrl_c_as_the_run_says_it_saves_waits_for_the_save(
         summary = Trainer(TD3(2, 2, seed=0), CtrlC(), cfg, tmp_path).run()
     except KeyboardInterrupt:
         pytest.fail("the second Ctrl-C stopped the run before it saved")
+    assert summary["interrupted"] and 100 < summary["global_step"] < 300
+    _, extra = TD3.load(tmp_path / "checkpoint.pt")
+    assert extra["global_step"] == summary["global_step"]
+
+
+class TermAndCtrlC(PointGoal):
+    """PointGoal where SIGTERM and SIGINT come together after the 120th command, as when a
+    campaign's process group is stopped with `kill -TERM -- -PID` (the group's SIGTERM and
+    the campaign's own SIGINT reach the run at once)."""
+
+    sent = 0
+
+    def send(self, action: np.ndarray) -> None:
+        super().send(action)
+        self.sent += 1
+        if self.sent == 120:
+            # held pending for this thread (a process-wide kill may go to a torch thread
+            # and run at once), then delivered together, as signals that came while the
+            # run was in C code: the first handler raises, the second runs at the next check
+            both = {signal.SIGINT, signal.SIGTERM}
+            signal.pthread_sigmask(signal.SIG_BLOCK, both)
+            signal.pthread_kill(threading.get_ident(), signal.SIGTERM)
+            signal.pthread_kill(threading.get_ident(), signal.SIGINT)
+            signal.pthread_sigmask(signal.SIG_UNBLOCK, both)
+
+
+def test_two_signals_at_once_still_save_the_step(tmp_path: Path) -> None:
+    """The first signal's KeyboardInterrupt stops the loop and the second one is raised as
+    the run begins to save, before its signals are deferred (ddpg_seed2 in the paper-world
+    campaign stopped at 268,253 with the checkpoint of 260,372): the save is tried again."""
+
+    def stop(_signum: int, _frame: object) -> None:
+        raise KeyboardInterrupt  # as launch.py's handlers do for SIGTERM
+
+    cfg = RunConfig(
+        total_steps=300, learning_starts=10**9, buffer_size=1000, eval_every=10**9,
+        checkpoint_every=10**9, eval_episodes=0, progress=False, seed=2,
+    )  # fmt: skip
+    before = signal.signal(signal.SIGTERM, stop)
+    try:
+        summary = Trainer(TD3(2, 2, seed=0), TermAndCtrlC(), cfg, tmp_path).run()
+    except KeyboardInterrupt:
+        pytest.fail("the second signal stopped the run before it saved")
+    finally:
+        signal.signal(signal.SIGTERM, before)
     assert summary["interrupted"] and 100 < summary["global_step"] < 300
     _, extra = TD3.load(tmp_path / "checkpoint.pt")
     assert extra["global_step"] == summary["global_step"]

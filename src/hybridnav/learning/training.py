@@ -12,7 +12,6 @@ continues exactly where the saved one stood. Ctrl-C saves and exits.
 
 from __future__ import annotations
 
-import contextlib
 import csv
 import math
 import time
@@ -320,12 +319,17 @@ class Trainer:
                     self.save()
         except KeyboardInterrupt:
             interrupted = True
-            if self.saved_step != self.global_step:  # not one that a periodic save just wrote
-                # a second signal (a campaign passes its own on) waits for the save, also one
-                # that comes while the line is written (it once broke the save off there)
-                with contextlib.suppress(KeyboardInterrupt), stop_signals_deferred():
-                    bar.write(f"interrupted at step {self.global_step}: saving a checkpoint")
-                    self.save()
+            # not when a periodic save just wrote this step. A second signal (a campaign
+            # passes its own on) waits for the save; one that came with the first (SIGTERM
+            # to the process group and the campaign's SIGINT) is raised at once, before the
+            # deferral is in place, and the save is tried again (it was skipped once)
+            while self.saved_step != self.global_step:
+                try:
+                    with stop_signals_deferred():
+                        bar.write(f"interrupted at step {self.global_step}: saving a checkpoint")
+                        self.save()
+                except KeyboardInterrupt:
+                    continue
         finally:
             bar.close()
             for log in logs.values():
