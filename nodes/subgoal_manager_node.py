@@ -152,14 +152,15 @@ class SubGoalManagerNode(ManagedNode):
         self.frame = "map"
         self.goal: tuple[float, float] | None = None
         self.plan_end: tuple[float, float] | None = None
-        self.held: Odometry | None = None  # the newest /odom not answered yet
-        # the newest /odom whose `map -> odom` had not come (a localiser behind on a loaded
-        # machine, a /tf message lost): tried again every 50 ms of wall time until it comes
-        # or a newer /odom replaces it, so that a lockstep chain, which steps only once this
-        # step is answered, never waits for an answer that nothing will ask for again
-        self.unposed: Odometry | None = None
+        # the newest /odom not answered yet (no current plan, the monitor's tick or the
+        # `map -> odom` transform not come yet: a localiser behind on a loaded machine, a
+        # /tf message lost). It is answered when what it waits for comes, and tried again
+        # every 50 ms of wall time until then or until a newer /odom replaces it, so that a
+        # lockstep chain, which steps only once this step is answered, never waits for an
+        # answer that nothing will ask for again
+        self.held: Odometry | None = None
         steady = Clock(clock_type=ClockType.STEADY_TIME)
-        self.create_timer(0.05, self.retry_unposed, clock=steady)
+        self.create_timer(0.05, self.retry_held, clock=steady)
         self.costmap: Costmap | None = None  # line of sight for sub-goals
         self.from_costmap = False
         self.ended_at: int | None = None  # stamp [ns] of the last episode result
@@ -223,8 +224,7 @@ class SubGoalManagerNode(ManagedNode):
         self.ticked = max(self.ticked, stamp)
         if msg.frame_id == "replanned":
             self.plan_needed = max(self.plan_needed, stamp)
-        if self.held is not None:
-            self.on_odom(self.held)
+        self.retry_held()
 
     def plan_is_current(self) -> bool:
         if self.plan_end is None or self.plan_stamp < self.plan_needed:
@@ -260,8 +260,8 @@ class SubGoalManagerNode(ManagedNode):
         self.goal = (msg.pose.position.x, msg.pose.position.y)
         self.goal_stamp = stamp_ns(msg.header.stamp)
         self.waiting = False
-        if self.held is not None and self.plan_is_current():
-            self.on_odom(self.held)
+        if self.plan_is_current():
+            self.retry_held()
 
     def on_plan(self, msg: Path) -> None:
         if not msg.poses:
@@ -271,25 +271,29 @@ class SubGoalManagerNode(ManagedNode):
         self.selector.set_path(points)
         self.plan_end = points[-1]
         self.plan_stamp = stamp_ns(msg.header.stamp)
-        if self.held is not None and self.plan_is_current():
-            self.on_odom(self.held)
+        if self.plan_is_current():
+            self.retry_held()
 
-    def retry_unposed(self) -> None:
-        if self.unposed is not None:
-            self.on_odom(self.unposed)
+    def retry_held(self) -> None:
+        if self.held is not None:
+            self.answer(self.held)
 
     def on_odom(self, msg: Odometry) -> None:
         self.diag.seen("odom")
+        self.answer(msg)
+
+    def answer(self, msg: Odometry) -> None:
+        """This /odom's sub-goal, or hold it until what it needs has come."""
         pose = self.tf.robot_pose(self.frame, msg, self.transform_tolerance)
         if pose is None:
-            self.unposed = msg
+            self.held = msg
             return
-        self.unposed = None
         x, y, yaw = pose
         stamp = stamp_ns(msg.header.stamp)
         self.poses.add(stamp, pose)
         self.base_frame = msg.child_frame_id or self.base_frame  # the scan's frame hangs on it
         if stamp < self.goal_stamp:
+            self.held = None  # an earlier episode's: never answered
             return
         if not self.plan_is_current() or (
             self.wait_for_monitor and self.ticked + self.tolerance_ns < stamp
