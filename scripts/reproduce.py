@@ -589,7 +589,8 @@ def write_outputs(args: argparse.Namespace, runs: Path, out: Path, record: dict)
     head = [
         "# The paper's tables, from our runs",
         "",
-        f"Written by `scripts/reproduce.py {' '.join(sys.argv[1:])}` from the runs in `{runs}`: "
+        f"Written by `scripts/reproduce.py {' '.join(sys.argv[1:])}` from the runs in "
+        f"`{repo_relative(runs)}`: "
         f"preset `{args.preset}`, {args.steps} {world} steps, TD3+RRT after "
         f"{args.transfer_steps} "
         f"static_4x4 steps, seeds 0..{args.seeds - 1}, {args.scenarios} fixed scenarios of "
