@@ -11,7 +11,7 @@ def plan_when_map_ready(node, client, request, executor=None, timeout: float = 3
     """The first non-empty plan, retried every 0.1 s; the last (empty) answer at the timeout."""
     deadline = time.monotonic() + timeout
     while True:
-        res = call_service(node, client, request, timeout, executor)
+        res = call_service(node, client, request, timeout, executor, resend_after=5.0)
         if res.plan.poses or time.monotonic() > deadline:
             return res
         pause = time.monotonic() + 0.1

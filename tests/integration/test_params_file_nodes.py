@@ -44,7 +44,9 @@ def test_nodes_started_by_hand_take_the_params_file(tmp_path: Path) -> None:
         for node in CHANGED:
             expected = data[f"/**/{node}"]["ros__parameters"]
             client = probe.create_client(GetParameters, f"/robot9/{node}/get_parameters")
-            res = call_service(probe, client, GetParameters.Request(names=list(expected)), 60, ex)
+            res = call_service(
+                probe, client, GetParameters.Request(names=list(expected)), 60, ex, resend_after=5.0
+            )
             got = dict(zip(expected, map(parameter_value_to_python, res.values), strict=True))
             assert got == expected, (node, group.children[-1].log_tail())
     finally:
