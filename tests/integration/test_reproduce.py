@@ -28,7 +28,7 @@ def row_names(table: str, header: str) -> list[str]:
 
 def test_tiny_campaign_writes_every_table_and_figure_and_resumes(tmp_path: Path) -> None:
     cmd = [sys.executable, str(REPO / "scripts/reproduce.py"), "--quick", "--steps", "600",
-           "--transfer-steps", "300", "--seeds", "1", "--scenarios", "1",
+           "--transfer-steps", "300", "--seeds", "1", "--scenarios", "1", "--jobs", "2",
            "--runs", str(tmp_path / "runs"), "--out", str(tmp_path / "out")]  # fmt: skip
     first = subprocess.run(cmd, capture_output=True, text=True, timeout=1200)
     assert first.returncode == 0, first.stderr[-3000:]
