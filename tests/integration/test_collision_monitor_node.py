@@ -124,7 +124,7 @@ def test_commands_are_checked_one_for_one_and_a_nan_becomes_a_stop(
     # ros2 param set: source_timeout applies at once, a parameter read at start is refused
     def set_parameter(name: str, value: object):
         req = SetParameters.Request(parameters=[Parameter(name, value=value).to_parameter_msg()])
-        return call_service(ros_node, params, req, 10.0, resend_after=3.0).results[0]
+        return call_service(ros_node, params, req, 10.0, resend_after=5.0).results[0]
 
     params = ros_node.create_client(SetParameters, "/collision_monitor/set_parameters")
     applied = set_parameter("source_timeout", 2.0)
@@ -135,7 +135,7 @@ def test_commands_are_checked_one_for_one_and_a_nan_becomes_a_stop(
     assert not refused.successful and "read-only parameter: horizon" in refused.reason
     describe = ros_node.create_client(DescribeParameters, "/collision_monitor/describe_parameters")
     req = DescribeParameters.Request(names=["horizon", "source_timeout"])
-    horizon, timeout = call_service(ros_node, describe, req, 10.0, resend_after=3.0).descriptors
+    horizon, timeout = call_service(ros_node, describe, req, 10.0, resend_after=5.0).descriptors
     assert horizon.read_only and "read when collision_monitor starts" in (
         horizon.additional_constraints
     )

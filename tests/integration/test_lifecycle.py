@@ -74,9 +74,7 @@ def test_managed_nodes_act_only_while_active(node_procs: ProcessGroup, ros_node)
     assert send_goal()
 
     manager.change("planner", "deactivate")
-    assert not call_service(
-        ros_node, client, request(-3.0, 3.0, 3.0, -3.0), 30, resend_after=5.0
-    ).plan.poses
+    assert not call_service(ros_node, client, request(-3.0, 3.0, 3.0, -3.0), 30).plan.poses
     manager.change("planner", "cleanup")
     spin_until(ros_node, lambda: "/plan_path" not in services_of(ros_node, "planner"), 30,
                what="/plan_path to go")  # fmt: skip

@@ -54,20 +54,13 @@ def test_plan_path_service(node_procs: ProcessGroup, ros_node, algorithm: str) -
     assert length > 1.3 * np.hypot(6.0, 6.0)  # the walls force a detour
 
     # bad requests: empty plan, one line naming the reason, the node keeps serving
-    assert not call_service(
-        ros_node, client, request(-3.0, 3.0, 9.0, 0.0), 30, resend_after=5.0
-    ).plan.poses
-    assert not call_service(
-        ros_node, client, request(0.0, 0.0, 3.0, -3.0), 30, resend_after=5.0
-    ).plan.poses
-    assert not call_service(
-        ros_node, client, request(-3.0, 3.0, 3.0, -3.0, "odom"), 30, resend_after=5.0
-    ).plan.poses
+    # (the client's first call, in plan_when_map_ready, has matched its replies: no resend)
+    assert not call_service(ros_node, client, request(-3.0, 3.0, 9.0, 0.0), 30).plan.poses
+    assert not call_service(ros_node, client, request(0.0, 0.0, 3.0, -3.0), 30).plan.poses
+    assert not call_service(ros_node, client, request(-3.0, 3.0, 3.0, -3.0, "odom"), 30).plan.poses
     log = planner.log_tail()
     assert "outside the map" in log and "inflated obstacle" in log and "frame 'odom'" in log
-    assert call_service(
-        ros_node, client, request(-3.0, 3.0, 3.0, -3.0), 30, resend_after=5.0
-    ).plan.poses
+    assert call_service(ros_node, client, request(-3.0, 3.0, 3.0, -3.0), 30).plan.poses
     assert planner.poll() is None
 
 

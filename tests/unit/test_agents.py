@@ -248,7 +248,46 @@ class CtrlC(PointGoal):
         super().send(action)
         self.sent += 1
         if self.sent == 120:
-            os.kill(os.getpid(), signal.SIGINT)
+            self.stop()
+
+    def stop(self) -> None:
+        os.kill(os.getpid(), signal.SIGINT)
+
+
+class TermAndCtrlC(CtrlC):
+    """SIGTERM and SIGINT together, as when a campaign's process group is stopped with
+    `kill -TERM -- -PID` (the group's SIGTERM and the campaign's own SIGINT at once)."""
+
+    def stop(self) -> None:
+        # held pending for this thread (a process-wide kill may go to a torch thread and run
+        # at once), then delivered together, as signals that came while the run was in C
+        # code: the first handler raises, the second runs at the next check
+        both = {signal.SIGINT, signal.SIGTERM}
+        signal.pthread_sigmask(signal.SIG_BLOCK, both)
+        signal.pthread_kill(threading.get_ident(), signal.SIGTERM)
+        signal.pthread_kill(threading.get_ident(), signal.SIGINT)
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, both)
+
+
+def stopped_run(env: CtrlC, tmp_path: Path, prepare=lambda trainer: None) -> None:
+    """A 300-step run that `env` stops after 120 commands (`prepare` sees its trainer
+    first) ends without a KeyboardInterrupt, with its buffer and checkpoint of that step."""
+    cfg = RunConfig(
+        total_steps=300, learning_starts=10**9, buffer_size=1000, eval_every=10**9,
+        checkpoint_every=10**9, eval_episodes=0, progress=False, seed=2,
+    )  # fmt: skip
+    trainer = Trainer(TD3(2, 2, seed=0), env, cfg, tmp_path)
+    prepare(trainer)
+    try:
+        summary = trainer.run()
+    except KeyboardInterrupt:
+        pytest.fail("the second signal stopped the run before it saved")
+    assert summary["interrupted"] and 100 < summary["global_step"] < 300
+    _, extra = TD3.load(tmp_path / "checkpoint.pt")
+    assert extra["global_step"] == summary["global_step"]
+    again = ReplayBuffer(2, 2, 1000)
+    again.load(tmp_path / "buffer.npz")
+    assert len(again) == summary["global_step"]
 
 
 def test_a_second_ctrl_c_while_the_run_saves_waits_for_the_save(tmp_path: Path) -> None:
@@ -256,28 +295,17 @@ def test_a_second_ctrl_c_while_the_run_saves_waits_for_the_save(tmp_path: Path) 
     signal comes while the run saves, and the run still stops with its buffer and checkpoint
     of the step it stopped at (before, the save broke off and the steps since the last
     periodic checkpoint were lost)."""
-    cfg = RunConfig(
-        total_steps=300, learning_starts=10**9, buffer_size=1000, eval_every=10**9,
-        checkpoint_every=10**9, eval_episodes=0, progress=False, seed=2,
-    )  # fmt: skip
-    trainer = Trainer(TD3(2, 2, seed=0), CtrlC(), cfg, tmp_path)
-    save = trainer.buffer.save
 
-    def hit_again(path: Path) -> None:
-        os.kill(os.getpid(), signal.SIGINT)
-        save(path)
+    def hit_again_in_save(trainer: Trainer) -> None:
+        save = trainer.buffer.save
 
-    trainer.buffer.save = hit_again  # type: ignore[method-assign]
-    try:
-        summary = trainer.run()
-    except KeyboardInterrupt:
-        pytest.fail("the second Ctrl-C broke the save off")
-    assert summary["interrupted"] and 100 < summary["global_step"] < 300
-    _, extra = TD3.load(tmp_path / "checkpoint.pt")
-    assert extra["global_step"] == summary["global_step"]
-    again = ReplayBuffer(2, 2, 1000)
-    again.load(tmp_path / "buffer.npz")
-    assert len(again) == summary["global_step"]
+        def hit_again(path: Path) -> None:
+            os.kill(os.getpid(), signal.SIGINT)
+            save(path)
+
+        trainer.buffer.save = hit_again  # type: ignore[method-assign]
+
+    stopped_run(CtrlC(), tmp_path, hit_again_in_save)
 
 
 def test_a_second_ctrl_c_as_the_run_says_it_saves_waits_for_the_save(
@@ -287,10 +315,6 @@ def test_a_second_ctrl_c_as_the_run_says_it_saves_waits_for_the_save(
     save starts; seen in the paper-world campaign, where ddpg_seed2 lost its 8k steps)."""
     from tqdm import tqdm
 
-    cfg = RunConfig(
-        total_steps=300, learning_starts=10**9, buffer_size=1000, eval_every=10**9,
-        checkpoint_every=10**9, eval_episodes=0, progress=False, seed=2,
-    )  # fmt: skip
     write = tqdm.write
 
     def hit_again(cls: type, s: str, *args, **kwargs) -> None:
@@ -299,58 +323,22 @@ def test_a_second_ctrl_c_as_the_run_says_it_saves_waits_for_the_save(
         write(s, *args, **kwargs)
 
     monkeypatch.setattr(tqdm, "write", classmethod(hit_again))
-    try:
-        summary = Trainer(TD3(2, 2, seed=0), CtrlC(), cfg, tmp_path).run()
-    except KeyboardInterrupt:
-        pytest.fail("the second Ctrl-C stopped the run before it saved")
-    assert summary["interrupted"] and 100 < summary["global_step"] < 300
-    _, extra = TD3.load(tmp_path / "checkpoint.pt")
-    assert extra["global_step"] == summary["global_step"]
-
-
-class TermAndCtrlC(PointGoal):
-    """PointGoal where SIGTERM and SIGINT come together after the 120th command, as when a
-    campaign's process group is stopped with `kill -TERM -- -PID` (the group's SIGTERM and
-    the campaign's own SIGINT reach the run at once)."""
-
-    sent = 0
-
-    def send(self, action: np.ndarray) -> None:
-        super().send(action)
-        self.sent += 1
-        if self.sent == 120:
-            # held pending for this thread (a process-wide kill may go to a torch thread
-            # and run at once), then delivered together, as signals that came while the
-            # run was in C code: the first handler raises, the second runs at the next check
-            both = {signal.SIGINT, signal.SIGTERM}
-            signal.pthread_sigmask(signal.SIG_BLOCK, both)
-            signal.pthread_kill(threading.get_ident(), signal.SIGTERM)
-            signal.pthread_kill(threading.get_ident(), signal.SIGINT)
-            signal.pthread_sigmask(signal.SIG_UNBLOCK, both)
+    stopped_run(CtrlC(), tmp_path)
 
 
 def test_two_signals_at_once_still_save_the_step(tmp_path: Path) -> None:
     """The first signal's KeyboardInterrupt stops the loop and the second one is raised as
-    the run begins to save, before its signals are deferred (ddpg_seed2 in the paper-world
+    the run begins to save, before its save defers signals (ddpg_seed2 in the paper-world
     campaign stopped at 268,253 with the checkpoint of 260,372): the save is tried again."""
 
     def stop(_signum: int, _frame: object) -> None:
         raise KeyboardInterrupt  # as launch.py's handlers do for SIGTERM
 
-    cfg = RunConfig(
-        total_steps=300, learning_starts=10**9, buffer_size=1000, eval_every=10**9,
-        checkpoint_every=10**9, eval_episodes=0, progress=False, seed=2,
-    )  # fmt: skip
     before = signal.signal(signal.SIGTERM, stop)
     try:
-        summary = Trainer(TD3(2, 2, seed=0), TermAndCtrlC(), cfg, tmp_path).run()
-    except KeyboardInterrupt:
-        pytest.fail("the second signal stopped the run before it saved")
+        stopped_run(TermAndCtrlC(), tmp_path)
     finally:
         signal.signal(signal.SIGTERM, before)
-    assert summary["interrupted"] and 100 < summary["global_step"] < 300
-    _, extra = TD3.load(tmp_path / "checkpoint.pt")
-    assert extra["global_step"] == summary["global_step"]
 
 
 def test_a_run_resumed_without_its_buffer_refills_it_before_it_learns(tmp_path: Path) -> None:
