@@ -69,6 +69,10 @@
     # [m/s] once /map is in, the least speed of a moving track (before: 0.15; still shapes seen
     # from a moving robot seem to move, mostly the map's own, which it cuts out) (from 0 to 1)
     track_min_speed_with_map: 0.1
+    # [m] once /map is in and its walls are cut out (track_cut_map), the widest scan cluster that
+    # may be a mover (without the map: 0.6); 0.9 also follows a cart seen along its side, and two
+    # walkers side by side as one (from 0 to 5)
+    track_max_extent_with_map: 0.6
     # odometry messages a scan may be older than its stamp says (a driver that stamps on arrival):
     # each scan is placed from the one of these that fits /map's walls best
     # (hybridnav.planning.scan_age; until /map is in, and with 0, from the odometry of its stamp)
@@ -293,6 +297,10 @@
     # [m/s] once /map is in, the least speed of a moving track (before: 0.15; still shapes seen
     # from a moving robot seem to move, mostly the map's own, which it cuts out) (from 0 to 1)
     track_min_speed_with_map: 0.1
+    # [m] once /map is in and its walls are cut out (track_cut_map), the widest scan cluster that
+    # may be a mover (without the map: 0.6); 0.9 also follows a cart seen along its side, and two
+    # walkers side by side as one (from 0 to 5)
+    track_max_extent_with_map: 0.6
     # odometry messages a scan may be older than its stamp says (a driver that stamps on arrival):
     # each scan is placed from the one of these that fits /map's walls best
     # (hybridnav.planning.scan_age; until /map is in, and with 0, from the odometry of its stamp)
@@ -441,6 +449,10 @@
     # [m/s] once /map is in, the least speed of a moving track (before: 0.15; still shapes seen
     # from a moving robot seem to move, mostly the map's own, which it cuts out) (from 0 to 1)
     track_min_speed_with_map: 0.1
+    # [m] once /map is in and its walls are cut out (track_cut_map), the widest scan cluster that
+    # may be a mover (without the map: 0.6); 0.9 also follows a cart seen along its side, and two
+    # walkers side by side as one (from 0 to 5)
+    track_max_extent_with_map: 0.6
     # odometry messages a scan may be older than its stamp says (a driver that stamps on arrival):
     # each scan is placed from the one of these that fits /map's walls best
     # (hybridnav.planning.scan_age; until /map is in, and with 0, from the odometry of its stamp)

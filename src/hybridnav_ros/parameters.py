@@ -116,6 +116,13 @@ TRACKER_PARAMS: dict[str, tuple] = {
         "mostly the map's own, which it cuts out)",
         (0.0, 1.0),
     ),
+    "track_max_extent_with_map": (
+        TrackerConfig.max_extent_with_map,
+        f"[m] once /map is in and its walls are cut out (track_cut_map), the widest scan "
+        f"cluster that may be a mover (without the map: {TrackerConfig.max_extent}); 0.9 also "
+        "follows a cart seen along its side, and two walkers side by side as one",
+        (0.0, 5.0),
+    ),
     "scan_max_lag": (
         ScanAge.max_lag,
         "odometry messages a scan may be older than its stamp says (a driver that stamps on "
@@ -133,6 +140,7 @@ def tracker_config(p: dict[str, object]) -> TrackerConfig:
         map_margin=float(p["track_map_margin"]),  # type: ignore[arg-type]
         cut_map=bool(p["track_cut_map"]),
         min_speed_with_map=float(p["track_min_speed_with_map"]),  # type: ignore[arg-type]
+        max_extent_with_map=float(p["track_max_extent_with_map"]),  # type: ignore[arg-type]
     )
 
 

@@ -188,6 +188,28 @@ def test_with_the_map_a_slow_walker_is_a_mover_from_min_speed_with_map():
     assert not ObstacleTracker(slow).is_moving(track)
 
 
+def test_with_the_map_a_cart_seen_along_its_side_is_a_mover_up_to_max_extent_with_map():
+    """A cart 0.7 x 0.45 m crossing 1 m in front of the robot at 0.4 m/s, its long side
+    facing it: wider than `max_extent`, it is structure to a tracker without the map, and a
+    mover to one whose map's walls are cut out, up to `max_extent_with_map`."""
+    far = scene(circles=[(-2.0, 2.0, 0.2)])  # the map's one still shape, out of the way
+
+    def tracked(cfg: TrackerConfig, walls: WallDistance | None) -> int:
+        tracker, p, steps = ObstacleTracker(cfg, walls=walls), Pose2(0.0, 0.0, 0.0), 0
+        for k in range(20):
+            y = -0.4 + 0.04 * k
+            cart = scene(boxes=[(1.0, y, 0.225, 0.35, 0.0)])
+            tracker.update(0.1 * k, (*lidar_at(p), 0.0), scan(ShapeSet.concat(far, cart), p), INC)
+            steps += any(abs(t.vy - 0.4) < 0.1 and abs(t.y - y) < 0.2 for t in tracker.moving())
+        return steps
+
+    walls = WallDistance(map_of(far))
+    wide = TrackerConfig(cut_map=True, max_extent_with_map=0.9)
+    assert tracked(wide, walls) >= 12  # once its velocity is fitted
+    assert tracked(TrackerConfig(cut_map=True, max_extent_with_map=0.6), walls) == 0
+    assert tracked(wide, None) == 0  # without the map: max_extent
+
+
 def test_the_map_is_read_in_the_trackers_own_frame_through_walls_pose():
     tracker = ObstacleTracker(walls=WallDistance(map_of(CORRIDOR)))
     on_wall = np.array([[0.0, 0.55], [0.1, 0.55]])  # map frame: on the left wall

@@ -23,7 +23,12 @@ is cut out before the scan is clustered: a walker who brushes a table or a shelf
 would otherwise join its points into one cluster too wide to follow, or be partly hidden
 by it and dropped, and be lost just where it comes closest. With the map's shapes gone,
 what still seems to move is mostly a mover, so `min_speed_with_map` may be lower than
-`min_speed` and slow walkers are followed too.
+`min_speed` and slow walkers are followed too. `max_extent_with_map` may be wider than
+`max_extent` for the same reason: a pushed cart seen along its side (0.7 m and more), or two
+walkers side by side (one cluster), is no wall once the walls are gone. At 0.6, as without
+the map, the validation ward's linen cart is never tracked and runs into a robot that did
+not see it move (4 of its 6 collisions); at 0.9 it is, and waited for, but the ward came out
+no better (86% against 88%; results/validation/README.md), so the default stays 0.6.
 """
 
 from __future__ import annotations
@@ -59,6 +64,8 @@ class TrackerConfig:
     # [m/s] the least speed of a moving track where the map is known: the still shapes that
     # seem to move are then mostly off the map's walls already
     min_speed_with_map: float = 0.10
+    # [m] the widest cluster that may move where the map's walls are cut out (`cut_map`)
+    max_extent_with_map: float = 0.6
 
 
 @dataclass
@@ -200,12 +207,15 @@ class ObstacleTracker:
         free = {tr.ident: tr for tr in self.tracks}
         self.cluster_track = []
         range_end = self.range_max - cfg.range_margin
+        widest = (
+            cfg.max_extent_with_map if cfg.cut_map and self.walls is not None else cfg.max_extent
+        )
         for k, pts in enumerate(self.clusters.points):
             size = extent(pts)
             cut = not self.clusters.whole[k] or self.clusters.far[k] > range_end
             # cut out, the map's points are gone: what is left is never on its walls
             on_map = not cfg.cut_map and self.on_map(pts)
-            if size > cfg.max_extent or cut or on_map:
+            if size > widest or cut or on_map:
                 self.cluster_track.append(-1)
                 continue
             cx, cy = shape_centre(pts, origin, size / 2)
