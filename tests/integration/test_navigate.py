@@ -79,6 +79,13 @@ def test_navigate_records_every_topic_and_summarises(tmp_path: Path) -> None:
                            "--per-episode"], capture_output=True, text=True)  # fmt: skip
     assert plot.returncode == 0, plot.stderr
     assert png.stat().st_size > 0 and (tmp_path / "run_ep1.png").stat().st_size > 0
+    trace = subprocess.run([sys.executable, str(REPO / "scripts/trace_bag.py"),
+                            str(tmp_path / "bag"), "--last", "1.0"],
+                           capture_output=True, text=True)  # fmt: skip
+    assert trace.returncode == 0, trace.stderr
+    rows = trace.stdout.splitlines()
+    assert 5 <= len(rows) <= 12  # one a control period (0.1 s) of the bag's last second
+    assert all(" deg  v " in r for r in rows) and any("PASS" in r or "STEERED" in r for r in rows)
 
 
 def start_until_first_episode(tmp: Path) -> tuple[subprocess.Popen, dict[str, int]]:
