@@ -58,11 +58,14 @@ def read_bag(path: Path) -> dict:
 
 
 def read_markers(msg, out: dict) -> None:
-    """Moving obstacles: (t, x, y, radius) per id; boxes: where, how big, the label."""
+    """Moving obstacles: (t, x, y, radius) per id, and their names (`names`, when `out` has
+    it); boxes: where, how big, the label."""
     for m in msg.markers:
         t = seconds(m.header.stamp)
         if m.ns == "moving":
             out["moving"][m.id].append((t, m.pose.position.x, m.pose.position.y, m.scale.x / 2))
+        elif m.ns == "moving_label" and "names" in out:
+            out["names"][m.id] = m.text
         elif m.ns == "appeared_box":
             box = out["boxes"].setdefault((m.id, round(m.pose.position.x, 3)), {"label": ""})
             box.update(x=m.pose.position.x, y=m.pose.position.y, sx=m.scale.x, sy=m.scale.y, t=t)

@@ -20,12 +20,11 @@ import sys
 from collections import defaultdict
 from pathlib import Path
 
-from plot_bag import seconds
+from plot_bag import read_markers, seconds
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "src"))
 TOPICS = ("/odom", "/subgoal", "/safety/state", "/sim/obstacles")
-DECISIONS = ("PASS", "SLOWED", "STEERED", "STOPPED")
 
 
 def read(path: Path) -> dict:
@@ -33,33 +32,34 @@ def read(path: Path) -> dict:
     from rosbags.highlevel import AnyReader
 
     from hybridnav_ros.bag import typestore
+    from hybridnav_ros.conversions import odom_pose
 
-    out: dict = {"odom": {}, "subgoal": {}, "safety": {}, "movers": defaultdict(dict), "names": {}}
+    out: dict = {"odom": {}, "subgoal": {}, "safety": {}, "movers": defaultdict(dict)}
+    markers: dict = {"moving": defaultdict(list), "boxes": {}, "names": {}}
     with AnyReader([path], default_typestore=typestore()) as reader:
         cons = [c for c in reader.connections if c.topic in TOPICS]
         for con, _t, raw in reader.messages(connections=cons):
             msg = reader.deserialize(raw, con.msgtype)
             if con.topic == "/sim/obstacles":
-                for m in msg.markers:
-                    if m.ns == "moving":
-                        at = round(seconds(m.header.stamp), 3)
-                        out["movers"][at][m.id] = (m.pose.position.x, m.pose.position.y)
-                    elif m.ns == "moving_label":
-                        out["names"][m.id] = m.text
+                read_markers(msg, markers)
                 continue
             t = round(seconds(msg.header.stamp), 3)
             if con.topic == "/odom":
-                p, q = msg.pose.pose.position, msg.pose.pose.orientation
-                yaw = math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
-                out["odom"][t] = (p.x, p.y, yaw, msg.twist.twist.linear.x)
+                out["odom"][t] = (*odom_pose(msg), msg.twist.twist.linear.x)
             elif con.topic == "/subgoal":
                 out["subgoal"][t] = msg
             else:
                 out["safety"][t] = msg
+    for ident, track in markers["moving"].items():
+        for t, x, y, _radius in track:
+            out["movers"][round(t, 3)][ident] = (x, y)
+    out["names"] = markers["names"]
     return out
 
 
 def line(t: float, data: dict, movers: int) -> str:
+    from hybridnav.safety.collision_monitor import Decision
+
     x, y, yaw, v = data["odom"][t]
     text = f"{t:7.1f}  ({x:6.2f}, {y:6.2f}) {math.degrees(yaw):4.0f} deg  v {v:+.2f}"
     sg = data["subgoal"].get(t)
@@ -71,7 +71,7 @@ def line(t: float, data: dict, movers: int) -> str:
     s = data["safety"].get(t)
     if s is not None:
         text += (
-            f"  {DECISIONS[s.decision]:7s} {s.v_in:+.2f},{s.w_in:+.2f} -> {s.v_out:+.2f},"
+            f"  {Decision(s.decision).name:7s} {s.v_in:+.2f},{s.w_in:+.2f} -> {s.v_out:+.2f},"
             f"{s.w_out:+.2f} ttc {s.ttc_in:.1f} tracks {s.tracks}"
         )
     near = sorted(
