@@ -1,10 +1,16 @@
-"""Wilson intervals against scipy's binomial test, and at the ends of the range."""
+"""Wilson intervals against scipy's binomial test, and at the ends of the range; McNemar's
+exact test against the same binomial test, and episodes paired by their seed."""
 
 from __future__ import annotations
 
 import pytest
 
-from hybridnav.evaluation.outcome_rates import outcome_rates, wilson_interval
+from hybridnav.evaluation.outcome_rates import (
+    mcnemar_p,
+    outcome_rates,
+    paired_event,
+    wilson_interval,
+)
 
 
 @pytest.mark.parametrize(("k", "n"), [(61, 100), (3, 40), (95, 100), (1, 7)])
@@ -27,3 +33,42 @@ def test_outcome_rates_count_every_episode() -> None:
     assert rates["success"]["rate"] == 0.7 and rates["success"]["count"] == 7
     assert rates["collision"]["rate"] == 0.2 and rates["timeout"]["count"] == 0
     assert rates["success"]["low"] < 0.7 < rates["success"]["high"]
+
+
+@pytest.mark.parametrize(("only_a", "only_b"), [(1, 10), (2, 8), (15, 0), (18, 27), (3, 3)])
+def test_mcnemar_p_is_the_two_sided_binomial_test_of_the_discordant_episodes(
+    only_a: int, only_b: int
+) -> None:
+    from scipy.stats import binomtest
+
+    expected = binomtest(only_a, only_a + only_b, 0.5).pvalue
+    assert mcnemar_p(only_a, only_b) == pytest.approx(expected, rel=1e-12)
+    assert mcnemar_p(only_b, only_a) == mcnemar_p(only_a, only_b)
+
+
+def test_mcnemar_p_without_discordant_episodes_is_one() -> None:
+    assert mcnemar_p(0, 0) == 1.0 and mcnemar_p(1, 1) == 1.0
+
+
+def episodes(outcomes: str) -> list[dict]:
+    names = {"S": "SUCCESS", "C": "COLLISION", "T": "TIMEOUT"}
+    return [{"seed": 100 + k, "outcome": names[o]} for k, o in enumerate(outcomes)]
+
+
+def test_paired_event_matches_episodes_by_seed_not_by_order() -> None:
+    a = episodes("SSCTS")
+    b = list(reversed(episodes("SCSSC")))  # another order: the seeds pair them
+    arrived = paired_event(a, b, "SUCCESS")
+    assert (arrived.episodes, arrived.in_a, arrived.in_b) == (5, 3, 3)
+    assert (arrived.only_a, arrived.only_b) == (2, 2)  # seeds 101, 104 | 102, 103
+    collided = paired_event(a, b, "COLLISION")
+    assert (collided.in_a, collided.in_b, collided.only_a, collided.only_b) == (1, 2, 1, 2)
+    assert collided.p_value == 1.0
+
+
+def test_paired_event_refuses_runs_of_other_episodes() -> None:
+    with pytest.raises(ValueError, match=r"run B has 1 episode.*seed 105"):
+        paired_event(episodes("SS"), [*episodes("SS"), {"seed": 105, "outcome": "SUCCESS"}],
+                     "SUCCESS")  # fmt: skip
+    with pytest.raises(ValueError, match="run A holds an episode seed twice"):
+        paired_event([*episodes("S"), *episodes("C")], episodes("S"), "SUCCESS")
