@@ -26,7 +26,8 @@ class DDPG(DeterministicAgent):
     config_type = DDPGConfig
     critics = 1
 
-    def update(self, b: Batch) -> dict[str, float]:
+    def update(self, b: Batch, actor: bool = True) -> dict[str, float]:
+        """One critic step and one actor step (`actor=False`: the critic alone)."""
         self.updates += 1
         c = self.cfg
         with torch.no_grad():
@@ -37,7 +38,9 @@ class DDPG(DeterministicAgent):
         self.critic_opt.zero_grad(set_to_none=True)
         critic_loss.backward()
         self.critic_opt.step()
-        actor_loss = self.actor_step(b.obs)
-        soft_update(self.actor_target, self.actor, c.tau)
+        info = {"critic_loss": critic_loss.item(), "q": q.mean().item()}
+        if actor:
+            info["actor_loss"] = self.actor_step(b.obs)
+            soft_update(self.actor_target, self.actor, c.tau)
         soft_update(self.critic_target, self.critic, c.tau)
-        return {"critic_loss": critic_loss.item(), "actor_loss": actor_loss, "q": q.mean().item()}
+        return info
