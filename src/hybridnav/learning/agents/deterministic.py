@@ -42,10 +42,20 @@ class DeterministicAgent(OffPolicyAgent):
             a = a + self.rng.normal(0.0, self.cfg.exploration_noise, a.shape)
         return np.clip(a, -1.0, 1.0).astype(np.float32)
 
-    def actor_step(self, obs: torch.Tensor) -> float:
-        """One actor step on -Q1(s, pi(s)); the backward stops at the actor's parameters."""
+    def actor_step(
+        self, obs: torch.Tensor, actions: torch.Tensor | None = None, bc_lambda: float = 0.0
+    ) -> float:
+        """One actor step on -Q1(s, pi(s)); the backward stops at the actor's parameters.
+        With `bc_lambda` > 0, TD3+BC's loss instead (Fujimoto and Gu 2021): -bc_lambda Q1 /
+        mean |Q1| + (pi(s) - a)^2, which keeps the actor near the buffer's `actions`."""
         self.critic.requires_grad_(False)
-        loss = -self.critic(obs, self.actor(obs), first=1).mean()
+        pi = self.actor(obs)
+        q = self.critic(obs, pi, first=1)
+        if bc_lambda > 0 and actions is not None:
+            scale = bc_lambda / q.abs().mean().detach().clamp_min(1e-6)
+            loss = -scale * q.mean() + ((pi - actions) ** 2).mean()
+        else:
+            loss = -q.mean()
         self.actor_opt.zero_grad(set_to_none=True)
         loss.backward()
         self.actor_opt.step()

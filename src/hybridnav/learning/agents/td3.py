@@ -23,6 +23,8 @@ class TD3Config(AgentConfig):
     noise_clip: float = 0.5  # ... clipped to this
     policy_delay: int = 2  # critic updates per actor update
     exploration_noise: float = 0.1  # Gaussian noise on the acting policy
+    # > 0: TD3+BC's actor loss, the actor kept near the buffer's actions (2.5 in its paper)
+    bc_lambda: float = 0.0
 
 
 class TD3(DeterministicAgent):
@@ -53,7 +55,7 @@ class TD3(DeterministicAgent):
         info = {"critic_loss": critic_loss.item(), "q": q[0].mean().item()}
         if self.updates % self.cfg.policy_delay == 0:
             if actor:
-                info["actor_loss"] = self.actor_step(b.obs)
+                info["actor_loss"] = self.actor_step(b.obs, b.actions, self.cfg.bc_lambda)
                 soft_update(self.actor_target, self.actor, self.cfg.tau)
             soft_update(self.critic_target, self.critic, self.cfg.tau)
         return info
