@@ -118,6 +118,24 @@ def test_an_update_without_the_actor_moves_the_critics_alone(cls) -> None:
         assert torch.equal(agent.log_alpha, torch.zeros_like(agent.log_alpha))
 
 
+def test_td3_bc_pulls_the_actor_towards_the_buffers_actions() -> None:
+    agent = TD3(3, 2, TD3Config(bc_lambda=1e-3), seed=0)  # the Q term all but off
+    b = batch().sample(16, agent.rng)
+
+    def gap() -> float:
+        with torch.no_grad():
+            return float(((agent.actor(b.obs) - b.actions) ** 2).mean())
+
+    before = gap()
+    for _ in range(100):
+        agent.actor_step(b.obs, b.actions, agent.cfg.bc_lambda)
+    assert gap() < 0.5 * before
+    plain = TD3(3, 2, seed=0)  # bc_lambda 0: the loss is -Q1 alone, the actions unused
+    with torch.no_grad():
+        q = float(plain.critic(b.obs, plain.actor(b.obs), first=1).mean())
+    assert plain.actor_step(b.obs, b.actions) == pytest.approx(-q, rel=1e-6)
+
+
 def test_soft_update_is_polyak_averaging() -> None:
     a, b = CriticEnsemble(2, 1, 2, (4,)), CriticEnsemble(2, 1, 2, (4,))
     before = [p.clone() for p in a.parameters()]
