@@ -103,21 +103,6 @@ def test_td3_actor_and_targets_move_every_second_update_only() -> None:
     assert not all(torch.equal(actor0[k], v) for k, v in agent.actor.state_dict().items())
 
 
-@pytest.mark.parametrize("cls", [TD3, DDPG, SAC])
-def test_an_update_without_the_actor_moves_the_critics_alone(cls) -> None:
-    agent = cls(3, 2, seed=0)
-    rb = batch()
-    nets = {k: copy.deepcopy(m.state_dict()) for k, m in agent.modules().items()}
-    for _ in range(4):  # TD3's delayed step included
-        info = agent.update(rb.sample(8, agent.rng), actor=False)
-        assert "actor_loss" not in info and "critic_loss" in info
-    for name, module in agent.modules().items():
-        same = all(torch.equal(nets[name][k], v) for k, v in module.state_dict().items())
-        assert same == name.startswith("actor"), name  # critics and their targets moved
-    if cls is SAC:
-        assert torch.equal(agent.log_alpha, torch.zeros_like(agent.log_alpha))
-
-
 def test_td3_bc_pulls_the_actor_towards_the_buffers_actions() -> None:
     agent = TD3(3, 2, TD3Config(bc_lambda=1e-3), seed=0)  # the Q term all but off
     b = batch().sample(16, agent.rng)
@@ -223,34 +208,6 @@ def test_training_resumes_exactly(tmp_path: Path) -> None:
     b, _ = TD3.load(tmp_path / "split" / "checkpoint.pt")
     for k, v in a.actor.state_dict().items():
         assert torch.equal(v, b.actor.state_dict()[k])
-
-
-def test_a_resume_without_its_buffer_holds_the_actor_for_actor_hold_steps(tmp_path: Path) -> None:
-    def run(steps: int) -> TD3:
-        agent = TD3(2, 2, seed=4)
-        agent.cfg.batch_size = 16
-        cfg = RunConfig(
-            total_steps=steps, learning_starts=50, buffer_size=1000, eval_every=10**9,
-            checkpoint_every=10**9, eval_episodes=0, progress=False, seed=4, actor_hold=150,
-        )  # fmt: skip
-        Trainer(agent, PointGoal(), cfg, tmp_path).run()
-        return TD3.load(tmp_path / "checkpoint.pt")
-
-    def actor(agent: TD3) -> dict:
-        return copy.deepcopy(agent.actor.state_dict())
-
-    first, extra = run(200)  # a fresh run learns from the start: no hold
-    assert extra["actor_from"] == 0 and first.updates > 0
-    (tmp_path / "buffer.npz").unlink()  # a new machine: the checkpoint without its buffer
-    held, extra = run(330)
-    assert extra["actor_from"] == 200 + 150
-    assert all(torch.equal(actor(first)[k], v) for k, v in actor(held).items())
-    assert held.updates > first.updates  # the critics learned meanwhile
-    critic = held.critic.state_dict()
-    assert not all(torch.equal(first.critic.state_dict()[k], v) for k, v in critic.items())
-    again, extra = run(420)  # resumed with its buffer: the hold ends where it was to end
-    assert extra["actor_from"] == 350
-    assert not all(torch.equal(actor(held)[k], v) for k, v in actor(again).items())
 
 
 class Overruled(PointGoal):

@@ -31,10 +31,6 @@ class TrainConfig:
     final_eval_episodes: int = 100
     eval_seed: int = 1000  # scenario seed of the evaluation set (never trained on)
     torch_threads: int = 1
-    # steps the actor is held (only the critics learn) when the replay buffer starts empty
-    # under a policy that has learned already: a run resumed without its buffer (a committed
-    # checkpoint on a new machine) or one started `--init-from` a checkpoint. 0: never held
-    actor_hold: int = 0
 
 
 @dataclass

@@ -42,7 +42,6 @@ def run_config(
         gamma=agent.cfg.gamma,
         progress=progress,
         random_warmup=not transferred,
-        actor_hold=t.actor_hold,
     )
 
 

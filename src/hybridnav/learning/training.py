@@ -84,11 +84,6 @@ class RunConfig:
     progress: bool = True
     # before learning_starts: uniform random actions, or (a transferred policy) the policy's
     random_warmup: bool = True
-    # steps the actor is held, only the critics learning, when the buffer starts empty under
-    # a policy that has learned (resumed without buffer.npz, or transferred): its data is
-    # then one policy's, and an actor that follows a critic fitted to that alone unlearns
-    # (td3_pool_seed11, resumed without its buffer at 368k: 95% -> 30% in 7k steps)
-    actor_hold: int = 0
 
 
 def rates(outcomes: list[str]) -> dict[str, float]:
@@ -165,8 +160,6 @@ class Trainer:
         self.recent: deque[str] = deque(maxlen=100)
         self.action_rng = np.random.default_rng([cfg.seed, 7])  # warm-up actions
         self.saved_step = -1  # the step of the checkpoint on disk
-        # the first step at which the actor learns again (`actor_hold`)
-        self.actor_from = 0 if cfg.random_warmup else cfg.actor_hold
         self.resumed = self.try_resume()
         self.tb = None
 
@@ -192,9 +185,6 @@ class Trainer:
         buf = self.out / "buffer.npz"
         if buf.exists():
             self.buffer.load(buf)
-            self.actor_from = int(extra.get("actor_from", 0))
-        else:
-            self.actor_from = self.global_step + self.cfg.actor_hold
         return True
 
     def save(self) -> None:
@@ -208,7 +198,6 @@ class Trainer:
                     "episode": self.episode,
                     "recent": list(self.recent),
                     "action_rng": self.action_rng.bit_generator.state,
-                    "actor_from": self.actor_from,
                     "meta": self.meta,
                 },
             )
@@ -246,9 +235,6 @@ class Trainer:
             unit="step",
             dynamic_ncols=True,
         )
-        if self.actor_from > self.global_step:
-            bar.write(f"the actor is held until step {self.actor_from}: the critics learn first "
-                      "on a buffer that starts empty (actor_hold)")  # fmt: skip
         next_ckpt = (self.global_step // cfg.checkpoint_every + 1) * cfg.checkpoint_every
         next_eval = (self.global_step // cfg.eval_every + 1) * cfg.eval_every
         last_info: dict[str, float] = {}
@@ -273,8 +259,7 @@ class Trainer:
                     # committed checkpoint on a new machine) first refills learning_starts
                     if len(self.buffer) >= max(cfg.learning_starts, 1):
                         last_info = self.agent.update(
-                            self.buffer.sample(self.agent.cfg.batch_size, self.agent.rng),
-                            actor=self.global_step >= self.actor_from,
+                            self.buffer.sample(self.agent.cfg.batch_size, self.agent.rng)
                         )
                     st = self.env.receive()
                     self.buffer.add(obs, action, st.reward, st.obs, st.terminated or st.absorbing)

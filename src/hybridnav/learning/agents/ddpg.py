@@ -26,8 +26,7 @@ class DDPG(DeterministicAgent):
     config_type = DDPGConfig
     critics = 1
 
-    def update(self, b: Batch, actor: bool = True) -> dict[str, float]:
-        """One critic step and one actor step (`actor=False`: the critic alone)."""
+    def update(self, b: Batch) -> dict[str, float]:
         self.updates += 1
         c = self.cfg
         with torch.no_grad():
@@ -38,9 +37,7 @@ class DDPG(DeterministicAgent):
         self.critic_opt.zero_grad(set_to_none=True)
         critic_loss.backward()
         self.critic_opt.step()
-        info = {"critic_loss": critic_loss.item(), "q": q.mean().item()}
-        if actor:
-            info["actor_loss"] = self.actor_step(b.obs)
-            soft_update(self.actor_target, self.actor, c.tau)
+        actor_loss = self.actor_step(b.obs)
+        soft_update(self.actor_target, self.actor, c.tau)
         soft_update(self.critic_target, self.critic, c.tau)
-        return info
+        return {"critic_loss": critic_loss.item(), "actor_loss": actor_loss, "q": q.mean().item()}

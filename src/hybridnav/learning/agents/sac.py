@@ -58,9 +58,7 @@ class SAC(OffPolicyAgent):
         a, _ = self.actor(s, deterministic=not explore)
         return a[0].numpy().astype(np.float32)
 
-    def update(self, b: Batch, actor: bool = True) -> dict[str, float]:
-        """One critic step, then one actor and temperature step (`actor=False`: the critics
-        alone, the temperature as it is)."""
+    def update(self, b: Batch) -> dict[str, float]:
         self.updates += 1
         c = self.cfg
         alpha = self.log_alpha.exp().detach()
@@ -73,23 +71,26 @@ class SAC(OffPolicyAgent):
         self.critic_opt.zero_grad(set_to_none=True)
         critic_loss.backward()
         self.critic_opt.step()
-        info = {"critic_loss": critic_loss.item(), "q": q[0].mean().item(), "alpha": float(alpha)}
-        if actor:
-            self.critic.requires_grad_(False)
-            a, logp = self.actor(b.obs)
-            actor_loss = (alpha * logp - self.critic(b.obs, a).min(0).values).mean()
-            self.actor_opt.zero_grad(set_to_none=True)
-            actor_loss.backward()
-            self.actor_opt.step()
-            self.critic.requires_grad_(True)
-            info["actor_loss"] = actor_loss.item()
 
-            alpha_loss = -(self.log_alpha * (logp.detach() + self.target_entropy)).mean()
-            self.alpha_opt.zero_grad(set_to_none=True)
-            alpha_loss.backward()
-            self.alpha_opt.step()
+        self.critic.requires_grad_(False)
+        a, logp = self.actor(b.obs)
+        actor_loss = (alpha * logp - self.critic(b.obs, a).min(0).values).mean()
+        self.actor_opt.zero_grad(set_to_none=True)
+        actor_loss.backward()
+        self.actor_opt.step()
+        self.critic.requires_grad_(True)
+
+        alpha_loss = -(self.log_alpha * (logp.detach() + self.target_entropy)).mean()
+        self.alpha_opt.zero_grad(set_to_none=True)
+        alpha_loss.backward()
+        self.alpha_opt.step()
         soft_update(self.critic_target, self.critic, c.tau)
-        return info
+        return {
+            "critic_loss": critic_loss.item(),
+            "actor_loss": actor_loss.item(),
+            "q": q[0].mean().item(),
+            "alpha": float(alpha),
+        }
 
     @torch.no_grad()
     def value(self, obs: np.ndarray) -> float:

@@ -42,9 +42,7 @@ class TD3(DeterministicAgent):
             q_next = self.critic_target(b.next_obs, next_action).min(0).values
             return b.rewards + c.gamma * (1.0 - b.dones) * q_next
 
-    def update(self, b: Batch, actor: bool = True) -> dict[str, float]:
-        """One critic step and, every `policy_delay`-th, one actor step (`actor=False`: the
-        critics alone learn, and their targets follow; `RunConfig.actor_hold`)."""
+    def update(self, b: Batch) -> dict[str, float]:
         self.updates += 1
         target = self.target_q(b)
         q = self.critic(b.obs, b.actions)  # (2, B, 1)
@@ -54,8 +52,7 @@ class TD3(DeterministicAgent):
         self.critic_opt.step()
         info = {"critic_loss": critic_loss.item(), "q": q[0].mean().item()}
         if self.updates % self.cfg.policy_delay == 0:
-            if actor:
-                info["actor_loss"] = self.actor_step(b.obs, b.actions, self.cfg.bc_lambda)
-                soft_update(self.actor_target, self.actor, self.cfg.tau)
+            info["actor_loss"] = self.actor_step(b.obs, b.actions, self.cfg.bc_lambda)
+            soft_update(self.actor_target, self.actor, self.cfg.tau)
             soft_update(self.critic_target, self.critic, self.cfg.tau)
         return info
