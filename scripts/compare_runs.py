@@ -48,15 +48,16 @@ def load_run(path: Path) -> dict[str, list[dict]]:
     return runs
 
 
-def p_text(p: float) -> str:
+def p_cell(p: float) -> str:
+    """A p-value's table cell, bold below 0.05 (paper_tables.p_text has no emphasis)."""
     return f"**{p:.3f}**" if p < 0.05 else f"{p:.2f}"
 
 
 def row(name: str, arrived: PairedEvent, collided: PairedEvent) -> str:
     return (
         f"| {name} | {arrived.episodes} | {arrived.in_a} | {arrived.in_b} | {arrived.only_b} | "
-        f"{arrived.only_a} | {p_text(arrived.p_value)} | {collided.in_a} | {collided.in_b} | "
-        f"{collided.only_a} | {collided.only_b} | {p_text(collided.p_value)} |"
+        f"{arrived.only_a} | {p_cell(arrived.p_value)} | {collided.in_a} | {collided.in_b} | "
+        f"{collided.only_a} | {collided.only_b} | {p_cell(collided.p_value)} |"
     )
 
 

@@ -24,6 +24,9 @@ from plot_bag import read_markers, seconds
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "src"))
+
+from hybridnav.safety.collision_monitor import Decision  # noqa: E402
+
 TOPICS = ("/odom", "/subgoal", "/safety/state", "/sim/obstacles")
 
 
@@ -58,8 +61,6 @@ def read(path: Path) -> dict:
 
 
 def line(t: float, data: dict, movers: int) -> str:
-    from hybridnav.safety.collision_monitor import Decision
-
     x, y, yaw, v = data["odom"][t]
     text = f"{t:7.1f}  ({x:6.2f}, {y:6.2f}) {math.degrees(yaw):4.0f} deg  v {v:+.2f}"
     sg = data["subgoal"].get(t)
