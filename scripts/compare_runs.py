@@ -29,9 +29,10 @@ from hybridnav.records.atomic_write import write_text_atomic  # noqa: E402
 
 
 def load_run(path: Path) -> dict[str, list[dict]]:
-    """{world name: episode records} of an evaluate summary, folder or suite folder."""
+    """{world name: episode records} of an evaluate summary, folder or suite folder; a suite
+    folder's worlds in its suite's order (`suite_summary.json`), then any others by name."""
     if path.is_dir() and not (path / "summary.json").exists():
-        files = sorted(path.glob("*/summary.json"))
+        files = sorted(path.glob("*/summary.json"), key=suite_order(path))
         if not files:
             raise ValueError(f"{path}: no summary.json in it or in a folder beneath it")
     else:
@@ -48,8 +49,23 @@ def load_run(path: Path) -> dict[str, list[dict]]:
     return runs
 
 
+def suite_order(folder: Path):
+    """A sort key for `folder/WORLD/summary.json`: the suite's order, as its summary lists
+    the worlds, when there is one (a suite still running has none yet)."""
+    try:
+        names = [
+            w["world"] for w in json.loads((folder / "suite_summary.json").read_text())["worlds"]
+        ]
+    except (OSError, json.JSONDecodeError, KeyError, TypeError):
+        names = []
+    rank = {name: i for i, name in enumerate(names)}
+    return lambda f: (rank.get(f.parent.name, len(rank)), f.parent.name)
+
+
 def p_cell(p: float) -> str:
     """A p-value's table cell, bold below 0.05 (paper_tables.p_text has no emphasis)."""
+    if p < 0.001:
+        return "**< 0.001**"
     return f"**{p:.3f}**" if p < 0.05 else f"{p:.2f}"
 
 

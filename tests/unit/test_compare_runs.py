@@ -1,5 +1,6 @@
-"""scripts/compare_runs.py on two small suite folders: a row per world both hold, the pooled
-row, the worlds only one holds named, and a clear error for a folder with no summary."""
+"""scripts/compare_runs.py on two small suite folders: a row per world both hold, in the
+suite's order, the pooled row, the worlds only one holds named, and a clear error for a
+folder with no summary."""
 
 from __future__ import annotations
 
@@ -42,7 +43,7 @@ def test_one_world_folder_and_a_clear_error(tmp_path: Path) -> None:
     text = compare_runs.compare(
         compare_runs.load_run(a / "ward"), compare_runs.load_run(b / "ward" / "summary.json"),
         ("a", "b"))  # fmt: skip
-    assert "| ward | 12 | 0 | 12 | 12 | 0 | **0.000** | 12 | 0 | 12 | 0 | **0.000** |" in text
+    assert "| ward | 12 | 0 | 12 | 12 | 0 | **< 0.001** | 12 | 0 | 12 | 0 | **< 0.001** |" in text
     assert "pooled" not in text
     (tmp_path / "empty").mkdir()
     with pytest.raises(ValueError, match=r"empty: no summary\.json"):
@@ -50,3 +51,11 @@ def test_one_world_folder_and_a_clear_error(tmp_path: Path) -> None:
     (tmp_path / "bad.json").write_text("{")
     with pytest.raises(ValueError, match=r"bad\.json: not an evaluate summary"):
         compare_runs.load_run(tmp_path / "bad.json")
+
+
+def test_worlds_in_the_suites_order_when_it_has_one(tmp_path: Path) -> None:
+    a = write_suite(tmp_path / "a", {"ward": "S", "cafe": "S", "aisles": "S"})
+    assert list(compare_runs.load_run(a)) == ["aisles", "cafe", "ward"]  # no suite summary: by name
+    worlds = [{"world": w} for w in ("ward", "cafe")]  # as `evaluate --suite` lists them
+    (a / "suite_summary.json").write_text(json.dumps({"worlds": worlds}))
+    assert list(compare_runs.load_run(a)) == ["ward", "cafe", "aisles"]
