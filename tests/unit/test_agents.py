@@ -119,6 +119,8 @@ def test_td3_bc_pulls_the_actor_towards_the_buffers_actions() -> None:
     with torch.no_grad():
         q = float(plain.critic(b.obs, plain.actor(b.obs), first=1).mean())
     assert plain.actor_step(b.obs, b.actions) == pytest.approx(-q, rel=1e-6)
+    with pytest.raises(ValueError, match=r"bc_lambda 0\.001: .* needs the batch's actions"):
+        agent.actor_step(b.obs, None, agent.cfg.bc_lambda)
 
 
 def test_soft_update_is_polyak_averaging() -> None:

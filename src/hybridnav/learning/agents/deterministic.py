@@ -47,11 +47,16 @@ class DeterministicAgent(OffPolicyAgent):
     ) -> float:
         """One actor step on -Q1(s, pi(s)); the backward stops at the actor's parameters.
         With `bc_lambda` > 0, TD3+BC's loss instead (Fujimoto and Gu 2021): -bc_lambda Q1 /
-        mean |Q1| + (pi(s) - a)^2, which keeps the actor near the buffer's `actions`."""
+        mean |Q1| + (pi(s) - a)^2, which keeps the actor near the buffer's `actions`; without
+        them it fails rather than quietly taking the plain loss."""
+        if bc_lambda > 0 and actions is None:
+            raise ValueError(
+                f"bc_lambda {bc_lambda:g}: TD3+BC's actor loss needs the batch's actions"
+            )
         self.critic.requires_grad_(False)
         pi = self.actor(obs)
         q = self.critic(obs, pi, first=1)
-        if bc_lambda > 0 and actions is not None:
+        if bc_lambda > 0:
             scale = bc_lambda / q.abs().mean().detach().clamp_min(1e-6)
             loss = -scale * q.mean() + ((pi - actions) ** 2).mean()
         else:
