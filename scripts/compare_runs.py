@@ -19,6 +19,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from collections.abc import Callable
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
@@ -49,7 +50,7 @@ def load_run(path: Path) -> dict[str, list[dict]]:
     return runs
 
 
-def suite_order(folder: Path):
+def suite_order(folder: Path) -> Callable[[Path], tuple[int, str]]:
     """A sort key for `folder/WORLD/summary.json`: the suite's order, as its summary lists
     the worlds, when there is one (a suite still running has none yet)."""
     try:
